@@ -1,0 +1,1 @@
+//! tugsim 3D scene (wgpu). Filled in by the trainer work.

@@ -1,0 +1,1 @@
+//! tugsim trainer instruments and input mapping. Filled in by the trainer work.
