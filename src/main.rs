@@ -1,1 +1,25 @@
-fn main() {}
+//! `tugsim`: the escort-tug trainer and fast-time escort simulator.
+//!
+//! With no arguments it opens the trainer on the default escort scenario (or, with no display,
+//! says so and runs it headless). Subcommands run scenarios headless, check files, and run the
+//! engineering tools (trials, towline calculator, escort polars, benchmarks).
+
+mod assets;
+mod cli;
+mod headless;
+mod output;
+
+use std::process::ExitCode;
+
+use clap::Parser as _;
+
+fn main() -> ExitCode {
+    let cli = cli::Cli::parse();
+    match cli::dispatch(cli) {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(1)
+        }
+    }
+}

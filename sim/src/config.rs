@@ -198,7 +198,7 @@ pub struct Table<'a> {
     path: String,
     span: Range<usize>,
     entries: &'a DeTable<'a>,
-    used: RefCell<Vec<&'static str>>,
+    used: RefCell<Vec<String>>,
 }
 
 fn unit_of(key: &str) -> Option<&'static str> {
@@ -295,8 +295,8 @@ impl<'a> Table<'a> {
         self.entries.iter().find(|(k, _)| k.get_ref().as_ref() == key).map(|(_, v)| v)
     }
 
-    fn get(&self, key: &'static str) -> Option<&'a Spanned<DeValue<'a>>> {
-        self.used.borrow_mut().push(key);
+    fn get(&self, key: &str) -> Option<&'a Spanned<DeValue<'a>>> {
+        self.used.borrow_mut().push(key.to_string());
         self.raw(key)
     }
 
@@ -332,7 +332,7 @@ impl<'a> Table<'a> {
     }
 
     /// A required number.
-    pub fn number(&self, key: &'static str, check: Check) -> Option<f64> {
+    pub fn number(&self, key: &str, check: Check) -> Option<f64> {
         match self.get(key) {
             Some(v) => self.expect_number(key, v, check),
             None => {
@@ -343,12 +343,12 @@ impl<'a> Table<'a> {
     }
 
     /// An optional number (`None` if absent; absent and invalid are distinguished by the diagnostics).
-    pub fn opt_number(&self, key: &'static str, check: Check) -> Option<f64> {
+    pub fn opt_number(&self, key: &str, check: Check) -> Option<f64> {
         self.get(key).and_then(|v| self.expect_number(key, v, check))
     }
 
     /// A number with a default when absent.
-    pub fn number_or(&self, key: &'static str, default: f64, check: Check) -> f64 {
+    pub fn number_or(&self, key: &str, default: f64, check: Check) -> f64 {
         match self.get(key) {
             Some(v) => self.expect_number(key, v, check).unwrap_or(default),
             None => default,
@@ -356,7 +356,7 @@ impl<'a> Table<'a> {
     }
 
     /// A required string.
-    pub fn string(&self, key: &'static str) -> Option<&'a str> {
+    pub fn string(&self, key: &str) -> Option<&'a str> {
         match self.get(key) {
             Some(v) => self.expect_string(key, v),
             None => {
@@ -377,12 +377,12 @@ impl<'a> Table<'a> {
     }
 
     /// An optional string.
-    pub fn opt_string(&self, key: &'static str) -> Option<&'a str> {
+    pub fn opt_string(&self, key: &str) -> Option<&'a str> {
         self.get(key).and_then(|v| self.expect_string(key, v))
     }
 
     /// A string that must be one of `choices`.
-    pub fn choice(&self, key: &'static str, choices: &[&'static str], default: Option<&'static str>) -> Option<&'static str> {
+    pub fn choice(&self, key: &str, choices: &[&'static str], default: Option<&'static str>) -> Option<&'static str> {
         let s = match (self.opt_string(key), default) {
             (Some(s), _) => s,
             (None, Some(d)) if !self.contains(key) => return Some(d),
@@ -402,7 +402,7 @@ impl<'a> Table<'a> {
     }
 
     /// An optional boolean with a default.
-    pub fn bool_or(&self, key: &'static str, default: bool) -> bool {
+    pub fn bool_or(&self, key: &str, default: bool) -> bool {
         match self.get(key) {
             Some(v) => match v.get_ref() {
                 DeValue::Boolean(b) => *b,
@@ -433,7 +433,7 @@ impl<'a> Table<'a> {
     }
 
     /// A required sub-table.
-    pub fn table(&self, key: &'static str) -> Option<Table<'a>> {
+    pub fn table(&self, key: &str) -> Option<Table<'a>> {
         match self.get(key) {
             Some(v) => self.sub(key, v, self.field(key)),
             None => {
@@ -444,12 +444,12 @@ impl<'a> Table<'a> {
     }
 
     /// An optional sub-table.
-    pub fn opt_table(&self, key: &'static str) -> Option<Table<'a>> {
+    pub fn opt_table(&self, key: &str) -> Option<Table<'a>> {
         self.get(key).and_then(|v| self.sub(key, v, self.field(key)))
     }
 
     /// An array of tables (`[[key]]`); empty when absent.
-    pub fn tables(&self, key: &'static str) -> Vec<Table<'a>> {
+    pub fn tables(&self, key: &str) -> Vec<Table<'a>> {
         match self.get(key) {
             Some(v) => match v.get_ref() {
                 DeValue::Array(items) => items
@@ -468,7 +468,7 @@ impl<'a> Table<'a> {
     }
 
     /// An optional array of numbers.
-    pub fn opt_numbers(&self, key: &'static str, check: Check) -> Option<Vec<f64>> {
+    pub fn opt_numbers(&self, key: &str, check: Check) -> Option<Vec<f64>> {
         let v = self.get(key)?;
         match v.get_ref() {
             DeValue::Array(items) => {
@@ -486,7 +486,7 @@ impl<'a> Table<'a> {
     }
 
     /// A required array of numbers.
-    pub fn numbers(&self, key: &'static str, check: Check) -> Option<Vec<f64>> {
+    pub fn numbers(&self, key: &str, check: Check) -> Option<Vec<f64>> {
         if !self.contains(key) {
             self.missing(key, "an array of numbers");
             return None;
@@ -495,7 +495,7 @@ impl<'a> Table<'a> {
     }
 
     /// A required point `{ x = .., y = .., z = .. }` or `[x, y, z]` in metres.
-    pub fn point(&self, key: &'static str) -> Option<DVec3> {
+    pub fn point(&self, key: &str) -> Option<DVec3> {
         let v = match self.get(key) {
             Some(v) => v,
             None => {
@@ -518,8 +518,13 @@ impl<'a> Table<'a> {
     }
 
     /// Marks keys as known without reading them (documentation-only keys such as `source`).
-    pub fn allow(&self, keys: &[&'static str]) {
-        self.used.borrow_mut().extend_from_slice(keys);
+    pub fn allow(&self, keys: &[&str]) {
+        self.used.borrow_mut().extend(keys.iter().map(|k| k.to_string()));
+    }
+
+    /// All keys of this table, in file order.
+    pub fn keys(&self) -> Vec<&'a str> {
+        self.entries.iter().map(|(k, _)| k.get_ref().as_ref()).collect()
     }
 
     /// Reports every key that was not read. Call after reading all fields.
@@ -527,10 +532,10 @@ impl<'a> Table<'a> {
         let used = self.used.borrow();
         for (k, v) in self.entries.iter() {
             let key = k.get_ref().as_ref();
-            if !used.contains(&key) {
+            if !used.iter().any(|u| u == key) {
                 let hint = used
                     .iter()
-                    .map(|u| (edit_distance(key, u), *u))
+                    .map(|u| (edit_distance(key, u), u.as_str()))
                     .filter(|(d, _)| *d <= 3.max(key.len() / 3))
                     .min()
                     .map_or(String::new(), |(_, u)| format!("; did you mean `{u}`?"));

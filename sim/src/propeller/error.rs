@@ -100,7 +100,10 @@ mod tests {
             max: 1.4,
         };
         let s = e.to_string();
-        assert!(s.contains("P/D") && s.contains("1.6") && s.contains("1.4"), "{s}");
+        assert!(
+            s.contains("P/D") && s.contains("1.6") && s.contains("1.4"),
+            "{s}"
+        );
         let e = PropellerError::LengthMismatch {
             field: "kq.coef".into(),
             expected: 10,

@@ -25,8 +25,9 @@
 
 use super::bseries::ScrewGeometry;
 use super::error::{PropellerError, Result};
-use super::open_water::{FourQuadrantCurves, KT_PER_CT_STAR_AT_J0};
+use super::open_water::{FourQuadrantCurves, KT_PER_CT_STAR_AT_J0, wrap_beta};
 use super::toml_fields as tf;
+use std::f64::consts::TAU;
 
 /// Four-quadrant Fourier series of CT* and CQ* of one propeller, in CT*/CQ* units.
 #[derive(Debug, Clone, PartialEq)]
@@ -141,7 +142,7 @@ impl FourierSet {
         self.kq0_poly
     }
 
-    /// CT* at `beta` [rad] (Clenshaw recurrence).
+    /// CT* at `beta` \[rad\] (Clenshaw recurrence).
     pub fn ct(&self, beta: f64) -> f64 {
         let (c, s) = (beta.cos(), beta.sin());
         let (mut y1, mut y2, mut z1, mut z2) = (0.0, 0.0, 0.0, 0.0);
@@ -154,7 +155,7 @@ impl FourierSet {
         self.coeffs[0][0] + c * y1 - y2 + s * z1
     }
 
-    /// CQ* at `beta` [rad] (Clenshaw recurrence).
+    /// CQ* at `beta` \[rad\] (Clenshaw recurrence).
     pub fn cq(&self, beta: f64) -> f64 {
         let (c, s) = (beta.cos(), beta.sin());
         let (mut y1, mut y2, mut z1, mut z2) = (0.0, 0.0, 0.0, 0.0);
@@ -167,7 +168,7 @@ impl FourierSet {
         self.coeffs[0][2] + c * y1 - y2 + s * z1
     }
 
-    /// `(CT*, CQ*)` at `beta` [rad] with one shared recurrence.
+    /// `(CT*, CQ*)` at `beta` \[rad\] with one shared recurrence.
     #[inline]
     pub fn ct_cq(&self, beta: f64) -> (f64, f64) {
         let (s, c) = beta.sin_cos();
@@ -241,6 +242,89 @@ impl FourQuadrantCurves for FourierSet {
 
     fn coefficients(&self, beta_4q: f64) -> (f64, f64) {
         self.ct_cq(beta_4q)
+    }
+}
+
+/// A [`FourierSet`] tabulated on a uniform grid over one turn, evaluated by cubic-Hermite
+/// interpolation of the exact values and slopes at the grid nodes.
+///
+/// The series is an analytic (trigonometric) polynomial, so the interpolation error is
+/// uniform, of order `h⁴/384·max|X''''|` for grid step `h`. With the default 1440 intervals
+/// (0.25°) it is below 5e-8 of the peak |CT*| and |CQ*| for every Roddy set (checked in the
+/// tests; 720 intervals give up to 5e-7). Each interval stores the monomial coefficients of both cubics (one 64-byte cache
+/// line), so one evaluation costs a table look-up and two cubic polynomials.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FourierTable {
+    inv_h: f64,
+    /// Per interval: CT* cubic `[c0, c1, c2, c3]` then CQ* cubic, in `t ∈ [0, 1)`.
+    intervals: Vec<[f64; 8]>,
+}
+
+/// Default number of intervals of a [`FourierTable`] over 360° (0.25° steps).
+pub const DEFAULT_TABLE_INTERVALS: usize = 1440;
+
+impl FourierTable {
+    /// Tabulates `set` on `n_intervals` equal intervals over `[0, 2π)` (at least 16).
+    pub fn new(set: &FourierSet, n_intervals: usize) -> Result<Self> {
+        if n_intervals < 16 {
+            return Err(PropellerError::Invalid {
+                field: "table intervals".into(),
+                reason: format!("need at least 16, found {n_intervals}"),
+            });
+        }
+        let h = TAU / n_intervals as f64;
+        let d = set.derivative();
+        let node = |i: usize| {
+            let b = h * i as f64;
+            let (t, q) = set.ct_cq(b);
+            let (dt, dq) = d.ct_cq(b);
+            (t, dt * h, q, dq * h)
+        };
+        let cubic = |y0: f64, d0: f64, y1: f64, d1: f64| {
+            [
+                y0,
+                d0,
+                -3.0 * y0 - 2.0 * d0 + 3.0 * y1 - d1,
+                2.0 * y0 + d0 - 2.0 * y1 + d1,
+            ]
+        };
+        let mut intervals = Vec::with_capacity(n_intervals);
+        let mut left = node(0);
+        for i in 0..n_intervals {
+            let right = node(i + 1);
+            let ct = cubic(left.0, left.1, right.0, right.1);
+            let cq = cubic(left.2, left.3, right.2, right.3);
+            intervals.push([ct[0], ct[1], ct[2], ct[3], cq[0], cq[1], cq[2], cq[3]]);
+            left = right;
+        }
+        Ok(Self {
+            inv_h: 1.0 / h,
+            intervals,
+        })
+    }
+
+    /// Number of intervals over one turn.
+    pub fn len(&self) -> usize {
+        self.intervals.len()
+    }
+
+    /// Always false (a table has at least 16 intervals).
+    pub fn is_empty(&self) -> bool {
+        self.intervals.is_empty()
+    }
+
+    /// Interpolated `(CT*, CQ*)` at `beta` \[rad\] (any real value; NaN gives NaN).
+    #[inline]
+    pub fn ct_cq(&self, beta: f64) -> (f64, f64) {
+        let x = wrap_beta(beta) * self.inv_h;
+        // x >= 0; `as` saturates and maps NaN to 0, and min() guards x = n after rounding.
+        let i = (x as usize).min(self.intervals.len() - 1);
+        let t = x - i as f64;
+        let c = &self.intervals[i];
+        (
+            c[0] + t * (c[1] + t * (c[2] + t * c[3])),
+            c[4] + t * (c[5] + t * (c[6] + t * c[7])),
+        )
     }
 }
 
@@ -385,7 +469,10 @@ impl RoddyTable {
             .map(|(a, b)| std::array::from_fn(|m| a[m] + w * (b[m] - a[m])))
             .collect();
         Ok(FourierSet {
-            name: format!("B4-70 at P/D {pd} (linear between {} and {})", lo.name, hi.name),
+            name: format!(
+                "B4-70 at P/D {pd} (linear between {} and {})",
+                lo.name, hi.name
+            ),
             blades: 4.0,
             ear: lo.ear,
             pd,
@@ -449,7 +536,7 @@ fn parse_set(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::f64::consts::{PI, TAU};
+    use std::f64::consts::PI;
 
     const RODDY: &str = include_str!("../../../assets/propellers/bseries_4q_roddy.toml");
 
@@ -479,14 +566,21 @@ mod tests {
         let fam: Vec<&str> = t.b4_70_family().iter().map(|s| s.name()).collect();
         assert_eq!(
             fam,
-            ["B4_70_5", "B4_70_6", "B4_70_8", "B4_70_1", "B4_70_12", "B4_70_14"]
+            [
+                "B4_70_5", "B4_70_6", "B4_70_8", "B4_70_1", "B4_70_12", "B4_70_14"
+            ]
         );
         let s = t.get("B4_70_1").unwrap();
         assert_eq!(s.max_harmonic(), 30);
         // Scaling: 100 CT* and -1000 CQ* in the file.
         assert!((s.harmonic(0).unwrap()[0] - 0.026617).abs() < 1e-15);
         assert!((s.harmonic(1).unwrap()[3] - (-0.11038)).abs() < 1e-15);
-        assert_eq!(t.get("MarPowSim_B4_70_PD1_inferred").unwrap().max_harmonic(), 20);
+        assert_eq!(
+            t.get("MarPowSim_B4_70_PD1_inferred")
+                .unwrap()
+                .max_harmonic(),
+            20
+        );
     }
 
     #[test]
@@ -497,8 +591,16 @@ mod tests {
             let kq = s.kq0();
             let kt_ref = s.kt0_check().unwrap();
             let kq_ref = s.kq0_check().unwrap();
-            assert!((kt - kt_ref).abs() < 5e-5, "{}: KT0 {kt} vs {kt_ref}", s.name());
-            assert!((kq - kq_ref).abs() < 5e-6, "{}: KQ0 {kq} vs {kq_ref}", s.name());
+            assert!(
+                (kt - kt_ref).abs() < 5e-5,
+                "{}: KT0 {kt} vs {kt_ref}",
+                s.name()
+            );
+            assert!(
+                (kq - kq_ref).abs() < 5e-6,
+                "{}: KQ0 {kq} vs {kq_ref}",
+                s.name()
+            );
         }
         let s = table().get("B4_70_1").cloned().unwrap();
         assert!((s.kt0() - 0.4499).abs() < 5e-5);
@@ -525,6 +627,45 @@ mod tests {
     }
 
     #[test]
+    fn table_matches_the_series() {
+        let t = table();
+        for s in t.sets() {
+            let tab = FourierTable::new(s, DEFAULT_TABLE_INTERVALS).unwrap();
+            assert_eq!(tab.len(), 1440);
+            let (mut peak_t, mut peak_q, mut err_t, mut err_q): (f64, f64, f64, f64) =
+                (0.0, 0.0, 0.0, 0.0);
+            for i in 0..=100_000 {
+                let b = TAU * f64::from(i) / 100_000.0;
+                let (ct, cq) = s.ct_cq(b);
+                let (tt, tq) = tab.ct_cq(b);
+                peak_t = peak_t.max(ct.abs());
+                peak_q = peak_q.max(cq.abs());
+                err_t = err_t.max((tt - ct).abs());
+                err_q = err_q.max((tq - cq).abs());
+            }
+            assert!(
+                err_t / peak_t < 5e-8,
+                "{}: CT* {:e}",
+                s.name(),
+                err_t / peak_t
+            );
+            assert!(
+                err_q / peak_q < 5e-8,
+                "{}: CQ* {:e}",
+                s.name(),
+                err_q / peak_q
+            );
+            // Exact at the nodes, periodic, and NaN-safe.
+            let b = 17.0 * TAU / 1440.0;
+            assert!((tab.ct_cq(b).0 - s.ct(b)).abs() < 1e-14);
+            assert!((tab.ct_cq(TAU).0 - s.ct(0.0)).abs() < 1e-14);
+            assert!((tab.ct_cq(-1.0).1 - s.cq(-1.0)).abs() < 1e-8);
+            assert!(tab.ct_cq(f64::NAN).0.is_nan());
+        }
+        assert!(FourierTable::new(t.get("B4_70_1").unwrap(), 8).is_err());
+    }
+
+    #[test]
     fn derivative_matches_finite_difference() {
         let s = table().get("B4_70_1").cloned().unwrap();
         let d = s.derivative();
@@ -543,28 +684,29 @@ mod tests {
         // Physically expected signs of the open B4-70 (P/D 1.0) in the four quadrants.
         let s = table().get("B4_70_1").cloned().unwrap();
         let at = |deg: f64| s.ct_cq(deg.to_radians());
-        // Q1 bollard (n > 0, V_a = 0): thrust ahead, positive absorbed torque.
-        let (t, q) = at(0.0);
-        assert!(t > 0.0 && q > 0.0);
-        // Q1 beyond K_T = 0 (J large): thrust negative.
-        assert!(at(40.0).0 < 0.0);
-        // n = 0 with inflow from ahead (90 deg): locked screw is a drag (T < 0), and the flow
-        // drives it ahead (turbine), so the torque against ahead rotation is negative.
-        let (t, q) = at(90.0);
-        assert!(t < 0.0 && q < 0.0, "{t} {q}");
-        // Q2 crash stop (n < 0, V_a > 0, e.g. 150 deg) and bollard astern (180 deg): T < 0,
-        // Q < 0 (astern torque).
-        for deg in [150.0, 170.0, 180.0, 190.0] {
-            let (t, q) = at(deg);
-            assert!(t < 0.0 && q < 0.0, "{deg}: {t} {q}");
-        }
-        // n = 0 with inflow from behind (270 deg): drag pushes ahead, T > 0; torque turns the
-        // screw astern, i.e. positive against ahead rotation.
+        let all = |lo: i32, hi: i32, f: &dyn Fn(f64, f64) -> bool| {
+            (lo..=hi).all(|d| {
+                let (t, q) = at(f64::from(d));
+                f(t, q)
+            })
+        };
+        // Q1, bollard ahead (beta = 0, n > 0, V_a = 0) up to J_0 (~24 deg): thrust ahead,
+        // positive absorbed torque.
+        assert!(all(0, 24, &|t, q| t > 0.0 && q > 0.0));
+        // Q1 beyond K_T = 0 and K_Q = 0 (large J, up to n = 0 at 90 deg): the screw is a
+        // drag (T < 0) and the flow drives it ahead like a turbine (Q < 0).
+        assert!(all(30, 90, &|t, q| t < 0.0 && q < 0.0));
+        // Q2 (n < 0, V_a >= 0: crash stop) up to bollard astern (180 deg) and Q3 at small
+        // astern inflow: astern thrust and astern torque.
+        assert!(all(91, 195, &|t, q| t < 0.0 && q < 0.0));
+        // Q3 at large astern inflow (beta > ~202 deg): the inflow from behind overruns the
+        // astern-turning screw, giving T > 0 and Q > 0.
+        assert!(all(205, 269, &|t, q| t > 0.0 && q > 0.0));
+        // n = 0 with inflow from behind (270 deg) and all of Q4 (n > 0, V_a < 0, the escort
+        // case): thrust ahead, torque against ahead rotation.
+        assert!(all(270, 359, &|t, q| t > 0.0 && q > 0.0));
         let (t, q) = at(270.0);
-        assert!(t > 0.0 && q > 0.0, "{t} {q}");
-        // Q4 near 360 (n > 0, small V_a < 0): ahead thrust larger than at bollard.
-        let (t, q) = at(350.0);
-        assert!(t > at(0.0).0 && q > 0.0, "{t} {q}");
+        assert!(t > 0.5 && q > 0.05, "{t} {q}");
         // Continuity at 0 / 2π of the series itself.
         assert!((s.ct(TAU - 1e-12) - s.ct(0.0)).abs() < 1e-10);
         assert!((s.ct(PI) - s.ct(-PI)).abs() < 1e-12);
@@ -640,8 +782,8 @@ mod tests {
             ear: 0.7,
             pd: 1.0,
         };
-        let e = FourierSet::from_coefficients("x", g, &[1.0], &[0.0, 1.0], &[1.0], &[0.0])
-            .unwrap_err();
+        let e =
+            FourierSet::from_coefficients("x", g, &[1.0], &[0.0, 1.0], &[1.0], &[0.0]).unwrap_err();
         assert!(e.to_string().contains("x.b_t"), "{e}");
     }
 

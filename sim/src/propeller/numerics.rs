@@ -175,6 +175,37 @@ impl HermiteSegment {
     }
 }
 
+/// Helpers shared by the tests of the propeller modules.
+#[cfg(test)]
+pub mod test_util {
+    /// Second-order one-sided derivatives `(left, right)` of `f` at `x` with step `h`.
+    pub fn one_sided_slopes<F: Fn(f64) -> f64>(f: F, x: f64, h: f64) -> (f64, f64) {
+        let (xl, xr) = (x - 1e-12, x + 1e-12);
+        let left = (3.0 * f(xl) - 4.0 * f(xl - h) + f(xl - 2.0 * h)) / (2.0 * h);
+        let right = (-3.0 * f(xr) + 4.0 * f(xr + h) - f(xr + 2.0 * h)) / (2.0 * h);
+        (left, right)
+    }
+
+    /// Scans one full turn of a 2π-periodic `f` in steps of `step_deg` (wrapping across
+    /// 0 = 360°) and returns the worst ratio `|Δ_i| / (max(|Δ_{i−1}|, |Δ_{i+1}|) + 1e-9)` of a
+    /// step to its neighbours, with the angle [deg] where it occurs. A continuous curve gives
+    /// about 1; a jump gives a large ratio.
+    pub fn jump_scan<F: Fn(f64) -> f64>(f: F, step_deg: f64) -> (f64, f64) {
+        let n = (360.0 / step_deg).round() as i64;
+        let h = step_deg.to_radians();
+        let vals: Vec<f64> = (-2..=n + 2).map(|i| f(i as f64 * h)).collect();
+        let d: Vec<f64> = vals.windows(2).map(|w| (w[1] - w[0]).abs()).collect();
+        let mut worst = (0.0, 0.0);
+        for i in 1..d.len() - 1 {
+            let r = d[i] / (d[i - 1].max(d[i + 1]) + 1e-9);
+            if r > worst.0 {
+                worst = (r, (i as f64 - 1.5) * step_deg);
+            }
+        }
+        worst
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -186,7 +217,8 @@ mod tests {
         assert!((r - std::f64::consts::PI).abs() < 1e-13, "{r}");
         // Quadratic root of the MMG K_T polynomial (J_0 = 0.768 in models.md 3.4).
         let r = first_root(|j| 0.2931 - 0.2753 * j - 0.1385 * j * j, 0.0, 3.0, 0.01).unwrap();
-        let exact = (-(-0.2753) - (0.2753f64.powi(2) + 4.0 * 0.1385 * 0.2931).sqrt()) / (2.0 * -0.1385);
+        let exact =
+            (-(-0.2753) - (0.2753f64.powi(2) + 4.0 * 0.1385 * 0.2931).sqrt()) / (2.0 * -0.1385);
         assert!((r - exact).abs() < 1e-12, "{r} vs {exact}");
         assert!((r - 0.768).abs() < 5e-4);
     }

@@ -41,17 +41,17 @@ pub const V_R_MIN_M_S: f64 = 1e-6;
 
 /// Four-quadrant open-water characteristic: CT*(beta_4q) and CQ*(beta_4q).
 ///
-/// Implementations must accept any real `beta_4q` [rad] (they are 2π-periodic); callers
+/// Implementations must accept any real `beta_4q` \[rad\] (they are 2π-periodic); callers
 /// normally pass values in `[0, 2π)`. Both coefficients are dimensionless.
 pub trait FourQuadrantCurves: Send + Sync + std::fmt::Debug {
     /// Thrust coefficient `CT* = T / (½ρV_r²(π/4)D²)` at the hydrodynamic pitch angle
-    /// `beta_4q` [rad].
+    /// `beta_4q` \[rad\].
     fn ct_star(&self, beta_4q: f64) -> f64;
 
-    /// Torque coefficient `CQ* = Q / (½ρV_r²(π/4)D³)` at `beta_4q` [rad].
+    /// Torque coefficient `CQ* = Q / (½ρV_r²(π/4)D³)` at `beta_4q` \[rad\].
     fn cq_star(&self, beta_4q: f64) -> f64;
 
-    /// `(CT*, CQ*)` at `beta_4q` [rad]. Implementations may override it to share work between
+    /// `(CT*, CQ*)` at `beta_4q` \[rad\]. Implementations may override it to share work between
     /// the two coefficients.
     fn coefficients(&self, beta_4q: f64) -> (f64, f64) {
         (self.ct_star(beta_4q), self.cq_star(beta_4q))
@@ -61,11 +61,11 @@ pub trait FourQuadrantCurves: Send + Sync + std::fmt::Debug {
 /// Result of one open-water evaluation.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct OpenWaterLoads {
-    /// Total thrust T [N] (positive ahead).
+    /// Total thrust T \[N\] (positive ahead).
     pub thrust_n: f64,
     /// Torque Q [N·m] (positive against ahead rotation).
     pub torque_nm: f64,
-    /// Hydrodynamic pitch angle beta_4q [rad], in `[0, 2π)`.
+    /// Hydrodynamic pitch angle beta_4q \[rad\], in `[0, 2π)`.
     pub beta_4q_rad: f64,
     /// Quadrant 1…4 by the signs of n and V_a (see the module table).
     pub quadrant: u8,
@@ -74,9 +74,9 @@ pub struct OpenWaterLoads {
     pub j: Option<f64>,
 }
 
-/// Hydrodynamic pitch angle `beta_4q = atan2(V_a, 0.7π·n·D)` [rad], in `[0, 2π)`.
+/// Hydrodynamic pitch angle `beta_4q = atan2(V_a, 0.7π·n·D)` \[rad\], in `[0, 2π)`.
 ///
-/// `n_rps` [rev/s], `va_m_s` [m/s], `diameter_m` [m] (> 0). Signed zeros are treated as +0, so
+/// `n_rps` [rev/s], `va_m_s` [m/s], `diameter_m` \[m\] (> 0). Signed zeros are treated as +0, so
 /// `n = −0` behaves like `n = 0`.
 #[inline]
 pub fn beta_4q(n_rps: f64, va_m_s: f64, diameter_m: f64) -> f64 {
@@ -85,7 +85,7 @@ pub fn beta_4q(n_rps: f64, va_m_s: f64, diameter_m: f64) -> f64 {
     wrap_beta(y.atan2(x))
 }
 
-/// Maps an angle [rad] to `[0, 2π)`.
+/// Maps an angle \[rad\] to `[0, 2π)`.
 #[inline]
 pub fn wrap_beta(beta: f64) -> f64 {
     let b = if (0.0..TAU).contains(&beta) {
@@ -132,10 +132,10 @@ pub fn beta_from_j(j: f64) -> f64 {
 /// * `n_rps`: shaft speed n [rev/s], positive for ahead rotation.
 /// * `va_m_s`: advance speed V_a [m/s] along the propeller's ahead axis (positive for inflow
 ///   from ahead).
-/// * `diameter_m`: propeller diameter D [m] (> 0).
+/// * `diameter_m`: propeller diameter D \[m\] (> 0).
 /// * `rho`: water density ρ [kg/m³] (> 0).
 ///
-/// Returns T [N], Q [N·m], beta_4q, the quadrant and J (`None` at n = 0). Non-finite inputs
+/// Returns T \[N\], Q [N·m], beta_4q, the quadrant and J (`None` at n = 0). Non-finite inputs
 /// give non-finite loads; the function never panics.
 #[inline]
 pub fn open_water<C: FourQuadrantCurves + ?Sized>(
@@ -223,7 +223,11 @@ mod tests {
         ];
         for (n, va, expect_deg, q) in cases {
             let b = beta_4q(n, va, d);
-            assert!((deg(b) - expect_deg).abs() < 1e-10, "n {n} va {va}: {}", deg(b));
+            assert!(
+                (deg(b) - expect_deg).abs() < 1e-10,
+                "n {n} va {va}: {}",
+                deg(b)
+            );
             assert_eq!(quadrant(n, va), q, "n {n} va {va}");
             let l = open_water(&Cosine, n, va, d, 1025.0);
             assert_eq!(l.quadrant, q);

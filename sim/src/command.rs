@@ -1,0 +1,187 @@
+//! Commands: the only way anything outside the model changes it.
+//!
+//! Scenario scripts, the trainer's levers and gamepad, and the instructor station all send the
+//! same `Command` values; the world applies each at the step it is stamped with and records it
+//! in its journal, so a run is reproduced bit-identically by replaying the scenario with the
+//! journal. Vessels and towlines are named as in the scenario file. Angles are in degrees and
+//! speeds in rpm here because commands are written and read by people.
+
+use serde::{Deserialize, Serialize};
+
+use crate::tanker::ShaftFailureMode;
+
+/// An action of the towing winch (models.md §6.9).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "mode", rename_all = "snake_case")]
+pub enum WinchAction {
+    /// Pay out at the given speed [m/s].
+    PayOut {
+        /// Line speed [m/s], ≥ 0.
+        speed_m_s: f64,
+    },
+    /// Heave in at the given speed [m/s].
+    HeaveIn {
+        /// Line speed [m/s], ≥ 0.
+        speed_m_s: f64,
+    },
+    /// Stop and hold on the brake.
+    Hold,
+    /// Automatic render/recover around a set tension.
+    Render {
+        /// Set tension [t] (tonnes-force).
+        set_tension_t: f64,
+        /// Dead band [t].
+        dead_band_t: f64,
+    },
+    /// Emergency release: the line is let go.
+    EmergencyRelease,
+}
+
+/// A fault the instructor (or a script) can trigger and restore.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "fault", rename_all = "snake_case")]
+pub enum Fault {
+    /// Total loss of the tanker's propulsion (the shaft locks or windmills).
+    TankerPropulsion {
+        /// Vessel name.
+        vessel: String,
+        /// What the shaft does after the loss.
+        #[serde(default)]
+        mode: ShaftFailureMode,
+    },
+    /// Tanker steering failure: the rudder jams where it is.
+    TankerSteering {
+        /// Vessel name.
+        vessel: String,
+    },
+    /// Loss of one tug engine (the unit's shaft is declutched and spins down).
+    TugEngine {
+        /// Vessel name.
+        vessel: String,
+        /// Unit index (0 = port, 1 = starboard).
+        unit: usize,
+    },
+    /// The winch brake loses its holding power.
+    WinchBrake {
+        /// Towline name.
+        line: String,
+    },
+    /// The towline parts.
+    TowlineBreak {
+        /// Towline name.
+        line: String,
+    },
+}
+
+/// A command to the model.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "snake_case")]
+pub enum Command {
+    /// Rudder angle order [deg], positive = trailing edge to starboard (turns to starboard).
+    SetRudder {
+        /// Vessel name.
+        vessel: String,
+        /// Ordered rudder angle [deg].
+        deg: f64,
+    },
+    /// Propeller speed order [rpm] (tanker).
+    SetPropellerRpm {
+        /// Vessel name.
+        vessel: String,
+        /// Ordered propeller speed [rpm].
+        rpm: f64,
+    },
+    /// Engine telegraph order as a fraction of the rated rpm, −1 … 1 (tanker).
+    SetEngineOrder {
+        /// Vessel name.
+        vessel: String,
+        /// Fraction of rated rpm (1 = full ahead, −1 = full astern).
+        order: f64,
+    },
+    /// ASD azimuth order [deg]: direction of the thrust on the hull, 0 = ahead, +90 = to starboard.
+    SetAzimuth {
+        /// Vessel name.
+        vessel: String,
+        /// Unit index (0 = port, 1 = starboard).
+        unit: usize,
+        /// Ordered azimuth [deg].
+        deg: f64,
+    },
+    /// ASD throttle (engine speed lever) 0 … 1, idle to rated rpm.
+    SetThrottle {
+        /// Vessel name.
+        vessel: String,
+        /// Unit index (0 = port, 1 = starboard).
+        unit: usize,
+        /// Lever position 0 … 1.
+        frac: f64,
+    },
+    /// Clutch of an ASD unit in or out.
+    SetClutch {
+        /// Vessel name.
+        vessel: String,
+        /// Unit index.
+        unit: usize,
+        /// True to engage.
+        engaged: bool,
+    },
+    /// Winch action on a towline.
+    Winch {
+        /// Towline name.
+        line: String,
+        /// What to do.
+        action: WinchAction,
+    },
+    /// Switches a tug's automatic escort controller on or off.
+    SetEscortController {
+        /// Vessel name (the tug).
+        vessel: String,
+        /// On or off.
+        enabled: bool,
+    },
+    /// Triggers a fault.
+    Fail {
+        /// The fault.
+        fault: Fault,
+    },
+    /// Restores a fault.
+    Restore {
+        /// The fault.
+        fault: Fault,
+    },
+}
+
+impl Command {
+    /// Short human description, for event logs.
+    pub fn describe(&self) -> String {
+        match self {
+            Command::SetRudder { vessel, deg } => format!("{vessel}: rudder {deg:.1}°"),
+            Command::SetPropellerRpm { vessel, rpm } => format!("{vessel}: propeller {rpm:.1} rpm"),
+            Command::SetEngineOrder { vessel, order } => format!("{vessel}: engine order {order:+.2}"),
+            Command::SetAzimuth { vessel, unit, deg } => format!("{vessel}: unit {unit} azimuth {deg:.0}°"),
+            Command::SetThrottle { vessel, unit, frac } => format!("{vessel}: unit {unit} throttle {:.0} %", frac * 100.0),
+            Command::SetClutch { vessel, unit, engaged } => {
+                format!("{vessel}: unit {unit} clutch {}", if *engaged { "in" } else { "out" })
+            }
+            Command::Winch { line, action } => format!("{line}: winch {action:?}"),
+            Command::SetEscortController { vessel, enabled } => {
+                format!("{vessel}: escort controller {}", if *enabled { "on" } else { "off" })
+            }
+            Command::Fail { fault } => format!("FAULT {}", fault.describe()),
+            Command::Restore { fault } => format!("RESTORED {}", fault.describe()),
+        }
+    }
+}
+
+impl Fault {
+    /// Short human description.
+    pub fn describe(&self) -> String {
+        match self {
+            Fault::TankerPropulsion { vessel, mode } => format!("{vessel} propulsion lost ({mode:?})"),
+            Fault::TankerSteering { vessel } => format!("{vessel} steering failure (rudder jammed)"),
+            Fault::TugEngine { vessel, unit } => format!("{vessel} engine {unit} lost"),
+            Fault::WinchBrake { line } => format!("{line} winch brake failure"),
+            Fault::TowlineBreak { line } => format!("{line} towline parted"),
+        }
+    }
+}

@@ -1,0 +1,408 @@
+//! Scenario files: which vessels (and later towlines) start where, how long the run lasts, the
+//! step, the output rate, the scripted events and the standard manoeuvre to drive and analyse.
+//!
+//! ```toml
+//! [scenario]
+//! name = "KVLCC2 turning test"
+//! duration_s = 1800.0
+//! dt_s = 0.05
+//! output_interval_s = 1.0
+//!
+//! [[vessel]]
+//! name = "tanker"
+//! file = "../vessels/kvlcc2.toml"        # relative to this file
+//! [vessel.initial]
+//! speed_kn = 15.5                          # or speed_m_s
+//! heading_deg = 0.0
+//! propeller = "self_propulsion"            # or propeller_rpm = 80.0
+//!
+//! [manoeuvre]
+//! kind = "turning"                         # turning | zigzag | coastdown | roll_decay
+//! vessel = "tanker"
+//! start_s = 10.0
+//! rudder_deg = 35.0
+//!
+//! [[event]]                                # any Command, at a time
+//! t_s = 600.0
+//! type = "set_rudder"
+//! vessel = "tanker"
+//! deg = 0.0
+//! ```
+//! Reading collects every problem with file, line, field and what was expected.
+
+use std::path::Path;
+
+use crate::command::{Command, Fault, WinchAction};
+use crate::config::{Check, Diagnostics, Document, Problems, Table};
+use crate::manoeuvre::ManoeuvreSpec;
+use crate::tanker::{PROPELLER, RUDDER, ShaftFailureMode, TANKER_STATES, read_tanker};
+use crate::vessel::{Vessel, VesselModel};
+use crate::world::World;
+
+/// Initial conditions of one vessel.
+#[derive(Clone, Debug, PartialEq)]
+pub struct InitialState {
+    /// North, east position of CO [m].
+    pub position_m: [f64; 2],
+    /// Heading [rad].
+    pub heading_rad: f64,
+    /// Forward speed u [m/s].
+    pub speed_m_s: f64,
+    /// Heel φ [rad].
+    pub heel_rad: f64,
+    /// Trim θ [rad].
+    pub trim_rad: f64,
+    /// Sinkage z [m].
+    pub sinkage_m: f64,
+    /// Rudder angle [rad].
+    pub rudder_rad: f64,
+    /// Propeller: a fixed rpm, or the self-propulsion point at the initial speed.
+    pub propeller: PropellerStart,
+}
+
+/// How the initial propeller speed is set.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum PropellerStart {
+    /// Search the rpm that balances surge at the initial speed (straight run).
+    SelfPropulsion,
+    /// A given rpm.
+    Rpm(f64),
+}
+
+/// One vessel of a scenario, its model already read.
+#[derive(Clone, Debug)]
+pub struct VesselSpec {
+    /// The vessel (name and model).
+    pub vessel: Vessel,
+    /// Initial conditions.
+    pub initial: InitialState,
+}
+
+/// A scripted command at a time.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TimedCommand {
+    /// Simulated time [s].
+    pub t_s: f64,
+    /// The command.
+    pub command: Command,
+}
+
+/// A scenario, read and checked.
+#[derive(Clone, Debug)]
+pub struct Scenario {
+    /// Display name.
+    pub name: String,
+    /// Simulated duration [s].
+    pub duration_s: f64,
+    /// Integration step [s].
+    pub dt_s: f64,
+    /// Interval between output rows [s].
+    pub output_interval_s: f64,
+    /// Vessels.
+    pub vessels: Vec<VesselSpec>,
+    /// Scripted events.
+    pub events: Vec<TimedCommand>,
+    /// The standard manoeuvre to drive and analyse, if any.
+    pub manoeuvre: Option<ManoeuvreSpec>,
+}
+
+/// Reads and checks a scenario file, and every vessel file it names.
+pub fn read_scenario(path: &Path) -> Result<Scenario, Problems> {
+    let doc = Document::read(path)?;
+    let root_tree = doc.parse()?;
+    let diag = Diagnostics::new();
+    let root = Table::root(&doc, &diag, &root_tree);
+    let scenario = read(&root);
+    root.finish();
+    let scenario = diag.finish(scenario)?;
+    scenario.ok_or_else(|| Problems::single(&doc.label().to_string(), "", "the scenario could not be read"))
+}
+
+fn read(root: &Table<'_>) -> Option<Scenario> {
+    let s = root.table("scenario");
+    let (name, duration, dt, out_dt) = match &s {
+        Some(s) => {
+            s.allow(&["description"]);
+            let _ = s.opt_string("description");
+            let name = s.string("name");
+            let duration = s.number("duration_s", Check::Positive);
+            let dt = s.number("dt_s", Check::Range(1e-5, 1.0));
+            let out_dt = s.number_or("output_interval_s", 1.0, Check::Positive);
+            if let (Some(d), Some(dt)) = (duration, dt) {
+                if dt > d {
+                    s.report("dt_s", format!("the step ({dt} s) is longer than the run ({d} s)"));
+                }
+            }
+            (name, duration, dt, out_dt)
+        }
+        None => (None, None, None, 1.0),
+    };
+    if let Some(s) = s {
+        s.finish();
+    }
+
+    let vessel_tables = root.tables("vessel");
+    if vessel_tables.is_empty() && !root.contains("vessel") {
+        root.report("vessel", "a scenario needs at least one [[vessel]]");
+    }
+    let mut vessels = Vec::new();
+    for vt in vessel_tables {
+        if let Some(v) = read_vessel(&vt) {
+            if vessels.iter().any(|o: &VesselSpec| o.vessel.name == v.vessel.name) {
+                vt.report("name", format!("two vessels are named \"{}\"", v.vessel.name));
+            }
+            vessels.push(v);
+        }
+        vt.finish();
+    }
+
+    let mut events = Vec::new();
+    for et in root.tables("event") {
+        let t = et.number("t_s", Check::NonNegative);
+        let c = read_command(&et);
+        if let (Some(t_s), Some(command)) = (t, c) {
+            check_target(&et, &command, &vessels);
+            events.push(TimedCommand { t_s, command });
+        }
+        et.finish();
+    }
+    events.sort_by(|a, b| a.t_s.total_cmp(&b.t_s));
+
+    let manoeuvre = root.opt_table("manoeuvre").and_then(|m| {
+        let spec = crate::manoeuvre::read_manoeuvre(&m);
+        if let Some(spec) = &spec {
+            if !vessels.iter().any(|v| v.vessel.name == spec.vessel()) {
+                m.report("vessel", format!("no vessel named \"{}\" in this scenario", spec.vessel()));
+            }
+        }
+        m.finish();
+        spec
+    });
+
+    Some(Scenario { name: name?.to_string(), duration_s: duration?, dt_s: dt?, output_interval_s: out_dt, vessels, events, manoeuvre })
+}
+
+fn check_target(t: &Table<'_>, c: &Command, vessels: &[VesselSpec]) {
+    let name = match c {
+        Command::SetRudder { vessel, .. }
+        | Command::SetPropellerRpm { vessel, .. }
+        | Command::SetEngineOrder { vessel, .. }
+        | Command::SetAzimuth { vessel, .. }
+        | Command::SetThrottle { vessel, .. }
+        | Command::SetClutch { vessel, .. }
+        | Command::SetEscortController { vessel, .. } => vessel,
+        Command::Fail { fault } | Command::Restore { fault } => match fault {
+            Fault::TankerPropulsion { vessel, .. } | Fault::TankerSteering { vessel } | Fault::TugEngine { vessel, .. } => vessel,
+            Fault::WinchBrake { .. } | Fault::TowlineBreak { .. } => return,
+        },
+        Command::Winch { .. } => return,
+    };
+    if !vessels.iter().any(|v| &v.vessel.name == name) {
+        t.report("vessel", format!("no vessel named \"{name}\" in this scenario"));
+    }
+}
+
+fn read_vessel(vt: &Table<'_>) -> Option<VesselSpec> {
+    let name = vt.string("name");
+    let file = vt.string("file");
+    let initial = vt.table("initial").and_then(|it| {
+        let i = read_initial(&it);
+        it.finish();
+        i
+    });
+    let file = file?;
+    let path = vt.document().resolve(file);
+    let doc = match Document::read(&path) {
+        Ok(d) => d,
+        Err(_) => {
+            vt.report("file", format!("cannot read the vessel file {} (looked for {})", file, path.display()));
+            return None;
+        }
+    };
+    let tree = match doc.parse() {
+        Ok(t) => t,
+        Err(p) => {
+            vt.diagnostics().extend(p);
+            return None;
+        }
+    };
+    let vdiag = Diagnostics::new();
+    let vroot = Table::root(&doc, &vdiag, &tree);
+    let kind = vroot.opt_table("vessel").and_then(|v| {
+        let k = v.choice("kind", &["mmg_tanker"], None);
+        k
+    });
+    let model = match kind {
+        Some("mmg_tanker") => read_tanker(&vroot).map(|t| VesselModel::Tanker(Box::new(t))),
+        _ => {
+            vroot.report("vessel.kind", "expected kind = \"mmg_tanker\"");
+            None
+        }
+    };
+    vroot.finish();
+    if let Err(p) = vdiag.finish(()) {
+        vt.diagnostics().extend(p);
+        return None;
+    }
+    Some(VesselSpec { vessel: Vessel { name: name?.to_string(), model: model? }, initial: initial? })
+}
+
+fn read_initial(t: &Table<'_>) -> Option<InitialState> {
+    let position = t.opt_numbers("position_m", Check::Any).unwrap_or_else(|| vec![0.0, 0.0]);
+    if position.len() != 2 {
+        t.report("position_m", "expected [north, east] in metres");
+    }
+    let speed = match (t.contains("speed_kn"), t.contains("speed_m_s")) {
+        (true, true) => {
+            t.report("speed_m_s", "give the initial speed once: speed_kn or speed_m_s");
+            None
+        }
+        (true, false) => t.number("speed_kn", Check::Range(-20.0, 30.0)).map(crate::units::kn_to_m_s),
+        (false, true) => t.number("speed_m_s", Check::Range(-10.0, 15.0)),
+        (false, false) => Some(0.0),
+    };
+    let propeller = match (t.contains("propeller"), t.contains("propeller_rpm")) {
+        (true, true) => {
+            t.report("propeller_rpm", "give either propeller = \"self_propulsion\" or propeller_rpm, not both");
+            None
+        }
+        (true, false) => t.choice("propeller", &["self_propulsion"], None).map(|_| PropellerStart::SelfPropulsion),
+        (false, true) => t.number("propeller_rpm", Check::Range(-500.0, 3000.0)).map(PropellerStart::Rpm),
+        (false, false) => Some(PropellerStart::Rpm(0.0)),
+    };
+    Some(InitialState {
+        position_m: [position.first().copied().unwrap_or(0.0), position.get(1).copied().unwrap_or(0.0)],
+        heading_rad: t.number_or("heading_deg", 0.0, Check::Range(-360.0, 360.0)).to_radians(),
+        speed_m_s: speed?,
+        heel_rad: t.number_or("heel_deg", 0.0, Check::Range(-60.0, 60.0)).to_radians(),
+        trim_rad: t.number_or("trim_deg", 0.0, Check::Range(-10.0, 10.0)).to_radians(),
+        sinkage_m: t.number_or("sinkage_m", 0.0, Check::Range(-5.0, 5.0)),
+        rudder_rad: t.number_or("rudder_deg", 0.0, Check::Range(-90.0, 90.0)).to_radians(),
+        propeller: propeller?,
+    })
+}
+
+/// Reads a command written as a flat table: `type = "set_rudder"`, `vessel = "tanker"`, `deg = 10`.
+/// Faults: `type = "fail"` (or `"restore"`), `fault = "tanker_propulsion"`, `vessel = ...`.
+pub fn read_command(t: &Table<'_>) -> Option<Command> {
+    const TYPES: &[&str] = &[
+        "set_rudder",
+        "set_propeller_rpm",
+        "set_engine_order",
+        "set_azimuth",
+        "set_throttle",
+        "set_clutch",
+        "winch",
+        "set_escort_controller",
+        "fail",
+        "restore",
+    ];
+    let kind = t.choice("type", TYPES, None)?;
+    let vessel = |t: &Table<'_>| t.string("vessel").map(str::to_string);
+    let unit = |t: &Table<'_>| t.number("unit", Check::Range(0.0, 7.0)).map(|u| u as usize);
+    Some(match kind {
+        "set_rudder" => Command::SetRudder { vessel: vessel(t)?, deg: t.number("deg", Check::Range(-90.0, 90.0))? },
+        "set_propeller_rpm" => Command::SetPropellerRpm { vessel: vessel(t)?, rpm: t.number("rpm", Check::Range(-3000.0, 3000.0))? },
+        "set_engine_order" => Command::SetEngineOrder { vessel: vessel(t)?, order: t.number("order", Check::Range(-1.0, 1.0))? },
+        "set_azimuth" => Command::SetAzimuth { vessel: vessel(t)?, unit: unit(t)?, deg: t.number("deg", Check::Range(-720.0, 720.0))? },
+        "set_throttle" => Command::SetThrottle { vessel: vessel(t)?, unit: unit(t)?, frac: t.number("frac", Check::Range(0.0, 1.0))? },
+        "set_clutch" => Command::SetClutch { vessel: vessel(t)?, unit: unit(t)?, engaged: t.bool_or("engaged", true) },
+        "set_escort_controller" => Command::SetEscortController { vessel: vessel(t)?, enabled: t.bool_or("enabled", true) },
+        "winch" => {
+            let line = t.string("line").map(str::to_string);
+            let mode = t.choice("mode", &["pay_out", "heave_in", "hold", "render", "emergency_release"], None)?;
+            let action = match mode {
+                "pay_out" => WinchAction::PayOut { speed_m_s: t.number("speed_m_s", Check::NonNegative)? },
+                "heave_in" => WinchAction::HeaveIn { speed_m_s: t.number("speed_m_s", Check::NonNegative)? },
+                "hold" => WinchAction::Hold,
+                "render" => WinchAction::Render {
+                    set_tension_t: t.number("set_tension_t", Check::Positive)?,
+                    dead_band_t: t.number_or("dead_band_t", 0.0, Check::NonNegative),
+                },
+                _ => WinchAction::EmergencyRelease,
+            };
+            Command::Winch { line: line?, action }
+        }
+        "fail" | "restore" => {
+            let f = t.choice("fault", &["tanker_propulsion", "tanker_steering", "tug_engine", "winch_brake", "towline_break"], None)?;
+            let fault = match f {
+                "tanker_propulsion" => Fault::TankerPropulsion {
+                    vessel: vessel(t)?,
+                    mode: match t.choice("mode", &["locked", "windmilling"], Some("locked"))? {
+                        "windmilling" => ShaftFailureMode::Windmilling,
+                        _ => ShaftFailureMode::Locked,
+                    },
+                },
+                "tanker_steering" => Fault::TankerSteering { vessel: vessel(t)? },
+                "tug_engine" => Fault::TugEngine { vessel: vessel(t)?, unit: unit(t)? },
+                "winch_brake" => Fault::WinchBrake { line: t.string("line")?.to_string() },
+                _ => Fault::TowlineBreak { line: t.string("line")?.to_string() },
+            };
+            if kind == "fail" { Command::Fail { fault } } else { Command::Restore { fault } }
+        }
+        _ => return None,
+    })
+}
+
+/// Why a scenario could not be turned into a world.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum BuildError {
+    /// The self-propulsion search found no rpm.
+    #[error("vessel {vessel}: no propeller speed balances surge at {speed_m_s:.3} m/s")]
+    NoSelfPropulsionPoint {
+        /// Vessel name.
+        vessel: String,
+        /// Speed.
+        speed_m_s: f64,
+    },
+}
+
+impl Scenario {
+    /// Builds the world at t = 0 with the scripted events scheduled.
+    pub fn build_world(&self) -> Result<World, BuildError> {
+        let mut list = Vec::new();
+        for spec in &self.vessels {
+            let mut vessel = spec.vessel.clone();
+            let i = &spec.initial;
+            let mut x = vec![0.0; vessel.state_len()];
+            x[0] = i.position_m[0];
+            x[1] = i.position_m[1];
+            x[2] = i.sinkage_m;
+            x[3] = i.heel_rad;
+            x[4] = i.trim_rad;
+            x[5] = i.heading_rad;
+            x[6] = i.speed_m_s;
+            match &mut vessel.model {
+                VesselModel::Tanker(t) => {
+                    debug_assert_eq!(x.len(), TANKER_STATES);
+                    x[RUDDER] = i.rudder_rad;
+                    t.rudder_cmd_rad = i.rudder_rad;
+                    let rps = match i.propeller {
+                        PropellerStart::Rpm(rpm) => rpm / 60.0,
+                        PropellerStart::SelfPropulsion => t.self_propulsion_rps(i.speed_m_s, 0.0).ok_or_else(|| {
+                            BuildError::NoSelfPropulsionPoint { vessel: vessel.name.clone(), speed_m_s: i.speed_m_s }
+                        })?,
+                    };
+                    x[PROPELLER] = rps;
+                    t.rps_cmd = rps;
+                }
+            }
+            list.push((vessel, x));
+        }
+        let mut world = World::new(self.dt_s, list);
+        for e in &self.events {
+            world.submit(self.step_of(e.t_s), e.command.clone());
+        }
+        Ok(world)
+    }
+
+    /// Step index of a time (rounded to the nearest step).
+    pub fn step_of(&self, t_s: f64) -> u64 {
+        (t_s / self.dt_s).round().max(0.0) as u64
+    }
+
+    /// Total number of steps.
+    pub fn total_steps(&self) -> u64 {
+        self.step_of(self.duration_s)
+    }
+}

@@ -1,0 +1,1 @@
+//! Towline models (models.md §6).

@@ -1,0 +1,197 @@
+//! A vessel in the world: its scenario name, its model, and the operations the world needs
+//! from every model (state size, derivative, commands, outputs).
+
+use glam::DVec3;
+
+use crate::command::{Command, Fault};
+use crate::linalg::Vec6;
+use crate::tanker::{ShaftFailureMode, ShaftState, TANKER_STATES, Tanker};
+
+/// The model behind a vessel.
+#[derive(Clone, Debug)]
+pub enum VesselModel {
+    /// An MMG tanker.
+    Tanker(Box<Tanker>),
+}
+
+/// A vessel with its scenario name.
+#[derive(Clone, Debug)]
+pub struct Vessel {
+    /// Name used in the scenario, commands and output columns.
+    pub name: String,
+    /// The model.
+    pub model: VesselModel,
+}
+
+/// Why a command could not be applied.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum CommandError {
+    /// No vessel or line of that name.
+    #[error("no {what} named \"{name}\" in this scenario")]
+    UnknownTarget {
+        /// "vessel" or "towline".
+        what: &'static str,
+        /// The name given.
+        name: String,
+    },
+    /// The command does not apply to this kind of vessel.
+    #[error("{vessel} ({kind}) cannot {action}")]
+    NotApplicable {
+        /// Vessel name.
+        vessel: String,
+        /// Kind of vessel.
+        kind: &'static str,
+        /// What was asked.
+        action: &'static str,
+    },
+    /// A value is out of range.
+    #[error("{0}")]
+    BadValue(String),
+}
+
+/// Common output channels of every vessel (the rigid-body state).
+pub const BODY_CHANNELS: &[&str] = &[
+    "x_m", "y_m", "z_m", "phi_deg", "theta_deg", "psi_deg", "u_m_s", "v_m_s", "w_m_s", "p_deg_s", "q_deg_s", "r_deg_s", "speed_kn",
+    "drift_deg",
+];
+
+impl Vessel {
+    /// Kind name for messages.
+    pub fn kind(&self) -> &'static str {
+        match self.model {
+            VesselModel::Tanker(_) => "tanker",
+        }
+    }
+
+    /// Number of integrated states.
+    pub fn state_len(&self) -> usize {
+        match self.model {
+            VesselModel::Tanker(_) => TANKER_STATES,
+        }
+    }
+
+    /// ẋ of this vessel's slice of the world state.
+    pub fn derivative(&self, x: &[f64], tau_ext: &Vec6, dx: &mut [f64]) {
+        match &self.model {
+            VesselModel::Tanker(t) => t.derivative(x, tau_ext, dx),
+        }
+    }
+
+    /// Discrete updates after a completed step.
+    pub fn after_step(&mut self, x: &mut [f64]) {
+        match &mut self.model {
+            VesselModel::Tanker(t) => t.after_step(x),
+        }
+    }
+
+    /// A named towing point in the body frame.
+    pub fn towing_point(&self, name: &str) -> Option<DVec3> {
+        match &self.model {
+            VesselModel::Tanker(t) => t.towing_points.iter().find(|(n, _)| n == name).map(|(_, p)| *p),
+        }
+    }
+
+    /// Names of the towing points.
+    pub fn towing_point_names(&self) -> Vec<String> {
+        match &self.model {
+            VesselModel::Tanker(t) => t.towing_points.iter().map(|(n, _)| n.clone()).collect(),
+        }
+    }
+
+    /// Length between perpendiculars (or waterline length) [m].
+    pub fn length_m(&self) -> f64 {
+        match &self.model {
+            VesselModel::Tanker(t) => t.particulars.lpp_m,
+        }
+    }
+
+    /// Names of the model-specific output channels (after [`BODY_CHANNELS`]).
+    pub fn channel_names(&self) -> Vec<&'static str> {
+        match &self.model {
+            VesselModel::Tanker(_) => Tanker::channel_names().to_vec(),
+        }
+    }
+
+    /// All output channel values (body channels first).
+    pub fn channel_values(&self, x: &[f64], tau_ext: &Vec6, out: &mut Vec<f64>) {
+        let (u, v) = (x[6], x[7]);
+        out.extend_from_slice(&[
+            x[0],
+            x[1],
+            x[2],
+            x[3].to_degrees(),
+            x[4].to_degrees(),
+            crate::units::wrap_to_pi(x[5]).to_degrees(),
+            u,
+            v,
+            x[8],
+            x[9].to_degrees(),
+            x[10].to_degrees(),
+            x[11].to_degrees(),
+            crate::units::m_s_to_kn(u.hypot(v)),
+            (-v).atan2(u).to_degrees(),
+        ]);
+        match &self.model {
+            VesselModel::Tanker(t) => {
+                let loads = t.loads(x, tau_ext);
+                t.channel_values(x, &loads, out);
+            }
+        }
+    }
+
+    fn not_applicable(&self, action: &'static str) -> CommandError {
+        CommandError::NotApplicable { vessel: self.name.clone(), kind: self.kind(), action }
+    }
+
+    /// Applies a command addressed to this vessel. `x` is the vessel's state slice.
+    pub fn apply(&mut self, cmd: &Command, x: &mut [f64]) -> Result<(), CommandError> {
+        let finite = |v: f64, what: &str| {
+            if v.is_finite() { Ok(v) } else { Err(CommandError::BadValue(format!("{what} must be a finite number, got {v}"))) }
+        };
+        match (&mut self.model, cmd) {
+            (VesselModel::Tanker(t), Command::SetRudder { deg, .. }) => {
+                t.order_rudder(finite(*deg, "rudder angle")?);
+                Ok(())
+            }
+            (VesselModel::Tanker(t), Command::SetPropellerRpm { rpm, .. }) => {
+                t.order_rps(finite(*rpm, "propeller rpm")? / 60.0);
+                Ok(())
+            }
+            (VesselModel::Tanker(t), Command::SetEngineOrder { order, .. }) => {
+                let o = finite(*order, "engine order")?;
+                if !(-1.0..=1.0).contains(&o) {
+                    return Err(CommandError::BadValue(format!("engine order must be in [-1, 1], got {o}")));
+                }
+                let rated = t.rated_rps;
+                t.order_rps(o * rated);
+                Ok(())
+            }
+            (VesselModel::Tanker(t), Command::Fail { fault: Fault::TankerPropulsion { mode, .. } }) => {
+                t.shaft = match mode {
+                    ShaftFailureMode::Locked => ShaftState::SpinningDown { from_rps: x[crate::tanker::PROPELLER] },
+                    ShaftFailureMode::Windmilling => ShaftState::Windmilling,
+                };
+                Ok(())
+            }
+            (VesselModel::Tanker(t), Command::Restore { fault: Fault::TankerPropulsion { .. } }) => {
+                t.shaft = ShaftState::Driven;
+                Ok(())
+            }
+            (VesselModel::Tanker(t), Command::Fail { fault: Fault::TankerSteering { .. } }) => {
+                t.rudder_jammed = true;
+                Ok(())
+            }
+            (VesselModel::Tanker(t), Command::Restore { fault: Fault::TankerSteering { .. } }) => {
+                t.rudder_jammed = false;
+                Ok(())
+            }
+            (_, Command::SetRudder { .. }) => Err(self.not_applicable("take a rudder order")),
+            (_, Command::SetPropellerRpm { .. } | Command::SetEngineOrder { .. }) => Err(self.not_applicable("take an engine order")),
+            (_, Command::SetAzimuth { .. } | Command::SetThrottle { .. } | Command::SetClutch { .. }) => {
+                Err(self.not_applicable("take an azimuth-drive order"))
+            }
+            (_, Command::SetEscortController { .. }) => Err(self.not_applicable("run an escort controller")),
+            (_, _) => Err(self.not_applicable("take this fault")),
+        }
+    }
+}

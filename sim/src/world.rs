@@ -1,0 +1,258 @@
+//! The world: vessels, towlines and time, advanced only by [`World::step`].
+//!
+//! All continuous states of all vessels live in one flat vector integrated by RK4 with a fixed
+//! step (models.md §2.4). Couplings (towlines) are evaluated inside the derivative from the
+//! stage states, so the coupled system is integrated as one. Commands are applied at step
+//! boundaries: each is stamped with the step index it applies at, and every applied command is
+//! recorded in the journal, so a run is reproduced bit-identically by replaying the journal.
+
+use serde::{Deserialize, Serialize};
+
+use crate::command::Command;
+use crate::integrator::{OdeSystem, Rk4};
+use crate::linalg::Vec6;
+use crate::vessel::{CommandError, Vessel};
+
+/// A command together with the step index at which it was (or will be) applied.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct StampedCommand {
+    /// Step index: the command takes effect before step `step` is integrated.
+    pub step: u64,
+    /// The command.
+    pub command: Command,
+}
+
+/// Something that happened during a step and deserves a line in the event log.
+#[derive(Clone, Debug, PartialEq)]
+pub struct WorldEvent {
+    /// Simulated time [s].
+    pub time_s: f64,
+    /// What happened.
+    pub message: String,
+}
+
+/// Why the world could not advance.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum SimError {
+    /// A state became NaN or infinite.
+    #[error("state {state} of vessel {vessel} became {value} at t = {time_s:.3} s (step {step}); the previous state was {previous:?}")]
+    NonFinite {
+        /// Simulated time.
+        time_s: f64,
+        /// Step index.
+        step: u64,
+        /// Vessel name.
+        vessel: String,
+        /// State index within the vessel.
+        state: usize,
+        /// The offending value.
+        value: f64,
+        /// The vessel's state before the step.
+        previous: Vec<f64>,
+    },
+    /// Pitch approached the Euler singularity.
+    #[error("vessel {vessel} pitched to {theta_deg:.1}° at t = {time_s:.3} s; the Euler-angle kinematics are only valid well below 90°")]
+    Attitude {
+        /// Vessel name.
+        vessel: String,
+        /// Pitch angle.
+        theta_deg: f64,
+        /// Simulated time.
+        time_s: f64,
+    },
+}
+
+/// The simulated world.
+#[derive(Clone, Debug)]
+pub struct World {
+    time_s: f64,
+    step_index: u64,
+    dt_s: f64,
+    vessels: Vec<Vessel>,
+    offsets: Vec<usize>,
+    state: Vec<f64>,
+    previous: Vec<f64>,
+    rk: Rk4,
+    pending: Vec<StampedCommand>,
+    journal: Vec<StampedCommand>,
+    events: Vec<WorldEvent>,
+}
+
+struct Dynamics<'a> {
+    vessels: &'a [Vessel],
+    offsets: &'a [usize],
+}
+
+impl OdeSystem for Dynamics<'_> {
+    fn derivative(&mut self, _t: f64, x: &[f64], dx: &mut [f64]) {
+        for (i, v) in self.vessels.iter().enumerate() {
+            let (a, b) = (self.offsets[i], self.offsets[i + 1]);
+            let tau_ext: Vec6 = [0.0; 6];
+            v.derivative(&x[a..b], &tau_ext, &mut dx[a..b]);
+        }
+    }
+}
+
+impl World {
+    /// A world with the given vessels and their initial states, stepping at `dt_s`.
+    pub fn new(dt_s: f64, vessels: Vec<(Vessel, Vec<f64>)>) -> Self {
+        let mut offsets = vec![0];
+        let mut state = Vec::new();
+        let mut vs = Vec::new();
+        for (v, x0) in vessels {
+            state.extend_from_slice(&x0);
+            offsets.push(state.len());
+            vs.push(v);
+        }
+        let rk = Rk4::new(state.len());
+        let previous = state.clone();
+        Self { time_s: 0.0, step_index: 0, dt_s, vessels: vs, offsets, state, previous, rk, pending: Vec::new(), journal: Vec::new(), events: Vec::new() }
+    }
+
+    /// Simulated time [s].
+    pub fn time_s(&self) -> f64 {
+        self.time_s
+    }
+
+    /// Index of the next step to integrate.
+    pub fn step_index(&self) -> u64 {
+        self.step_index
+    }
+
+    /// Step size [s].
+    pub fn dt_s(&self) -> f64 {
+        self.dt_s
+    }
+
+    /// The vessels.
+    pub fn vessels(&self) -> &[Vessel] {
+        &self.vessels
+    }
+
+    /// Index of a vessel by name.
+    pub fn vessel_index(&self, name: &str) -> Option<usize> {
+        self.vessels.iter().position(|v| v.name == name)
+    }
+
+    /// The state slice of vessel `i`.
+    pub fn vessel_state(&self, i: usize) -> &[f64] {
+        &self.state[self.offsets[i]..self.offsets[i + 1]]
+    }
+
+    /// External forces on vessel `i` (towlines) about CO in its body frame, at the current state.
+    pub fn external_forces(&self, _i: usize) -> Vec6 {
+        [0.0; 6]
+    }
+
+    /// Commands applied so far, with their steps.
+    pub fn journal(&self) -> &[StampedCommand] {
+        &self.journal
+    }
+
+    /// Takes the events logged since the last call.
+    pub fn drain_events(&mut self) -> Vec<WorldEvent> {
+        std::mem::take(&mut self.events)
+    }
+
+    /// Schedules a command to apply before step `step` (now, if `step` is in the past).
+    pub fn submit(&mut self, step: u64, command: Command) {
+        let step = step.max(self.step_index);
+        let at = self.pending.partition_point(|c| c.step <= step);
+        self.pending.insert(at, StampedCommand { step, command });
+    }
+
+    /// Applies a command immediately (at the current step boundary) and journals it.
+    pub fn apply_now(&mut self, command: Command) -> Result<(), CommandError> {
+        self.apply(&command)?;
+        self.events.push(WorldEvent { time_s: self.time_s, message: command.describe() });
+        self.journal.push(StampedCommand { step: self.step_index, command });
+        Ok(())
+    }
+
+    fn apply(&mut self, command: &Command) -> Result<(), CommandError> {
+        let vessel_name = match command {
+            Command::SetRudder { vessel, .. }
+            | Command::SetPropellerRpm { vessel, .. }
+            | Command::SetEngineOrder { vessel, .. }
+            | Command::SetAzimuth { vessel, .. }
+            | Command::SetThrottle { vessel, .. }
+            | Command::SetClutch { vessel, .. }
+            | Command::SetEscortController { vessel, .. } => Some(vessel.as_str()),
+            Command::Fail { fault } | Command::Restore { fault } => match fault {
+                crate::command::Fault::TankerPropulsion { vessel, .. }
+                | crate::command::Fault::TankerSteering { vessel }
+                | crate::command::Fault::TugEngine { vessel, .. } => Some(vessel.as_str()),
+                crate::command::Fault::WinchBrake { line } | crate::command::Fault::TowlineBreak { line } => {
+                    return Err(CommandError::UnknownTarget { what: "towline", name: line.clone() });
+                }
+            },
+            Command::Winch { line, .. } => return Err(CommandError::UnknownTarget { what: "towline", name: line.clone() }),
+        };
+        let name = vessel_name.unwrap_or_default();
+        let i = self.vessel_index(name).ok_or_else(|| CommandError::UnknownTarget { what: "vessel", name: name.to_string() })?;
+        let (a, b) = (self.offsets[i], self.offsets[i + 1]);
+        self.vessels[i].apply(command, &mut self.state[a..b])
+    }
+
+    /// Advances the world by one step: applies the commands due, integrates, applies discrete
+    /// updates, and checks the state. On error the state is left as it was before the step.
+    pub fn step(&mut self) -> Result<(), SimError> {
+        while self.pending.first().is_some_and(|c| c.step <= self.step_index) {
+            let c = self.pending.remove(0);
+            if let Err(e) = self.apply_now(c.command.clone()) {
+                self.events.push(WorldEvent { time_s: self.time_s, message: format!("command ignored: {} ({e})", c.command.describe()) });
+            }
+        }
+        self.previous.copy_from_slice(&self.state);
+        let mut dynamics = Dynamics { vessels: &self.vessels, offsets: &self.offsets };
+        self.rk.step(&mut dynamics, self.time_s, self.dt_s, &mut self.state);
+        for (i, v) in self.vessels.iter_mut().enumerate() {
+            let (a, b) = (self.offsets[i], self.offsets[i + 1]);
+            v.after_step(&mut self.state[a..b]);
+        }
+        for (i, v) in self.vessels.iter().enumerate() {
+            let (a, b) = (self.offsets[i], self.offsets[i + 1]);
+            if let Some(k) = self.state[a..b].iter().position(|x| !x.is_finite()) {
+                let value = self.state[a + k];
+                self.state.copy_from_slice(&self.previous);
+                return Err(SimError::NonFinite {
+                    time_s: self.time_s,
+                    step: self.step_index,
+                    vessel: v.name.clone(),
+                    state: k,
+                    value,
+                    previous: self.previous[a..b].to_vec(),
+                });
+            }
+            let theta = self.state[a + 4];
+            if theta.abs() > 80f64.to_radians() {
+                self.state.copy_from_slice(&self.previous);
+                return Err(SimError::Attitude { vessel: v.name.clone(), theta_deg: theta.to_degrees(), time_s: self.time_s });
+            }
+        }
+        self.step_index += 1;
+        self.time_s = self.step_index as f64 * self.dt_s;
+        Ok(())
+    }
+
+    /// Column names of all output channels, prefixed by vessel name (`tanker_u_m_s`).
+    pub fn channel_names(&self) -> Vec<String> {
+        let mut names = vec!["t_s".to_string()];
+        for v in &self.vessels {
+            for c in crate::vessel::BODY_CHANNELS.iter().copied().chain(v.channel_names()) {
+                names.push(format!("{}_{c}", v.name));
+            }
+        }
+        names
+    }
+
+    /// Values of all output channels at the current state, in `channel_names` order.
+    pub fn channel_values(&self, out: &mut Vec<f64>) {
+        out.clear();
+        out.push(self.time_s);
+        for (i, v) in self.vessels.iter().enumerate() {
+            let tau = self.external_forces(i);
+            v.channel_values(self.vessel_state(i), &tau, out);
+        }
+    }
+}

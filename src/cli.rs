@@ -1,0 +1,97 @@
+//! Command-line interface.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{Result, bail};
+use clap::{Parser, Subcommand};
+
+use crate::{assets, headless};
+
+/// Real-time escort-tug handling trainer and fast-time escort simulator.
+#[derive(Parser, Debug)]
+#[command(name = "tugsim", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Runs a scenario (headless with --headless; otherwise in the trainer).
+    Run {
+        /// Scenario file (TOML).
+        scenario: PathBuf,
+        /// Run without a window, in fast time.
+        #[arg(long)]
+        headless: bool,
+        /// Output folder (default: runs/<scenario name>).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+    /// Checks a scenario file (and the vessel files it names) and prints every problem.
+    Check {
+        /// Scenario file (TOML).
+        scenario: PathBuf,
+    },
+    /// Replays a recorded run folder headless, with the same commands at the same steps.
+    Replay {
+        /// A run folder written by `tugsim run` (contains run.json).
+        run_dir: PathBuf,
+        /// Output folder (default: <run_dir>/replay).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+}
+
+fn default_out(scenario: &std::path::Path) -> PathBuf {
+    PathBuf::from("runs").join(scenario.file_stem().map_or_else(|| "run".into(), |s| s.to_string_lossy().to_string()))
+}
+
+fn has_display() -> bool {
+    std::env::var_os("DISPLAY").is_some_and(|d| !d.is_empty()) || std::env::var_os("WAYLAND_DISPLAY").is_some_and(|d| !d.is_empty())
+}
+
+/// Runs the parsed command line.
+pub fn dispatch(cli: Cli) -> Result<ExitCode> {
+    match cli.command {
+        None => {
+            let Some(scenario) = assets::default_scenario().filter(|p| p.exists()) else {
+                bail!("cannot find the default scenario assets/scenarios/escort_standby_10kn.toml (set TUGSIM_ASSETS to the assets folder)");
+            };
+            open_or_headless(&scenario, None)
+        }
+        Some(Command::Run { scenario, headless, out }) => {
+            if headless {
+                let out = out.unwrap_or_else(|| default_out(&scenario));
+                headless::run_scenario(&scenario, &out)
+            } else {
+                open_or_headless(&scenario, out)
+            }
+        }
+        Some(Command::Check { scenario }) => match tugsim_sim::scenario::read_scenario(&scenario) {
+            Ok(s) => {
+                println!("{}: ok ({}: {} vessel(s), {} event(s), {:.0} s at dt = {} s)", scenario.display(), s.name, s.vessels.len(), s.events.len(), s.duration_s, s.dt_s);
+                Ok(ExitCode::SUCCESS)
+            }
+            Err(problems) => {
+                for p in &problems.0 {
+                    println!("{p}");
+                }
+                println!("{} problem(s) found", problems.0.len());
+                Ok(ExitCode::from(2))
+            }
+        },
+        Some(Command::Replay { run_dir, out }) => headless::replay(&run_dir, out.as_deref()),
+    }
+}
+
+fn open_or_headless(scenario: &std::path::Path, out: Option<PathBuf>) -> Result<ExitCode> {
+    let out = out.unwrap_or_else(|| default_out(scenario));
+    if !has_display() {
+        println!("no display found (DISPLAY/WAYLAND_DISPLAY unset): running {} headless into {}", scenario.display(), out.display());
+        return headless::run_scenario(scenario, &out);
+    }
+    println!("the interactive trainer is not built into this binary yet: running {} headless into {}", scenario.display(), out.display());
+    headless::run_scenario(scenario, &out)
+}

@@ -1,0 +1,114 @@
+//! The headless runner: a scenario in fast time, outputs streamed to a run folder.
+//!
+//! Folder contents: `timeseries.csv` (one row per output interval, header with units in the
+//! names), `summary.json` (run and manoeuvre quantities), `run.json` (scenario and command
+//! journal, rewritten whenever a command is applied, for `tugsim replay`), `events.log`.
+//! Ctrl-C stops the run cleanly: everything written so far is kept and the summary says
+//! `"completed": false`.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use anyhow::{Context, Result, bail};
+use tugsim_sim::run::Run;
+use tugsim_sim::scenario::{Scenario, read_scenario};
+
+use crate::output::{CsvStream, EventLog, RunRecord, write_summary};
+
+/// CSV lines are flushed at least this often in simulated time [s].
+const FLUSH_INTERVAL_S: f64 = 60.0;
+
+/// Reads a scenario or returns every problem as one error.
+pub fn load(path: &Path) -> Result<Scenario> {
+    read_scenario(path).map_err(|p| anyhow::anyhow!("{p}"))
+}
+
+fn interrupt_flag() -> Arc<AtomicBool> {
+    let flag = Arc::new(AtomicBool::new(false));
+    let f = flag.clone();
+    // A second handler cannot be installed (e.g. in tests calling twice); then Ctrl-C just kills.
+    let _ = ctrlc::set_handler(move || f.store(true, Ordering::SeqCst));
+    flag
+}
+
+/// Runs a scenario headless into `out_dir`.
+pub fn run_scenario(path: &Path, out_dir: &Path) -> Result<ExitCode> {
+    let scenario = load(path)?;
+    let run = Run::new(&scenario).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+    let record = RunRecord {
+        format: "tugsim-run-1".into(),
+        scenario: std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf()).display().to_string(),
+        scenario_text: std::fs::read_to_string(path).unwrap_or_default(),
+        journal: Vec::new(),
+    };
+    drive(run, out_dir, record, &scenario)
+}
+
+/// Replays a run folder written by `run`, into `<run>/replay` (or `out_dir`).
+pub fn replay(run_dir: &Path, out_dir: Option<&Path>) -> Result<ExitCode> {
+    let rec_path = run_dir.join("run.json");
+    let text = std::fs::read_to_string(&rec_path).with_context(|| format!("cannot read {}", rec_path.display()))?;
+    let record: RunRecord = serde_json::from_str(&text).with_context(|| format!("{} is not a tugsim run record", rec_path.display()))?;
+    let path = PathBuf::from(&record.scenario);
+    let current = std::fs::read_to_string(&path).with_context(|| format!("cannot read the run's scenario {}", path.display()))?;
+    if current != record.scenario_text {
+        bail!("the scenario {} changed since the run was recorded; a replay would not be faithful", path.display());
+    }
+    let scenario = load(&path)?;
+    let run = Run::replay(&scenario, &record.journal).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+    let out = out_dir.map_or_else(|| run_dir.join("replay"), Path::to_path_buf);
+    drive(run, &out, RunRecord { journal: Vec::new(), ..record }, &scenario)
+}
+
+fn drive(mut run: Run, out_dir: &Path, mut record: RunRecord, scenario: &Scenario) -> Result<ExitCode> {
+    std::fs::create_dir_all(out_dir).with_context(|| format!("cannot create {}", out_dir.display()))?;
+    let stop = interrupt_flag();
+    let header = run.world.channel_names();
+    let mut csv = CsvStream::create(&out_dir.join("timeseries.csv"), &header, FLUSH_INTERVAL_S)?;
+    let mut log = EventLog::create(&out_dir.join("events.log"))?;
+    let mut values = Vec::with_capacity(header.len());
+    let write_record = |record: &RunRecord| -> Result<()> {
+        std::fs::write(out_dir.join("run.json"), serde_json::to_string_pretty(record)?).context("cannot write run.json")
+    };
+    write_record(&record)?;
+    run.world.channel_values(&mut values);
+    csv.row(run.world.time_s(), &values)?;
+    let mut failure = None;
+    while !run.done() {
+        if stop.load(Ordering::Relaxed) {
+            break;
+        }
+        if let Err(e) = run.step() {
+            failure = Some(e);
+            break;
+        }
+        for e in run.world.drain_events() {
+            log.line(e.time_s, &e.message)?;
+        }
+        if run.world.journal().len() != record.journal.len() {
+            record.journal = run.world.journal().to_vec();
+            write_record(&record)?;
+        }
+        if run.output_due() {
+            run.world.channel_values(&mut values);
+            csv.row(run.world.time_s(), &values)?;
+        }
+    }
+    csv.finish()?;
+    let mut summary = run.summary();
+    if let Some(e) = &failure {
+        summary.push(("error".into(), tugsim_sim::manoeuvre::SummaryValue::Text(e.to_string())));
+    }
+    write_summary(&out_dir.join("summary.json"), &summary)?;
+    if let Some(e) = failure {
+        bail!("{}: the simulation stopped: {e}", scenario.name);
+    }
+    if stop.load(Ordering::Relaxed) {
+        eprintln!("interrupted at t = {:.1} s; outputs so far are in {}", run.world.time_s(), out_dir.display());
+        return Ok(ExitCode::from(130));
+    }
+    println!("{}: {:.1} s simulated in {} steps; outputs in {}", scenario.name, run.world.time_s(), run.world.step_index(), out_dir.display());
+    Ok(ExitCode::SUCCESS)
+}
