@@ -28,6 +28,9 @@ enum Command {
         /// Output folder (default: runs/<scenario name>).
         #[arg(long)]
         out: Option<PathBuf>,
+        /// Prints the peak resident memory of the process at the end (Linux), for memory checks.
+        #[arg(long, hide = true)]
+        print_peak_memory: bool,
     },
     /// Checks a scenario file (and the vessel files it names) and prints every problem.
     Check {
@@ -45,11 +48,16 @@ enum Command {
 }
 
 fn default_out(scenario: &std::path::Path) -> PathBuf {
-    PathBuf::from("runs").join(scenario.file_stem().map_or_else(|| "run".into(), |s| s.to_string_lossy().to_string()))
+    PathBuf::from("runs").join(
+        scenario
+            .file_stem()
+            .map_or_else(|| "run".into(), |s| s.to_string_lossy().to_string()),
+    )
 }
 
 fn has_display() -> bool {
-    std::env::var_os("DISPLAY").is_some_and(|d| !d.is_empty()) || std::env::var_os("WAYLAND_DISPLAY").is_some_and(|d| !d.is_empty())
+    std::env::var_os("DISPLAY").is_some_and(|d| !d.is_empty())
+        || std::env::var_os("WAYLAND_DISPLAY").is_some_and(|d| !d.is_empty())
 }
 
 /// Runs the parsed command line.
@@ -57,21 +65,43 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
     match cli.command {
         None => {
             let Some(scenario) = assets::default_scenario().filter(|p| p.exists()) else {
-                bail!("cannot find the default scenario assets/scenarios/escort_standby_10kn.toml (set TUGSIM_ASSETS to the assets folder)");
+                bail!(
+                    "cannot find the default scenario assets/scenarios/escort_standby_10kn.toml (set TUGSIM_ASSETS to the assets folder)"
+                );
             };
             open_or_headless(&scenario, None)
         }
-        Some(Command::Run { scenario, headless, out }) => {
-            if headless {
+        Some(Command::Run {
+            scenario,
+            headless,
+            out,
+            print_peak_memory,
+        }) => {
+            let code = if headless {
                 let out = out.unwrap_or_else(|| default_out(&scenario));
                 headless::run_scenario(&scenario, &out)
             } else {
                 open_or_headless(&scenario, out)
+            };
+            if print_peak_memory {
+                println!(
+                    "peak_rss_kb {}",
+                    peak_rss_kb().map_or_else(|| "unknown".to_string(), |k| k.to_string())
+                );
             }
+            code
         }
         Some(Command::Check { scenario }) => match tugsim_sim::scenario::read_scenario(&scenario) {
             Ok(s) => {
-                println!("{}: ok ({}: {} vessel(s), {} event(s), {:.0} s at dt = {} s)", scenario.display(), s.name, s.vessels.len(), s.events.len(), s.duration_s, s.dt_s);
+                println!(
+                    "{}: ok ({}: {} vessel(s), {} event(s), {:.0} s at dt = {} s)",
+                    scenario.display(),
+                    s.name,
+                    s.vessels.len(),
+                    s.events.len(),
+                    s.duration_s,
+                    s.dt_s
+                );
                 Ok(ExitCode::SUCCESS)
             }
             Err(problems) => {
@@ -89,9 +119,24 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
 fn open_or_headless(scenario: &std::path::Path, out: Option<PathBuf>) -> Result<ExitCode> {
     let out = out.unwrap_or_else(|| default_out(scenario));
     if !has_display() {
-        println!("no display found (DISPLAY/WAYLAND_DISPLAY unset): running {} headless into {}", scenario.display(), out.display());
+        println!(
+            "no display found (DISPLAY/WAYLAND_DISPLAY unset): running {} headless into {}",
+            scenario.display(),
+            out.display()
+        );
         return headless::run_scenario(scenario, &out);
     }
-    println!("the interactive trainer is not built into this binary yet: running {} headless into {}", scenario.display(), out.display());
+    println!(
+        "the interactive trainer is not built into this binary yet: running {} headless into {}",
+        scenario.display(),
+        out.display()
+    );
     headless::run_scenario(scenario, &out)
+}
+
+/// Peak resident set size of this process [kB], from /proc/self/status (Linux only).
+fn peak_rss_kb() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    line.split_whitespace().nth(1)?.parse().ok()
 }

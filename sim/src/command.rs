@@ -157,15 +157,31 @@ impl Command {
         match self {
             Command::SetRudder { vessel, deg } => format!("{vessel}: rudder {deg:.1}°"),
             Command::SetPropellerRpm { vessel, rpm } => format!("{vessel}: propeller {rpm:.1} rpm"),
-            Command::SetEngineOrder { vessel, order } => format!("{vessel}: engine order {order:+.2}"),
-            Command::SetAzimuth { vessel, unit, deg } => format!("{vessel}: unit {unit} azimuth {deg:.0}°"),
-            Command::SetThrottle { vessel, unit, frac } => format!("{vessel}: unit {unit} throttle {:.0} %", frac * 100.0),
-            Command::SetClutch { vessel, unit, engaged } => {
-                format!("{vessel}: unit {unit} clutch {}", if *engaged { "in" } else { "out" })
+            Command::SetEngineOrder { vessel, order } => {
+                format!("{vessel}: engine order {order:+.2}")
+            }
+            Command::SetAzimuth { vessel, unit, deg } => {
+                format!("{vessel}: unit {unit} azimuth {deg:.0}°")
+            }
+            Command::SetThrottle { vessel, unit, frac } => {
+                format!("{vessel}: unit {unit} throttle {:.0} %", frac * 100.0)
+            }
+            Command::SetClutch {
+                vessel,
+                unit,
+                engaged,
+            } => {
+                format!(
+                    "{vessel}: unit {unit} clutch {}",
+                    if *engaged { "in" } else { "out" }
+                )
             }
             Command::Winch { line, action } => format!("{line}: winch {action:?}"),
             Command::SetEscortController { vessel, enabled } => {
-                format!("{vessel}: escort controller {}", if *enabled { "on" } else { "off" })
+                format!(
+                    "{vessel}: escort controller {}",
+                    if *enabled { "on" } else { "off" }
+                )
             }
             Command::Fail { fault } => format!("FAULT {}", fault.describe()),
             Command::Restore { fault } => format!("RESTORED {}", fault.describe()),
@@ -177,8 +193,12 @@ impl Fault {
     /// Short human description.
     pub fn describe(&self) -> String {
         match self {
-            Fault::TankerPropulsion { vessel, mode } => format!("{vessel} propulsion lost ({mode:?})"),
-            Fault::TankerSteering { vessel } => format!("{vessel} steering failure (rudder jammed)"),
+            Fault::TankerPropulsion { vessel, mode } => {
+                format!("{vessel} propulsion lost ({mode:?})")
+            }
+            Fault::TankerSteering { vessel } => {
+                format!("{vessel} steering failure (rudder jammed)")
+            }
             Fault::TugEngine { vessel, unit } => format!("{vessel} engine {unit} lost"),
             Fault::WinchBrake { line } => format!("{line} winch brake failure"),
             Fault::TowlineBreak { line } => format!("{line} towline parted"),

@@ -35,8 +35,16 @@ impl fmt::Display for Problem {
         match (self.line, self.field.is_empty()) {
             (0, true) => write!(f, "{}: {}", self.file, self.message),
             (0, false) => write!(f, "{}: {}: {}", self.file, self.field, self.message),
-            (_, true) => write!(f, "{}:{}:{}: {}", self.file, self.line, self.column, self.message),
-            (_, false) => write!(f, "{}:{}:{}: {}: {}", self.file, self.line, self.column, self.field, self.message),
+            (_, true) => write!(
+                f,
+                "{}:{}:{}: {}",
+                self.file, self.line, self.column, self.message
+            ),
+            (_, false) => write!(
+                f,
+                "{}:{}:{}: {}: {}",
+                self.file, self.line, self.column, self.field, self.message
+            ),
         }
     }
 }
@@ -60,7 +68,13 @@ impl fmt::Display for Problems {
 impl Problems {
     /// A single whole-file problem.
     pub fn single(file: &str, field: &str, message: impl Into<String>) -> Self {
-        Problems(vec![Problem { file: file.to_string(), line: 0, column: 0, field: field.to_string(), message: message.into() }])
+        Problems(vec![Problem {
+            file: file.to_string(),
+            line: 0,
+            column: 0,
+            field: field.to_string(),
+            message: message.into(),
+        }])
     }
 }
 
@@ -86,7 +100,12 @@ impl Document {
     pub fn from_text(label: &str, path: &Path, text: String) -> Self {
         let mut line_starts = vec![0];
         line_starts.extend(text.match_indices('\n').map(|(i, _)| i + 1));
-        Self { label: label.to_string(), path: path.to_path_buf(), text, line_starts }
+        Self {
+            label: label.to_string(),
+            path: path.to_path_buf(),
+            text,
+            line_starts,
+        }
     }
 
     /// The name used in messages.
@@ -112,8 +131,15 @@ impl Document {
     /// 1-based (line, column) of a byte offset.
     pub fn location(&self, offset: usize) -> (usize, usize) {
         let line = self.line_starts.partition_point(|&s| s <= offset);
-        let start = self.line_starts.get(line.saturating_sub(1)).copied().unwrap_or(0);
-        let column = self.text.get(start..offset.min(self.text.len())).map_or(1, |s| s.chars().count() + 1);
+        let start = self
+            .line_starts
+            .get(line.saturating_sub(1))
+            .copied()
+            .unwrap_or(0);
+        let column = self
+            .text
+            .get(start..offset.min(self.text.len()))
+            .map_or(1, |s| s.chars().count() + 1);
         (line.max(1), column)
     }
 
@@ -162,7 +188,11 @@ impl Diagnostics {
     /// `Ok(value)` when nothing was reported, otherwise all problems.
     pub fn finish<T>(self, value: T) -> Result<T, Problems> {
         let p = self.problems.into_inner();
-        if p.is_empty() { Ok(value) } else { Err(Problems(p)) }
+        if p.is_empty() {
+            Ok(value)
+        } else {
+            Err(Problems(p))
+        }
     }
 }
 
@@ -185,7 +215,9 @@ impl Check {
             Check::Any => None,
             Check::Positive if x <= 0.0 => Some(format!("must be > 0, got {x}")),
             Check::NonNegative if x < 0.0 => Some(format!("must be ≥ 0, got {x}")),
-            Check::Range(lo, hi) if !(lo..=hi).contains(&x) => Some(format!("must be in [{lo}, {hi}], got {x}")),
+            Check::Range(lo, hi) if !(lo..=hi).contains(&x) => {
+                Some(format!("must be in [{lo}, {hi}], got {x}"))
+            }
             _ => None,
         }
     }
@@ -219,7 +251,10 @@ fn unit_of(key: &str) -> Option<&'static str> {
         ("_t", "tonnes-force"),
         ("_kw", "kW"),
     ];
-    UNITS.iter().find(|(s, _)| key.ends_with(s)).map(|(_, u)| *u)
+    UNITS
+        .iter()
+        .find(|(s, _)| key.ends_with(s))
+        .map(|(_, u)| *u)
 }
 
 fn edit_distance(a: &str, b: &str) -> usize {
@@ -228,7 +263,9 @@ fn edit_distance(a: &str, b: &str) -> usize {
     for (i, ca) in a.chars().enumerate() {
         let mut cur = vec![i + 1; b.len() + 1];
         for (j, cb) in b.iter().enumerate() {
-            cur[j + 1] = (prev[j] + usize::from(ca != *cb)).min(prev[j + 1] + 1).min(cur[j] + 1);
+            cur[j + 1] = (prev[j] + usize::from(ca != *cb))
+                .min(prev[j + 1] + 1)
+                .min(cur[j] + 1);
         }
         prev = cur;
     }
@@ -237,12 +274,18 @@ fn edit_distance(a: &str, b: &str) -> usize {
 
 fn number_of(v: &DeValue<'_>) -> Option<f64> {
     match v {
-        DeValue::Integer(i) => i64::from_str_radix(i.as_str(), i.radix()).ok().map(|x| x as f64),
+        DeValue::Integer(i) => i64::from_str_radix(i.as_str(), i.radix())
+            .ok()
+            .map(|x| x as f64),
         DeValue::Float(f) => {
             let s = f.as_str().replace('_', "");
             match s.trim_start_matches(['+', '-']) {
                 "nan" => Some(f64::NAN),
-                "inf" => Some(if s.starts_with('-') { f64::NEG_INFINITY } else { f64::INFINITY }),
+                "inf" => Some(if s.starts_with('-') {
+                    f64::NEG_INFINITY
+                } else {
+                    f64::INFINITY
+                }),
                 _ => s.parse().ok(),
             }
         }
@@ -253,7 +296,14 @@ fn number_of(v: &DeValue<'_>) -> Option<f64> {
 impl<'a> Table<'a> {
     /// The root table of a parsed document.
     pub fn root(doc: &'a Document, diag: &'a Diagnostics, root: &'a Spanned<DeTable<'a>>) -> Self {
-        Self { doc, diag, path: String::new(), span: root.span(), entries: root.get_ref(), used: RefCell::new(Vec::new()) }
+        Self {
+            doc,
+            diag,
+            path: String::new(),
+            span: root.span(),
+            entries: root.get_ref(),
+            used: RefCell::new(Vec::new()),
+        }
     }
 
     /// The document this table belongs to.
@@ -272,12 +322,22 @@ impl<'a> Table<'a> {
     }
 
     fn field(&self, key: &str) -> String {
-        if self.path.is_empty() { key.to_string() } else { format!("{}.{key}", self.path) }
+        if self.path.is_empty() {
+            key.to_string()
+        } else {
+            format!("{}.{key}", self.path)
+        }
     }
 
     fn problem_at(&self, span: Range<usize>, field: String, message: String) {
         let (line, column) = self.doc.location(span.start);
-        self.diag.push(Problem { file: self.doc.label.clone(), line, column, field, message });
+        self.diag.push(Problem {
+            file: self.doc.label.clone(),
+            line,
+            column,
+            field,
+            message,
+        });
     }
 
     /// Reports a problem about `key` (at the key's value if present, else at the table).
@@ -292,7 +352,10 @@ impl<'a> Table<'a> {
     }
 
     fn raw(&self, key: &str) -> Option<&'a Spanned<DeValue<'a>>> {
-        self.entries.iter().find(|(k, _)| k.get_ref().as_ref() == key).map(|(_, v)| v)
+        self.entries
+            .iter()
+            .find(|(k, _)| k.get_ref().as_ref() == key)
+            .map(|(_, v)| v)
     }
 
     fn get(&self, key: &str) -> Option<&'a Spanned<DeValue<'a>>> {
@@ -301,14 +364,22 @@ impl<'a> Table<'a> {
     }
 
     fn missing(&self, key: &str, what: &str) {
-        self.problem_at(self.span.clone(), self.field(key), format!("missing required field (expected {what})"));
+        self.problem_at(
+            self.span.clone(),
+            self.field(key),
+            format!("missing required field (expected {what})"),
+        );
     }
 
     fn expect_number(&self, key: &str, v: &Spanned<DeValue<'a>>, check: Check) -> Option<f64> {
         let unit = unit_of(key).map_or(String::new(), |u| format!(" in {u}"));
         match number_of(v.get_ref()) {
             Some(x) if !x.is_finite() => {
-                self.problem_at(v.span(), self.field(key), format!("expected a finite number{unit}, got {x}"));
+                self.problem_at(
+                    v.span(),
+                    self.field(key),
+                    format!("expected a finite number{unit}, got {x}"),
+                );
                 None
             }
             Some(x) => match check.violated(x) {
@@ -325,7 +396,11 @@ impl<'a> Table<'a> {
                     ),
                     other => format!("a {}", other.type_str()),
                 };
-                self.problem_at(v.span(), self.field(key), format!("expected a number{unit}, got {got}"));
+                self.problem_at(
+                    v.span(),
+                    self.field(key),
+                    format!("expected a number{unit}, got {got}"),
+                );
                 None
             }
         }
@@ -336,7 +411,13 @@ impl<'a> Table<'a> {
         match self.get(key) {
             Some(v) => self.expect_number(key, v, check),
             None => {
-                self.missing(key, &format!("a number{}", unit_of(key).map_or(String::new(), |u| format!(" in {u}"))));
+                self.missing(
+                    key,
+                    &format!(
+                        "a number{}",
+                        unit_of(key).map_or(String::new(), |u| format!(" in {u}"))
+                    ),
+                );
                 None
             }
         }
@@ -344,7 +425,8 @@ impl<'a> Table<'a> {
 
     /// An optional number (`None` if absent; absent and invalid are distinguished by the diagnostics).
     pub fn opt_number(&self, key: &str, check: Check) -> Option<f64> {
-        self.get(key).and_then(|v| self.expect_number(key, v, check))
+        self.get(key)
+            .and_then(|v| self.expect_number(key, v, check))
     }
 
     /// A number with a default when absent.
@@ -370,7 +452,11 @@ impl<'a> Table<'a> {
         match v.get_ref() {
             DeValue::String(s) => Some(s.as_ref()),
             other => {
-                self.problem_at(v.span(), self.field(key), format!("expected a string, got a {}", other.type_str()));
+                self.problem_at(
+                    v.span(),
+                    self.field(key),
+                    format!("expected a string, got a {}", other.type_str()),
+                );
                 None
             }
         }
@@ -382,7 +468,12 @@ impl<'a> Table<'a> {
     }
 
     /// A string that must be one of `choices`.
-    pub fn choice(&self, key: &str, choices: &[&'static str], default: Option<&'static str>) -> Option<&'static str> {
+    pub fn choice(
+        &self,
+        key: &str,
+        choices: &[&'static str],
+        default: Option<&'static str>,
+    ) -> Option<&'static str> {
         let s = match (self.opt_string(key), default) {
             (Some(s), _) => s,
             (None, Some(d)) if !self.contains(key) => return Some(d),
@@ -395,7 +486,13 @@ impl<'a> Table<'a> {
         match choices.iter().find(|c| **c == s) {
             Some(c) => Some(c),
             None => {
-                self.report(key, format!("unknown value \"{s}\"; expected one of: {}", choices.join(", ")));
+                self.report(
+                    key,
+                    format!(
+                        "unknown value \"{s}\"; expected one of: {}",
+                        choices.join(", ")
+                    ),
+                );
                 None
             }
         }
@@ -407,7 +504,11 @@ impl<'a> Table<'a> {
             Some(v) => match v.get_ref() {
                 DeValue::Boolean(b) => *b,
                 other => {
-                    self.problem_at(v.span(), self.field(key), format!("expected true or false, got a {}", other.type_str()));
+                    self.problem_at(
+                        v.span(),
+                        self.field(key),
+                        format!("expected true or false, got a {}", other.type_str()),
+                    );
                     default
                 }
             },
@@ -426,7 +527,11 @@ impl<'a> Table<'a> {
                 used: RefCell::new(Vec::new()),
             }),
             other => {
-                self.problem_at(v.span(), self.field(key), format!("expected a table, got a {}", other.type_str()));
+                self.problem_at(
+                    v.span(),
+                    self.field(key),
+                    format!("expected a table, got a {}", other.type_str()),
+                );
                 None
             }
         }
@@ -445,7 +550,8 @@ impl<'a> Table<'a> {
 
     /// An optional sub-table.
     pub fn opt_table(&self, key: &str) -> Option<Table<'a>> {
-        self.get(key).and_then(|v| self.sub(key, v, self.field(key)))
+        self.get(key)
+            .and_then(|v| self.sub(key, v, self.field(key)))
     }
 
     /// An array of tables (`[[key]]`); empty when absent.
@@ -455,11 +561,17 @@ impl<'a> Table<'a> {
                 DeValue::Array(items) => items
                     .iter()
                     .enumerate()
-                    .filter_map(|(i, item)| self.sub(key, item, format!("{}[{i}]", self.field(key))))
+                    .filter_map(|(i, item)| {
+                        self.sub(key, item, format!("{}[{i}]", self.field(key)))
+                    })
                     .collect(),
                 DeValue::Table(_) => self.sub(key, v, self.field(key)).into_iter().collect(),
                 other => {
-                    self.problem_at(v.span(), self.field(key), format!("expected an array of tables, got a {}", other.type_str()));
+                    self.problem_at(
+                        v.span(),
+                        self.field(key),
+                        format!("expected an array of tables, got a {}", other.type_str()),
+                    );
                     Vec::new()
                 }
             },
@@ -479,7 +591,11 @@ impl<'a> Table<'a> {
                 Some(out)
             }
             other => {
-                self.problem_at(v.span(), self.field(key), format!("expected an array of numbers, got a {}", other.type_str()));
+                self.problem_at(
+                    v.span(),
+                    self.field(key),
+                    format!("expected an array of numbers, got a {}", other.type_str()),
+                );
                 None
             }
         }
@@ -511,7 +627,12 @@ impl<'a> Table<'a> {
                 Some(DVec3::new(x, y, z))
             }
             _ => {
-                self.problem_at(v.span(), self.field(key), "expected a point [x, y, z] in metres (body frame: x fwd, y stbd, z down)".into());
+                self.problem_at(
+                    v.span(),
+                    self.field(key),
+                    "expected a point [x, y, z] in metres (body frame: x fwd, y stbd, z down)"
+                        .into(),
+                );
                 None
             }
         }
@@ -519,12 +640,17 @@ impl<'a> Table<'a> {
 
     /// Marks keys as known without reading them (documentation-only keys such as `source`).
     pub fn allow(&self, keys: &[&str]) {
-        self.used.borrow_mut().extend(keys.iter().map(|k| k.to_string()));
+        self.used
+            .borrow_mut()
+            .extend(keys.iter().map(|k| k.to_string()));
     }
 
     /// All keys of this table, in file order.
     pub fn keys(&self) -> Vec<&'a str> {
-        self.entries.iter().map(|(k, _)| k.get_ref().as_ref()).collect()
+        self.entries
+            .iter()
+            .map(|(k, _)| k.get_ref().as_ref())
+            .collect()
     }
 
     /// Reports every key that was not read. Call after reading all fields.
@@ -574,7 +700,11 @@ mod tests {
         assert_eq!(p.len(), 1);
         assert_eq!(p[0].line, 2);
         assert_eq!(p[0].field, "scenario.duraton_s");
-        assert!(p[0].message.contains("did you mean `duration_s`"), "{}", p[0].message);
+        assert!(
+            p[0].message.contains("did you mean `duration_s`"),
+            "{}",
+            p[0].message
+        );
     }
 
     #[test]

@@ -36,12 +36,22 @@ pub fn euler_rates(phi: f64, theta: f64, pqr: DVec3) -> DVec3 {
     )
 }
 
-/// η̇ = J(Θ)·ν.
+/// η̇ = J(Θ)·ν (the trigonometric functions are evaluated once for both blocks).
 pub fn eta_dot(eta: &Vec6, nu: &Vec6) -> Vec6 {
-    let r = world_from_body(eta[3], eta[4], eta[5]);
-    let lin = r * DVec3::new(nu[0], nu[1], nu[2]);
-    let ang = euler_rates(eta[3], eta[4], DVec3::new(nu[3], nu[4], nu[5]));
-    [lin.x, lin.y, lin.z, ang.x, ang.y, ang.z]
+    let (sf, cf) = eta[3].sin_cos();
+    let (st, ct) = eta[4].sin_cos();
+    let (sp, cp) = eta[5].sin_cos();
+    let (u, v, w) = (nu[0], nu[1], nu[2]);
+    let (p, q, r) = (nu[3], nu[4], nu[5]);
+    let tt = st / ct;
+    [
+        cp * ct * u + (-sp * cf + cp * st * sf) * v + (sp * sf + cp * cf * st) * w,
+        sp * ct * u + (cp * cf + sf * st * sp) * v + (-cp * sf + st * sp * cf) * w,
+        -st * u + ct * sf * v + ct * cf * w,
+        p + sf * tt * q + cf * tt * r,
+        cf * q - sf * r,
+        (sf * q + cf * r) / ct,
+    ]
 }
 
 /// Zyx Euler angles of a rotation matrix (inverse of [`world_from_body`] for |θ| < 90°).
@@ -51,7 +61,11 @@ pub fn euler_from_rotation(r: &DMat3) -> DVec3 {
     let r33 = r.col(2).z;
     let r21 = r.col(0).y;
     let r11 = r.col(0).x;
-    DVec3::new(r32.atan2(r33), (-r31).clamp(-1.0, 1.0).asin(), r21.atan2(r11))
+    DVec3::new(
+        r32.atan2(r33),
+        (-r31).clamp(-1.0, 1.0).asin(),
+        r21.atan2(r11),
+    )
 }
 
 /// Position of a body-fixed point in the NED frame.
@@ -61,7 +75,8 @@ pub fn point_in_world(eta: &Vec6, point_in_body: DVec3) -> DVec3 {
 
 /// NED velocity of a body-fixed point: R·(ν₁ + ν₂ × r).
 pub fn point_velocity_in_world(eta: &Vec6, nu: &Vec6, point_in_body: DVec3) -> DVec3 {
-    let v_body = DVec3::new(nu[0], nu[1], nu[2]) + DVec3::new(nu[3], nu[4], nu[5]).cross(point_in_body);
+    let v_body =
+        DVec3::new(nu[0], nu[1], nu[2]) + DVec3::new(nu[3], nu[4], nu[5]).cross(point_in_body);
     world_from_body(eta[3], eta[4], eta[5]) * v_body
 }
 
@@ -85,6 +100,19 @@ mod tests {
         for &(f, t, p) in &[(0.1, -0.2, 2.5), (-0.4, 0.3, -1.0), (0.7, 1.2, 3.0)] {
             let e = euler_from_rotation(&world_from_body(f, t, p));
             assert!((e.x - f).abs() < 1e-12 && (e.y - t).abs() < 1e-12 && (e.z - p).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn eta_dot_equals_the_matrix_form() {
+        let eta = [1.0, 2.0, 0.1, 0.2, -0.15, 2.2];
+        let nu = [3.0, -0.5, 0.1, 0.02, -0.01, 0.05];
+        let lin = world_from_body(eta[3], eta[4], eta[5]) * DVec3::new(nu[0], nu[1], nu[2]);
+        let ang = euler_rates(eta[3], eta[4], DVec3::new(nu[3], nu[4], nu[5]));
+        let d = eta_dot(&eta, &nu);
+        let expected = [lin.x, lin.y, lin.z, ang.x, ang.y, ang.z];
+        for i in 0..6 {
+            assert!((d[i] - expected[i]).abs() < 1e-14, "{i}");
         }
     }
 

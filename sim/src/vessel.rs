@@ -51,7 +51,19 @@ pub enum CommandError {
 
 /// Common output channels of every vessel (the rigid-body state).
 pub const BODY_CHANNELS: &[&str] = &[
-    "x_m", "y_m", "z_m", "phi_deg", "theta_deg", "psi_deg", "u_m_s", "v_m_s", "w_m_s", "p_deg_s", "q_deg_s", "r_deg_s", "speed_kn",
+    "x_m",
+    "y_m",
+    "z_m",
+    "phi_deg",
+    "theta_deg",
+    "psi_deg",
+    "u_m_s",
+    "v_m_s",
+    "w_m_s",
+    "p_deg_s",
+    "q_deg_s",
+    "r_deg_s",
+    "speed_kn",
     "drift_deg",
 ];
 
@@ -87,7 +99,11 @@ impl Vessel {
     /// A named towing point in the body frame.
     pub fn towing_point(&self, name: &str) -> Option<DVec3> {
         match &self.model {
-            VesselModel::Tanker(t) => t.towing_points.iter().find(|(n, _)| n == name).map(|(_, p)| *p),
+            VesselModel::Tanker(t) => t
+                .towing_points
+                .iter()
+                .find(|(n, _)| n == name)
+                .map(|(_, p)| *p),
         }
     }
 
@@ -140,13 +156,23 @@ impl Vessel {
     }
 
     fn not_applicable(&self, action: &'static str) -> CommandError {
-        CommandError::NotApplicable { vessel: self.name.clone(), kind: self.kind(), action }
+        CommandError::NotApplicable {
+            vessel: self.name.clone(),
+            kind: self.kind(),
+            action,
+        }
     }
 
     /// Applies a command addressed to this vessel. `x` is the vessel's state slice.
     pub fn apply(&mut self, cmd: &Command, x: &mut [f64]) -> Result<(), CommandError> {
         let finite = |v: f64, what: &str| {
-            if v.is_finite() { Ok(v) } else { Err(CommandError::BadValue(format!("{what} must be a finite number, got {v}"))) }
+            if v.is_finite() {
+                Ok(v)
+            } else {
+                Err(CommandError::BadValue(format!(
+                    "{what} must be a finite number, got {v}"
+                )))
+            }
         };
         match (&mut self.model, cmd) {
             (VesselModel::Tanker(t), Command::SetRudder { deg, .. }) => {
@@ -160,37 +186,68 @@ impl Vessel {
             (VesselModel::Tanker(t), Command::SetEngineOrder { order, .. }) => {
                 let o = finite(*order, "engine order")?;
                 if !(-1.0..=1.0).contains(&o) {
-                    return Err(CommandError::BadValue(format!("engine order must be in [-1, 1], got {o}")));
+                    return Err(CommandError::BadValue(format!(
+                        "engine order must be in [-1, 1], got {o}"
+                    )));
                 }
                 let rated = t.rated_rps;
                 t.order_rps(o * rated);
                 Ok(())
             }
-            (VesselModel::Tanker(t), Command::Fail { fault: Fault::TankerPropulsion { mode, .. } }) => {
+            (
+                VesselModel::Tanker(t),
+                Command::Fail {
+                    fault: Fault::TankerPropulsion { mode, .. },
+                },
+            ) => {
                 t.shaft = match mode {
-                    ShaftFailureMode::Locked => ShaftState::SpinningDown { from_rps: x[crate::tanker::PROPELLER] },
+                    ShaftFailureMode::Locked => ShaftState::SpinningDown {
+                        from_rps: x[crate::tanker::PROPELLER],
+                    },
                     ShaftFailureMode::Windmilling => ShaftState::Windmilling,
                 };
                 Ok(())
             }
-            (VesselModel::Tanker(t), Command::Restore { fault: Fault::TankerPropulsion { .. } }) => {
+            (
+                VesselModel::Tanker(t),
+                Command::Restore {
+                    fault: Fault::TankerPropulsion { .. },
+                },
+            ) => {
                 t.shaft = ShaftState::Driven;
                 Ok(())
             }
-            (VesselModel::Tanker(t), Command::Fail { fault: Fault::TankerSteering { .. } }) => {
+            (
+                VesselModel::Tanker(t),
+                Command::Fail {
+                    fault: Fault::TankerSteering { .. },
+                },
+            ) => {
                 t.rudder_jammed = true;
                 Ok(())
             }
-            (VesselModel::Tanker(t), Command::Restore { fault: Fault::TankerSteering { .. } }) => {
+            (
+                VesselModel::Tanker(t),
+                Command::Restore {
+                    fault: Fault::TankerSteering { .. },
+                },
+            ) => {
                 t.rudder_jammed = false;
                 Ok(())
             }
             (_, Command::SetRudder { .. }) => Err(self.not_applicable("take a rudder order")),
-            (_, Command::SetPropellerRpm { .. } | Command::SetEngineOrder { .. }) => Err(self.not_applicable("take an engine order")),
-            (_, Command::SetAzimuth { .. } | Command::SetThrottle { .. } | Command::SetClutch { .. }) => {
-                Err(self.not_applicable("take an azimuth-drive order"))
+            (_, Command::SetPropellerRpm { .. } | Command::SetEngineOrder { .. }) => {
+                Err(self.not_applicable("take an engine order"))
             }
-            (_, Command::SetEscortController { .. }) => Err(self.not_applicable("run an escort controller")),
+            (
+                _,
+                Command::SetAzimuth { .. }
+                | Command::SetThrottle { .. }
+                | Command::SetClutch { .. },
+            ) => Err(self.not_applicable("take an azimuth-drive order")),
+            (_, Command::SetEscortController { .. }) => {
+                Err(self.not_applicable("run an escort controller"))
+            }
             (_, _) => Err(self.not_applicable("take this fault")),
         }
     }

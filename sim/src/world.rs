@@ -35,7 +35,9 @@ pub struct WorldEvent {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum SimError {
     /// A state became NaN or infinite.
-    #[error("state {state} of vessel {vessel} became {value} at t = {time_s:.3} s (step {step}); the previous state was {previous:?}")]
+    #[error(
+        "state {state} of vessel {vessel} became {value} at t = {time_s:.3} s (step {step}); the previous state was {previous:?}"
+    )]
     NonFinite {
         /// Simulated time.
         time_s: f64,
@@ -51,7 +53,9 @@ pub enum SimError {
         previous: Vec<f64>,
     },
     /// Pitch approached the Euler singularity.
-    #[error("vessel {vessel} pitched to {theta_deg:.1}° at t = {time_s:.3} s; the Euler-angle kinematics are only valid well below 90°")]
+    #[error(
+        "vessel {vessel} pitched to {theta_deg:.1}° at t = {time_s:.3} s; the Euler-angle kinematics are only valid well below 90°"
+    )]
     Attitude {
         /// Vessel name.
         vessel: String,
@@ -106,7 +110,19 @@ impl World {
         }
         let rk = Rk4::new(state.len());
         let previous = state.clone();
-        Self { time_s: 0.0, step_index: 0, dt_s, vessels: vs, offsets, state, previous, rk, pending: Vec::new(), journal: Vec::new(), events: Vec::new() }
+        Self {
+            time_s: 0.0,
+            step_index: 0,
+            dt_s,
+            vessels: vs,
+            offsets,
+            state,
+            previous,
+            rk,
+            pending: Vec::new(),
+            journal: Vec::new(),
+            events: Vec::new(),
+        }
     }
 
     /// Simulated time [s].
@@ -164,8 +180,14 @@ impl World {
     /// Applies a command immediately (at the current step boundary) and journals it.
     pub fn apply_now(&mut self, command: Command) -> Result<(), CommandError> {
         self.apply(&command)?;
-        self.events.push(WorldEvent { time_s: self.time_s, message: command.describe() });
-        self.journal.push(StampedCommand { step: self.step_index, command });
+        self.events.push(WorldEvent {
+            time_s: self.time_s,
+            message: command.describe(),
+        });
+        self.journal.push(StampedCommand {
+            step: self.step_index,
+            command,
+        });
         Ok(())
     }
 
@@ -182,14 +204,28 @@ impl World {
                 crate::command::Fault::TankerPropulsion { vessel, .. }
                 | crate::command::Fault::TankerSteering { vessel }
                 | crate::command::Fault::TugEngine { vessel, .. } => Some(vessel.as_str()),
-                crate::command::Fault::WinchBrake { line } | crate::command::Fault::TowlineBreak { line } => {
-                    return Err(CommandError::UnknownTarget { what: "towline", name: line.clone() });
+                crate::command::Fault::WinchBrake { line }
+                | crate::command::Fault::TowlineBreak { line } => {
+                    return Err(CommandError::UnknownTarget {
+                        what: "towline",
+                        name: line.clone(),
+                    });
                 }
             },
-            Command::Winch { line, .. } => return Err(CommandError::UnknownTarget { what: "towline", name: line.clone() }),
+            Command::Winch { line, .. } => {
+                return Err(CommandError::UnknownTarget {
+                    what: "towline",
+                    name: line.clone(),
+                });
+            }
         };
         let name = vessel_name.unwrap_or_default();
-        let i = self.vessel_index(name).ok_or_else(|| CommandError::UnknownTarget { what: "vessel", name: name.to_string() })?;
+        let i = self
+            .vessel_index(name)
+            .ok_or_else(|| CommandError::UnknownTarget {
+                what: "vessel",
+                name: name.to_string(),
+            })?;
         let (a, b) = (self.offsets[i], self.offsets[i + 1]);
         self.vessels[i].apply(command, &mut self.state[a..b])
     }
@@ -197,15 +233,26 @@ impl World {
     /// Advances the world by one step: applies the commands due, integrates, applies discrete
     /// updates, and checks the state. On error the state is left as it was before the step.
     pub fn step(&mut self) -> Result<(), SimError> {
-        while self.pending.first().is_some_and(|c| c.step <= self.step_index) {
+        while self
+            .pending
+            .first()
+            .is_some_and(|c| c.step <= self.step_index)
+        {
             let c = self.pending.remove(0);
             if let Err(e) = self.apply_now(c.command.clone()) {
-                self.events.push(WorldEvent { time_s: self.time_s, message: format!("command ignored: {} ({e})", c.command.describe()) });
+                self.events.push(WorldEvent {
+                    time_s: self.time_s,
+                    message: format!("command ignored: {} ({e})", c.command.describe()),
+                });
             }
         }
         self.previous.copy_from_slice(&self.state);
-        let mut dynamics = Dynamics { vessels: &self.vessels, offsets: &self.offsets };
-        self.rk.step(&mut dynamics, self.time_s, self.dt_s, &mut self.state);
+        let mut dynamics = Dynamics {
+            vessels: &self.vessels,
+            offsets: &self.offsets,
+        };
+        self.rk
+            .step(&mut dynamics, self.time_s, self.dt_s, &mut self.state);
         for (i, v) in self.vessels.iter_mut().enumerate() {
             let (a, b) = (self.offsets[i], self.offsets[i + 1]);
             v.after_step(&mut self.state[a..b]);
@@ -227,7 +274,11 @@ impl World {
             let theta = self.state[a + 4];
             if theta.abs() > 80f64.to_radians() {
                 self.state.copy_from_slice(&self.previous);
-                return Err(SimError::Attitude { vessel: v.name.clone(), theta_deg: theta.to_degrees(), time_s: self.time_s });
+                return Err(SimError::Attitude {
+                    vessel: v.name.clone(),
+                    theta_deg: theta.to_degrees(),
+                    time_s: self.time_s,
+                });
             }
         }
         self.step_index += 1;
@@ -239,7 +290,11 @@ impl World {
     pub fn channel_names(&self) -> Vec<String> {
         let mut names = vec!["t_s".to_string()];
         for v in &self.vessels {
-            for c in crate::vessel::BODY_CHANNELS.iter().copied().chain(v.channel_names()) {
+            for c in crate::vessel::BODY_CHANNELS
+                .iter()
+                .copied()
+                .chain(v.channel_names())
+            {
                 names.push(format!("{}_{c}", v.name));
             }
         }

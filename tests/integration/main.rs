@@ -1,1 +1,5 @@
+//! Integration tests of the `tugsim` binary: command-line contracts, bad input, determinism,
+//! streaming outputs and memory.
 
+mod cli_core;
+mod support;

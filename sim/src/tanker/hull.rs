@@ -98,9 +98,23 @@ impl MmgHull {
             + h.x_vr * vp * rp
             + h.x_rr * rp * rp
             + h.x_vvvv * vp.powi(4);
-        let y = h.y_v * vp + h.y_r * rp + h.y_vvv * vp.powi(3) + h.y_vvr * vp * vp * rp + h.y_vrr * vp * rp * rp + h.y_rrr * rp.powi(3);
-        let n = h.n_v * vp + h.n_r * rp + h.n_vvv * vp.powi(3) + h.n_vvr * vp * vp * rp + h.n_vrr * vp * rp * rp + h.n_rrr * rp.powi(3);
-        PlanarForces { x_n: q * x, y_n: q * y, n_nm: q * l * n }
+        let y = h.y_v * vp
+            + h.y_r * rp
+            + h.y_vvv * vp.powi(3)
+            + h.y_vvr * vp * vp * rp
+            + h.y_vrr * vp * rp * rp
+            + h.y_rrr * rp.powi(3);
+        let n = h.n_v * vp
+            + h.n_r * rp
+            + h.n_vvv * vp.powi(3)
+            + h.n_vvr * vp * vp * rp
+            + h.n_vrr * vp * rp * rp
+            + h.n_rrr * rp.powi(3);
+        PlanarForces {
+            x_n: q * x,
+            y_n: q * y,
+            n_nm: q * l * n,
+        }
     }
 
     /// Low-speed cross-flow model F_LS, dimensional.
@@ -124,20 +138,33 @@ impl MmgHull {
         }
     }
 
-    /// Weight of the MMG model in the blend, w_hull = s_U(U)·(1 − s_β(|β|)).
-    pub fn mmg_weight(&self, u: f64, v: f64) -> f64 {
+    /// Weight of the MMG model in the blend, w_hull = s_U(U)·(1 − s_β(|β|)), for speed U and
+    /// drift β = atan2(−v, u).
+    pub fn mmg_weight(&self, speed_m_s: f64, drift_rad: f64) -> f64 {
         let ls = &self.low_speed;
-        let speed = u.hypot(v);
-        let drift = (-v).atan2(u).abs();
-        smoothstep((speed - ls.u1_m_s) / (ls.u2_m_s - ls.u1_m_s)) * (1.0 - cosine_blend(drift, ls.drift_start_rad, ls.drift_end_rad))
+        smoothstep((speed_m_s - ls.u1_m_s) / (ls.u2_m_s - ls.u1_m_s))
+            * (1.0 - cosine_blend(drift_rad.abs(), ls.drift_start_rad, ls.drift_end_rad))
     }
 
     /// Blended hull forces.
     pub fn forces(&self, u: f64, v: f64, r: f64) -> PlanarForces {
-        let speed = u.hypot(v);
-        let w = self.mmg_weight(u, v);
-        let ls = if w < 1.0 { self.low_speed_forces(u, v, r, speed) } else { PlanarForces::default() };
-        let mmg = if w > 0.0 { self.mmg_forces(u, v, r, speed.max(self.low_speed.u1_m_s)) } else { PlanarForces::default() };
+        let speed = (u * u + v * v).sqrt();
+        self.forces_at(u, v, r, speed, (-v).atan2(u))
+    }
+
+    /// Blended hull forces with the speed U and drift β already known.
+    pub fn forces_at(&self, u: f64, v: f64, r: f64, speed: f64, drift: f64) -> PlanarForces {
+        let w = self.mmg_weight(speed, drift);
+        let ls = if w < 1.0 {
+            self.low_speed_forces(u, v, r, speed)
+        } else {
+            PlanarForces::default()
+        };
+        let mmg = if w > 0.0 {
+            self.mmg_forces(u, v, r, speed.max(self.low_speed.u1_m_s))
+        } else {
+            PlanarForces::default()
+        };
         PlanarForces {
             x_n: w * mmg.x_n + (1.0 - w) * ls.x_n,
             y_n: w * mmg.y_n + (1.0 - w) * ls.y_n,

@@ -1,0 +1,5 @@
+//! Integration tests of the physics crate (one test binary, several modules).
+
+mod body;
+mod common;
+mod tanker;
