@@ -14,13 +14,7 @@ pub fn assets_dir() -> Option<PathBuf> {
     }
     let exe = std::env::current_exe().ok()?;
     let dir = exe.parent()?;
-    [
-        dir.join("../../assets"),
-        dir.join("../share/tugsim/assets"),
-        dir.join("assets"),
-    ]
-    .into_iter()
-    .find(|p| p.is_dir())
+    [dir.join("../../assets"), dir.join("../share/tugsim/assets"), dir.join("assets")].into_iter().find(|p| p.is_dir())
 }
 
 /// Path of the default scenario the trainer opens.

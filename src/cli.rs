@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use anyhow::{Result, bail};
 use clap::{Parser, Subcommand};
 
-use crate::{assets, headless};
+use crate::{assets, headless, trial};
 
 /// Real-time escort-tug handling trainer and fast-time escort simulator.
 #[derive(Parser, Debug)]
@@ -37,6 +37,11 @@ enum Command {
         /// Scenario file (TOML).
         scenario: PathBuf,
     },
+    /// Tug trials: bollard pull, free-running speed, drift forces, crash stop.
+    Trial {
+        #[command(subcommand)]
+        trial: Trial,
+    },
     /// Replays a recorded run folder headless, with the same commands at the same steps.
     Replay {
         /// A run folder written by `tugsim run` (contains run.json).
@@ -47,17 +52,58 @@ enum Command {
     },
 }
 
+#[derive(Subcommand, Debug)]
+enum Trial {
+    /// Steady pull on a fixed bollard, both units full ahead, towing over the stern.
+    Bollard {
+        /// Tug file (TOML).
+        #[arg(long)]
+        tug: PathBuf,
+        /// One JSON object on stdout instead of text.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Free-running speed at full power ahead.
+    Speed {
+        /// Tug file (TOML).
+        #[arg(long)]
+        tug: PathBuf,
+        /// One JSON object on stdout instead of text.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Steady hull force and moment against drift 0–180° (CSV and PNG).
+    Drift {
+        /// Tug file (TOML).
+        #[arg(long)]
+        tug: PathBuf,
+        /// Speed through the water [kn].
+        #[arg(long)]
+        speed_kn: f64,
+        /// Output folder for drift.csv and drift.png (default runs/drift_<tug>).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// One JSON object on stdout instead of text.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Full ahead to full astern by azimuth rotation: time and distance to stop.
+    CrashStop {
+        /// Tug file (TOML).
+        #[arg(long)]
+        tug: PathBuf,
+        /// One JSON object on stdout instead of text.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
 fn default_out(scenario: &std::path::Path) -> PathBuf {
-    PathBuf::from("runs").join(
-        scenario
-            .file_stem()
-            .map_or_else(|| "run".into(), |s| s.to_string_lossy().to_string()),
-    )
+    PathBuf::from("runs").join(scenario.file_stem().map_or_else(|| "run".into(), |s| s.to_string_lossy().to_string()))
 }
 
 fn has_display() -> bool {
-    std::env::var_os("DISPLAY").is_some_and(|d| !d.is_empty())
-        || std::env::var_os("WAYLAND_DISPLAY").is_some_and(|d| !d.is_empty())
+    std::env::var_os("DISPLAY").is_some_and(|d| !d.is_empty()) || std::env::var_os("WAYLAND_DISPLAY").is_some_and(|d| !d.is_empty())
 }
 
 /// Runs the parsed command line.
@@ -71,12 +117,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
             };
             open_or_headless(&scenario, None)
         }
-        Some(Command::Run {
-            scenario,
-            headless,
-            out,
-            print_peak_memory,
-        }) => {
+        Some(Command::Run { scenario, headless, out, print_peak_memory }) => {
             let code = if headless {
                 let out = out.unwrap_or_else(|| default_out(&scenario));
                 headless::run_scenario(&scenario, &out)
@@ -84,10 +125,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
                 open_or_headless(&scenario, out)
             };
             if print_peak_memory {
-                println!(
-                    "peak_rss_kb {}",
-                    peak_rss_kb().map_or_else(|| "unknown".to_string(), |k| k.to_string())
-                );
+                println!("peak_rss_kb {}", peak_rss_kb().map_or_else(|| "unknown".to_string(), |k| k.to_string()));
             }
             code
         }
@@ -113,24 +151,28 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
             }
         },
         Some(Command::Replay { run_dir, out }) => headless::replay(&run_dir, out.as_deref()),
+        Some(Command::Trial { trial }) => {
+            match trial {
+                Trial::Bollard { tug, json } => trial::bollard(&tug, json)?,
+                Trial::Speed { tug, json } => trial::speed(&tug, json)?,
+                Trial::Drift { tug, speed_kn, out, json } => {
+                    let out = out.unwrap_or_else(|| trial::default_drift_out(&tug));
+                    trial::drift(&tug, speed_kn, &out, json)?
+                }
+                Trial::CrashStop { tug, json } => trial::crash_stop(&tug, json)?,
+            }
+            Ok(ExitCode::SUCCESS)
+        }
     }
 }
 
 fn open_or_headless(scenario: &std::path::Path, out: Option<PathBuf>) -> Result<ExitCode> {
     let out = out.unwrap_or_else(|| default_out(scenario));
     if !has_display() {
-        println!(
-            "no display found (DISPLAY/WAYLAND_DISPLAY unset): running {} headless into {}",
-            scenario.display(),
-            out.display()
-        );
+        println!("no display found (DISPLAY/WAYLAND_DISPLAY unset): running {} headless into {}", scenario.display(), out.display());
         return headless::run_scenario(scenario, &out);
     }
-    println!(
-        "the interactive trainer is not built into this binary yet: running {} headless into {}",
-        scenario.display(),
-        out.display()
-    );
+    println!("the interactive trainer is not built into this binary yet: running {} headless into {}", scenario.display(), out.display());
     headless::run_scenario(scenario, &out)
 }
 

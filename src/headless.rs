@@ -39,10 +39,7 @@ pub fn run_scenario(path: &Path, out_dir: &Path) -> Result<ExitCode> {
     let run = Run::new(&scenario).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
     let record = RunRecord {
         format: "tugsim-run-1".into(),
-        scenario: std::fs::canonicalize(path)
-            .unwrap_or_else(|_| path.to_path_buf())
-            .display()
-            .to_string(),
+        scenario: std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf()).display().to_string(),
         scenario_text: std::fs::read_to_string(path).unwrap_or_default(),
         journal: Vec::new(),
     };
@@ -52,53 +49,28 @@ pub fn run_scenario(path: &Path, out_dir: &Path) -> Result<ExitCode> {
 /// Replays a run folder written by `run`, into `<run>/replay` (or `out_dir`).
 pub fn replay(run_dir: &Path, out_dir: Option<&Path>) -> Result<ExitCode> {
     let rec_path = run_dir.join("run.json");
-    let text = std::fs::read_to_string(&rec_path)
-        .with_context(|| format!("cannot read {}", rec_path.display()))?;
-    let record: RunRecord = serde_json::from_str(&text)
-        .with_context(|| format!("{} is not a tugsim run record", rec_path.display()))?;
+    let text = std::fs::read_to_string(&rec_path).with_context(|| format!("cannot read {}", rec_path.display()))?;
+    let record: RunRecord = serde_json::from_str(&text).with_context(|| format!("{} is not a tugsim run record", rec_path.display()))?;
     let path = PathBuf::from(&record.scenario);
-    let current = std::fs::read_to_string(&path)
-        .with_context(|| format!("cannot read the run's scenario {}", path.display()))?;
+    let current = std::fs::read_to_string(&path).with_context(|| format!("cannot read the run's scenario {}", path.display()))?;
     if current != record.scenario_text {
-        bail!(
-            "the scenario {} changed since the run was recorded; a replay would not be faithful",
-            path.display()
-        );
+        bail!("the scenario {} changed since the run was recorded; a replay would not be faithful", path.display());
     }
     let scenario = load(&path)?;
-    let run = Run::replay(&scenario, &record.journal)
-        .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+    let run = Run::replay(&scenario, &record.journal).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
     let out = out_dir.map_or_else(|| run_dir.join("replay"), Path::to_path_buf);
-    drive(
-        run,
-        &out,
-        RunRecord {
-            journal: Vec::new(),
-            ..record
-        },
-        &scenario,
-    )
+    drive(run, &out, RunRecord { journal: Vec::new(), ..record }, &scenario)
 }
 
-fn drive(
-    mut run: Run,
-    out_dir: &Path,
-    mut record: RunRecord,
-    scenario: &Scenario,
-) -> Result<ExitCode> {
-    std::fs::create_dir_all(out_dir)
-        .with_context(|| format!("cannot create {}", out_dir.display()))?;
+fn drive(mut run: Run, out_dir: &Path, mut record: RunRecord, scenario: &Scenario) -> Result<ExitCode> {
+    std::fs::create_dir_all(out_dir).with_context(|| format!("cannot create {}", out_dir.display()))?;
     let stop = interrupt_flag();
     let header = run.world.channel_names();
     let mut csv = CsvStream::create(&out_dir.join("timeseries.csv"), &header, FLUSH_INTERVAL_S)?;
     let mut log = EventLog::create(&out_dir.join("events.log"))?;
     let mut values = Vec::with_capacity(header.len());
     let write_record = |record: &RunRecord| -> Result<()> {
-        std::fs::write(
-            out_dir.join("run.json"),
-            serde_json::to_string_pretty(record)?,
-        )
-        .context("cannot write run.json")
+        std::fs::write(out_dir.join("run.json"), serde_json::to_string_pretty(record)?).context("cannot write run.json")
     };
     write_record(&record)?;
     run.world.channel_values(&mut values);
@@ -127,21 +99,14 @@ fn drive(
     csv.finish()?;
     let mut summary = run.summary();
     if let Some(e) = &failure {
-        summary.push((
-            "error".into(),
-            tugsim_sim::manoeuvre::SummaryValue::Text(e.to_string()),
-        ));
+        summary.push(("error".into(), tugsim_sim::manoeuvre::SummaryValue::Text(e.to_string())));
     }
     write_summary(&out_dir.join("summary.json"), &summary)?;
     if let Some(e) = failure {
         bail!("{}: the simulation stopped: {e}", scenario.name);
     }
     if stop.load(Ordering::Relaxed) {
-        eprintln!(
-            "interrupted at t = {:.1} s; outputs so far are in {}",
-            run.world.time_s(),
-            out_dir.display()
-        );
+        eprintln!("interrupted at t = {:.1} s; outputs so far are in {}", run.world.time_s(), out_dir.display());
         return Ok(ExitCode::from(130));
     }
     println!(

@@ -8,6 +8,8 @@ mod assets;
 mod cli;
 mod headless;
 mod output;
+mod plot;
+mod trial;
 
 use std::process::ExitCode;
 

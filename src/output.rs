@@ -26,15 +26,9 @@ const BUFFER_LIMIT: usize = 1 << 16;
 impl CsvStream {
     /// Creates the file and writes the header row.
     pub fn create(path: &Path, header: &[String], flush_interval_s: f64) -> Result<Self> {
-        let file =
-            File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
-        let mut s = Self {
-            file,
-            buffer: String::with_capacity(BUFFER_LIMIT + 4096),
-            columns: header.len(),
-            last_flush_s: 0.0,
-            flush_interval_s,
-        };
+        let file = File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
+        let mut s =
+            Self { file, buffer: String::with_capacity(BUFFER_LIMIT + 4096), columns: header.len(), last_flush_s: 0.0, flush_interval_s };
         s.buffer.push_str(&header.join(","));
         s.buffer.push('\n');
         s.write_out()?;
@@ -60,9 +54,7 @@ impl CsvStream {
     }
 
     fn write_out(&mut self) -> Result<()> {
-        self.file
-            .write_all(self.buffer.as_bytes())
-            .context("cannot write the time series")?;
+        self.file.write_all(self.buffer.as_bytes()).context("cannot write the time series")?;
         self.file.flush()?;
         self.buffer.clear();
         Ok(())
@@ -86,13 +78,7 @@ pub fn write_summary(path: &Path, summary: &Summary) -> Result<()> {
 
 /// Looks a number up in a summary.
 pub fn summary_number(summary: &Summary, key: &str) -> Option<f64> {
-    summary.iter().find(|(k, _)| k == key).and_then(|(_, v)| {
-        if let SummaryValue::Number(x) = v {
-            Some(*x)
-        } else {
-            None
-        }
-    })
+    summary.iter().find(|(k, _)| k == key).and_then(|(_, v)| if let SummaryValue::Number(x) = v { Some(*x) } else { None })
 }
 
 /// What a run directory records so it can be replayed: the scenario and the command journal.
@@ -116,11 +102,7 @@ pub struct EventLog {
 impl EventLog {
     /// Creates the log file.
     pub fn create(path: &Path) -> Result<Self> {
-        Ok(Self {
-            out: BufWriter::new(
-                File::create(path).with_context(|| format!("cannot create {}", path.display()))?,
-            ),
-        })
+        Ok(Self { out: BufWriter::new(File::create(path).with_context(|| format!("cannot create {}", path.display()))?) })
     }
 
     /// One event.

@@ -11,9 +11,7 @@ use tugsim_sim::run::Run;
 use tugsim_sim::scenario::read_scenario;
 
 fn scenario(name: &str) -> tugsim_sim::scenario::Scenario {
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../assets/scenarios")
-        .join(name);
+    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../assets/scenarios").join(name);
     read_scenario(&p).expect("scenario")
 }
 
@@ -48,11 +46,7 @@ fn turning_test(c: &mut Criterion) {
         run.step().expect("step");
     }
     let wall = t0.elapsed().as_secs_f64();
-    println!(
-        "real-time factor of the full-scale turning test: {:.0}x ({} s simulated in {wall:.3} s)",
-        s.duration_s / wall,
-        s.duration_s
-    );
+    println!("real-time factor of the full-scale turning test: {:.0}x ({} s simulated in {wall:.3} s)", s.duration_s / wall, s.duration_s);
 }
 
 criterion_group!(benches, tanker_step, turning_test);

@@ -33,21 +33,13 @@ pub struct Body6 {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum BodyError {
     /// M_RB + M_A is not symmetric positive definite.
-    #[error(
-        "the total mass matrix M_RB + M_A is not symmetric positive definite (check mass, gyradii and added mass)"
-    )]
+    #[error("the total mass matrix M_RB + M_A is not symmetric positive definite (check mass, gyradii and added mass)")]
     MassMatrixNotSpd,
 }
 
 impl Body6 {
     /// Assembles the body; `zeta_heave`, `zeta_pitch` are the linear damping ratios.
-    pub fn new(
-        mass: MassProperties,
-        m_a: Mat6,
-        restoring: Restoring,
-        zeta_heave: f64,
-        zeta_pitch: f64,
-    ) -> Result<Self, BodyError> {
+    pub fn new(mass: MassProperties, m_a: Mat6, restoring: Restoring, zeta_heave: f64, zeta_pitch: f64) -> Result<Self, BodyError> {
         let m_rb = mass.rigid_body_matrix();
         let m = add(&m_rb, &m_a);
         if !is_symmetric_positive_definite(&m) {
@@ -56,15 +48,7 @@ impl Body6 {
         let m_inv = inverse(&m).ok_or(BodyError::MassMatrixNotSpd)?;
         let heave_damping = 2.0 * zeta_heave * (restoring.g33_n_m * m[2][2]).max(0.0).sqrt();
         let pitch_damping = 2.0 * zeta_pitch * (restoring.g55_nm * m[4][4]).max(0.0).sqrt();
-        Ok(Self {
-            mass,
-            m_rb,
-            m_a,
-            m_inv,
-            restoring,
-            heave_damping,
-            pitch_damping,
-        })
+        Ok(Self { mass, m_rb, m_a, m_inv, restoring, heave_damping, pitch_damping })
     }
 
     /// Total mass matrix M_RB + M_A.

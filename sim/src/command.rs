@@ -166,22 +166,12 @@ impl Command {
             Command::SetThrottle { vessel, unit, frac } => {
                 format!("{vessel}: unit {unit} throttle {:.0} %", frac * 100.0)
             }
-            Command::SetClutch {
-                vessel,
-                unit,
-                engaged,
-            } => {
-                format!(
-                    "{vessel}: unit {unit} clutch {}",
-                    if *engaged { "in" } else { "out" }
-                )
+            Command::SetClutch { vessel, unit, engaged } => {
+                format!("{vessel}: unit {unit} clutch {}", if *engaged { "in" } else { "out" })
             }
             Command::Winch { line, action } => format!("{line}: winch {action:?}"),
             Command::SetEscortController { vessel, enabled } => {
-                format!(
-                    "{vessel}: escort controller {}",
-                    if *enabled { "on" } else { "off" }
-                )
+                format!("{vessel}: escort controller {}", if *enabled { "on" } else { "off" })
             }
             Command::Fail { fault } => format!("FAULT {}", fault.describe()),
             Command::Restore { fault } => format!("RESTORED {}", fault.describe()),

@@ -35,16 +35,8 @@ impl fmt::Display for Problem {
         match (self.line, self.field.is_empty()) {
             (0, true) => write!(f, "{}: {}", self.file, self.message),
             (0, false) => write!(f, "{}: {}: {}", self.file, self.field, self.message),
-            (_, true) => write!(
-                f,
-                "{}:{}:{}: {}",
-                self.file, self.line, self.column, self.message
-            ),
-            (_, false) => write!(
-                f,
-                "{}:{}:{}: {}: {}",
-                self.file, self.line, self.column, self.field, self.message
-            ),
+            (_, true) => write!(f, "{}:{}:{}: {}", self.file, self.line, self.column, self.message),
+            (_, false) => write!(f, "{}:{}:{}: {}: {}", self.file, self.line, self.column, self.field, self.message),
         }
     }
 }
@@ -68,13 +60,7 @@ impl fmt::Display for Problems {
 impl Problems {
     /// A single whole-file problem.
     pub fn single(file: &str, field: &str, message: impl Into<String>) -> Self {
-        Problems(vec![Problem {
-            file: file.to_string(),
-            line: 0,
-            column: 0,
-            field: field.to_string(),
-            message: message.into(),
-        }])
+        Problems(vec![Problem { file: file.to_string(), line: 0, column: 0, field: field.to_string(), message: message.into() }])
     }
 }
 
@@ -91,8 +77,7 @@ impl Document {
     /// Reads a file from disk.
     pub fn read(path: &Path) -> Result<Self, Problems> {
         let label = path.display().to_string();
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| Problems::single(&label, "", format!("cannot read the file: {e}")))?;
+        let text = std::fs::read_to_string(path).map_err(|e| Problems::single(&label, "", format!("cannot read the file: {e}")))?;
         Ok(Self::from_text(&label, path, text))
     }
 
@@ -100,12 +85,7 @@ impl Document {
     pub fn from_text(label: &str, path: &Path, text: String) -> Self {
         let mut line_starts = vec![0];
         line_starts.extend(text.match_indices('\n').map(|(i, _)| i + 1));
-        Self {
-            label: label.to_string(),
-            path: path.to_path_buf(),
-            text,
-            line_starts,
-        }
+        Self { label: label.to_string(), path: path.to_path_buf(), text, line_starts }
     }
 
     /// The name used in messages.
@@ -121,25 +101,14 @@ impl Document {
     /// Resolves a path written inside this document relative to the document's folder.
     pub fn resolve(&self, relative: &str) -> PathBuf {
         let p = Path::new(relative);
-        if p.is_absolute() {
-            p.to_path_buf()
-        } else {
-            self.path.parent().unwrap_or_else(|| Path::new(".")).join(p)
-        }
+        if p.is_absolute() { p.to_path_buf() } else { self.path.parent().unwrap_or_else(|| Path::new(".")).join(p) }
     }
 
     /// 1-based (line, column) of a byte offset.
     pub fn location(&self, offset: usize) -> (usize, usize) {
         let line = self.line_starts.partition_point(|&s| s <= offset);
-        let start = self
-            .line_starts
-            .get(line.saturating_sub(1))
-            .copied()
-            .unwrap_or(0);
-        let column = self
-            .text
-            .get(start..offset.min(self.text.len()))
-            .map_or(1, |s| s.chars().count() + 1);
+        let start = self.line_starts.get(line.saturating_sub(1)).copied().unwrap_or(0);
+        let column = self.text.get(start..offset.min(self.text.len())).map_or(1, |s| s.chars().count() + 1);
         (line.max(1), column)
     }
 
@@ -188,11 +157,7 @@ impl Diagnostics {
     /// `Ok(value)` when nothing was reported, otherwise all problems.
     pub fn finish<T>(self, value: T) -> Result<T, Problems> {
         let p = self.problems.into_inner();
-        if p.is_empty() {
-            Ok(value)
-        } else {
-            Err(Problems(p))
-        }
+        if p.is_empty() { Ok(value) } else { Err(Problems(p)) }
     }
 }
 
@@ -215,9 +180,7 @@ impl Check {
             Check::Any => None,
             Check::Positive if x <= 0.0 => Some(format!("must be > 0, got {x}")),
             Check::NonNegative if x < 0.0 => Some(format!("must be ≥ 0, got {x}")),
-            Check::Range(lo, hi) if !(lo..=hi).contains(&x) => {
-                Some(format!("must be in [{lo}, {hi}], got {x}"))
-            }
+            Check::Range(lo, hi) if !(lo..=hi).contains(&x) => Some(format!("must be in [{lo}, {hi}], got {x}")),
             _ => None,
         }
     }
@@ -251,10 +214,7 @@ fn unit_of(key: &str) -> Option<&'static str> {
         ("_t", "tonnes-force"),
         ("_kw", "kW"),
     ];
-    UNITS
-        .iter()
-        .find(|(s, _)| key.ends_with(s))
-        .map(|(_, u)| *u)
+    UNITS.iter().find(|(s, _)| key.ends_with(s)).map(|(_, u)| *u)
 }
 
 fn edit_distance(a: &str, b: &str) -> usize {
@@ -263,9 +223,7 @@ fn edit_distance(a: &str, b: &str) -> usize {
     for (i, ca) in a.chars().enumerate() {
         let mut cur = vec![i + 1; b.len() + 1];
         for (j, cb) in b.iter().enumerate() {
-            cur[j + 1] = (prev[j] + usize::from(ca != *cb))
-                .min(prev[j + 1] + 1)
-                .min(cur[j] + 1);
+            cur[j + 1] = (prev[j] + usize::from(ca != *cb)).min(prev[j + 1] + 1).min(cur[j] + 1);
         }
         prev = cur;
     }
@@ -274,18 +232,12 @@ fn edit_distance(a: &str, b: &str) -> usize {
 
 fn number_of(v: &DeValue<'_>) -> Option<f64> {
     match v {
-        DeValue::Integer(i) => i64::from_str_radix(i.as_str(), i.radix())
-            .ok()
-            .map(|x| x as f64),
+        DeValue::Integer(i) => i64::from_str_radix(i.as_str(), i.radix()).ok().map(|x| x as f64),
         DeValue::Float(f) => {
             let s = f.as_str().replace('_', "");
             match s.trim_start_matches(['+', '-']) {
                 "nan" => Some(f64::NAN),
-                "inf" => Some(if s.starts_with('-') {
-                    f64::NEG_INFINITY
-                } else {
-                    f64::INFINITY
-                }),
+                "inf" => Some(if s.starts_with('-') { f64::NEG_INFINITY } else { f64::INFINITY }),
                 _ => s.parse().ok(),
             }
         }
@@ -296,14 +248,7 @@ fn number_of(v: &DeValue<'_>) -> Option<f64> {
 impl<'a> Table<'a> {
     /// The root table of a parsed document.
     pub fn root(doc: &'a Document, diag: &'a Diagnostics, root: &'a Spanned<DeTable<'a>>) -> Self {
-        Self {
-            doc,
-            diag,
-            path: String::new(),
-            span: root.span(),
-            entries: root.get_ref(),
-            used: RefCell::new(Vec::new()),
-        }
+        Self { doc, diag, path: String::new(), span: root.span(), entries: root.get_ref(), used: RefCell::new(Vec::new()) }
     }
 
     /// The document this table belongs to.
@@ -322,22 +267,12 @@ impl<'a> Table<'a> {
     }
 
     fn field(&self, key: &str) -> String {
-        if self.path.is_empty() {
-            key.to_string()
-        } else {
-            format!("{}.{key}", self.path)
-        }
+        if self.path.is_empty() { key.to_string() } else { format!("{}.{key}", self.path) }
     }
 
     fn problem_at(&self, span: Range<usize>, field: String, message: String) {
         let (line, column) = self.doc.location(span.start);
-        self.diag.push(Problem {
-            file: self.doc.label.clone(),
-            line,
-            column,
-            field,
-            message,
-        });
+        self.diag.push(Problem { file: self.doc.label.clone(), line, column, field, message });
     }
 
     /// Reports a problem about `key` (at the key's value if present, else at the table).
@@ -352,10 +287,7 @@ impl<'a> Table<'a> {
     }
 
     fn raw(&self, key: &str) -> Option<&'a Spanned<DeValue<'a>>> {
-        self.entries
-            .iter()
-            .find(|(k, _)| k.get_ref().as_ref() == key)
-            .map(|(_, v)| v)
+        self.entries.iter().find(|(k, _)| k.get_ref().as_ref() == key).map(|(_, v)| v)
     }
 
     fn get(&self, key: &str) -> Option<&'a Spanned<DeValue<'a>>> {
@@ -364,22 +296,14 @@ impl<'a> Table<'a> {
     }
 
     fn missing(&self, key: &str, what: &str) {
-        self.problem_at(
-            self.span.clone(),
-            self.field(key),
-            format!("missing required field (expected {what})"),
-        );
+        self.problem_at(self.span.clone(), self.field(key), format!("missing required field (expected {what})"));
     }
 
     fn expect_number(&self, key: &str, v: &Spanned<DeValue<'a>>, check: Check) -> Option<f64> {
         let unit = unit_of(key).map_or(String::new(), |u| format!(" in {u}"));
         match number_of(v.get_ref()) {
             Some(x) if !x.is_finite() => {
-                self.problem_at(
-                    v.span(),
-                    self.field(key),
-                    format!("expected a finite number{unit}, got {x}"),
-                );
+                self.problem_at(v.span(), self.field(key), format!("expected a finite number{unit}, got {x}"));
                 None
             }
             Some(x) => match check.violated(x) {
@@ -391,16 +315,12 @@ impl<'a> Table<'a> {
             },
             None => {
                 let got = match v.get_ref() {
-                    DeValue::String(s) => format!(
-                        "a string \"{s}\" (write a plain number{unit}; the unit is given by the field name, not by text)"
-                    ),
+                    DeValue::String(s) => {
+                        format!("a string \"{s}\" (write a plain number{unit}; the unit is given by the field name, not by text)")
+                    }
                     other => format!("a {}", other.type_str()),
                 };
-                self.problem_at(
-                    v.span(),
-                    self.field(key),
-                    format!("expected a number{unit}, got {got}"),
-                );
+                self.problem_at(v.span(), self.field(key), format!("expected a number{unit}, got {got}"));
                 None
             }
         }
@@ -411,13 +331,7 @@ impl<'a> Table<'a> {
         match self.get(key) {
             Some(v) => self.expect_number(key, v, check),
             None => {
-                self.missing(
-                    key,
-                    &format!(
-                        "a number{}",
-                        unit_of(key).map_or(String::new(), |u| format!(" in {u}"))
-                    ),
-                );
+                self.missing(key, &format!("a number{}", unit_of(key).map_or(String::new(), |u| format!(" in {u}"))));
                 None
             }
         }
@@ -425,8 +339,7 @@ impl<'a> Table<'a> {
 
     /// An optional number (`None` if absent; absent and invalid are distinguished by the diagnostics).
     pub fn opt_number(&self, key: &str, check: Check) -> Option<f64> {
-        self.get(key)
-            .and_then(|v| self.expect_number(key, v, check))
+        self.get(key).and_then(|v| self.expect_number(key, v, check))
     }
 
     /// A number with a default when absent.
@@ -452,11 +365,7 @@ impl<'a> Table<'a> {
         match v.get_ref() {
             DeValue::String(s) => Some(s.as_ref()),
             other => {
-                self.problem_at(
-                    v.span(),
-                    self.field(key),
-                    format!("expected a string, got a {}", other.type_str()),
-                );
+                self.problem_at(v.span(), self.field(key), format!("expected a string, got a {}", other.type_str()));
                 None
             }
         }
@@ -468,12 +377,7 @@ impl<'a> Table<'a> {
     }
 
     /// A string that must be one of `choices`.
-    pub fn choice(
-        &self,
-        key: &str,
-        choices: &[&'static str],
-        default: Option<&'static str>,
-    ) -> Option<&'static str> {
+    pub fn choice(&self, key: &str, choices: &[&'static str], default: Option<&'static str>) -> Option<&'static str> {
         let s = match (self.opt_string(key), default) {
             (Some(s), _) => s,
             (None, Some(d)) if !self.contains(key) => return Some(d),
@@ -486,13 +390,7 @@ impl<'a> Table<'a> {
         match choices.iter().find(|c| **c == s) {
             Some(c) => Some(c),
             None => {
-                self.report(
-                    key,
-                    format!(
-                        "unknown value \"{s}\"; expected one of: {}",
-                        choices.join(", ")
-                    ),
-                );
+                self.report(key, format!("unknown value \"{s}\"; expected one of: {}", choices.join(", ")));
                 None
             }
         }
@@ -504,11 +402,7 @@ impl<'a> Table<'a> {
             Some(v) => match v.get_ref() {
                 DeValue::Boolean(b) => *b,
                 other => {
-                    self.problem_at(
-                        v.span(),
-                        self.field(key),
-                        format!("expected true or false, got a {}", other.type_str()),
-                    );
+                    self.problem_at(v.span(), self.field(key), format!("expected true or false, got a {}", other.type_str()));
                     default
                 }
             },
@@ -518,20 +412,11 @@ impl<'a> Table<'a> {
 
     fn sub(&self, key: &str, v: &'a Spanned<DeValue<'a>>, path: String) -> Option<Table<'a>> {
         match v.get_ref() {
-            DeValue::Table(t) => Some(Table {
-                doc: self.doc,
-                diag: self.diag,
-                path,
-                span: v.span(),
-                entries: t,
-                used: RefCell::new(Vec::new()),
-            }),
+            DeValue::Table(t) => {
+                Some(Table { doc: self.doc, diag: self.diag, path, span: v.span(), entries: t, used: RefCell::new(Vec::new()) })
+            }
             other => {
-                self.problem_at(
-                    v.span(),
-                    self.field(key),
-                    format!("expected a table, got a {}", other.type_str()),
-                );
+                self.problem_at(v.span(), self.field(key), format!("expected a table, got a {}", other.type_str()));
                 None
             }
         }
@@ -550,28 +435,19 @@ impl<'a> Table<'a> {
 
     /// An optional sub-table.
     pub fn opt_table(&self, key: &str) -> Option<Table<'a>> {
-        self.get(key)
-            .and_then(|v| self.sub(key, v, self.field(key)))
+        self.get(key).and_then(|v| self.sub(key, v, self.field(key)))
     }
 
     /// An array of tables (`[[key]]`); empty when absent.
     pub fn tables(&self, key: &str) -> Vec<Table<'a>> {
         match self.get(key) {
             Some(v) => match v.get_ref() {
-                DeValue::Array(items) => items
-                    .iter()
-                    .enumerate()
-                    .filter_map(|(i, item)| {
-                        self.sub(key, item, format!("{}[{i}]", self.field(key)))
-                    })
-                    .collect(),
+                DeValue::Array(items) => {
+                    items.iter().enumerate().filter_map(|(i, item)| self.sub(key, item, format!("{}[{i}]", self.field(key)))).collect()
+                }
                 DeValue::Table(_) => self.sub(key, v, self.field(key)).into_iter().collect(),
                 other => {
-                    self.problem_at(
-                        v.span(),
-                        self.field(key),
-                        format!("expected an array of tables, got a {}", other.type_str()),
-                    );
+                    self.problem_at(v.span(), self.field(key), format!("expected an array of tables, got a {}", other.type_str()));
                     Vec::new()
                 }
             },
@@ -591,11 +467,7 @@ impl<'a> Table<'a> {
                 Some(out)
             }
             other => {
-                self.problem_at(
-                    v.span(),
-                    self.field(key),
-                    format!("expected an array of numbers, got a {}", other.type_str()),
-                );
+                self.problem_at(v.span(), self.field(key), format!("expected an array of numbers, got a {}", other.type_str()));
                 None
             }
         }
@@ -630,8 +502,7 @@ impl<'a> Table<'a> {
                 self.problem_at(
                     v.span(),
                     self.field(key),
-                    "expected a point [x, y, z] in metres (body frame: x fwd, y stbd, z down)"
-                        .into(),
+                    "expected a point [x, y, z] in metres (body frame: x fwd, y stbd, z down)".into(),
                 );
                 None
             }
@@ -640,17 +511,12 @@ impl<'a> Table<'a> {
 
     /// Marks keys as known without reading them (documentation-only keys such as `source`).
     pub fn allow(&self, keys: &[&str]) {
-        self.used
-            .borrow_mut()
-            .extend(keys.iter().map(|k| k.to_string()));
+        self.used.borrow_mut().extend(keys.iter().map(|k| k.to_string()));
     }
 
     /// All keys of this table, in file order.
     pub fn keys(&self) -> Vec<&'a str> {
-        self.entries
-            .iter()
-            .map(|(k, _)| k.get_ref().as_ref())
-            .collect()
+        self.entries.iter().map(|(k, _)| k.get_ref().as_ref()).collect()
     }
 
     /// Reports every key that was not read. Call after reading all fields.
@@ -700,11 +566,7 @@ mod tests {
         assert_eq!(p.len(), 1);
         assert_eq!(p[0].line, 2);
         assert_eq!(p[0].field, "scenario.duraton_s");
-        assert!(
-            p[0].message.contains("did you mean `duration_s`"),
-            "{}",
-            p[0].message
-        );
+        assert!(p[0].message.contains("did you mean `duration_s`"), "{}", p[0].message);
     }
 
     #[test]

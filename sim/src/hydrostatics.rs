@@ -49,16 +49,9 @@ impl Restoring {
     pub fn righting_lever_m(&self, phi: f64) -> f64 {
         match self.roll {
             RollRestoring::Linear => self.gm_t_m * phi.sin(),
-            RollRestoring::WallSided {
-                bm_t_m,
-                deck_edge_rad,
-            } => {
+            RollRestoring::WallSided { bm_t_m, deck_edge_rad } => {
                 let wall_sided = |f: f64| f.sin() * (self.gm_t_m + 0.5 * bm_t_m * f.tan().powi(2));
-                if phi.abs() <= deck_edge_rad {
-                    wall_sided(phi)
-                } else {
-                    wall_sided(deck_edge_rad) * phi.sin() / deck_edge_rad.sin()
-                }
+                if phi.abs() <= deck_edge_rad { wall_sided(phi) } else { wall_sided(deck_edge_rad) * phi.sin() / deck_edge_rad.sin() }
             }
         }
     }
@@ -110,10 +103,7 @@ mod tests {
             g55_nm: 2.10e8,
             displacement_weight_n: 1025.0 * 9.81 * 884.5,
             gm_t_m: 2.18,
-            roll: RollRestoring::WallSided {
-                bm_t_m: 4.32,
-                deck_edge_rad: 12.6f64.to_radians(),
-            },
+            roll: RollRestoring::WallSided { bm_t_m: 4.32, deck_edge_rad: 12.6f64.to_radians() },
         }
     }
 
@@ -142,11 +132,7 @@ mod tests {
             a[dof] += h;
             b[dof] -= h;
             let d = (r.potential_energy_j(&a) - r.potential_energy_j(&b)) / (2.0 * h);
-            assert!(
-                (d - g[dof]).abs() < 1e-4 * g[dof].abs().max(1.0),
-                "dof {dof}: {d} vs {}",
-                g[dof]
-            );
+            assert!((d - g[dof]).abs() < 1e-4 * g[dof].abs().max(1.0), "dof {dof}: {d} vs {}", g[dof]);
         }
     }
 }

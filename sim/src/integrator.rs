@@ -24,13 +24,7 @@ pub struct Rk4 {
 impl Rk4 {
     /// Buffers for an `n`-dimensional state.
     pub fn new(n: usize) -> Self {
-        Self {
-            k1: vec![0.0; n],
-            k2: vec![0.0; n],
-            k3: vec![0.0; n],
-            k4: vec![0.0; n],
-            tmp: vec![0.0; n],
-        }
+        Self { k1: vec![0.0; n], k2: vec![0.0; n], k3: vec![0.0; n], k4: vec![0.0; n], tmp: vec![0.0; n] }
     }
 
     /// Dimension of the state the buffers were sized for.

@@ -29,11 +29,7 @@ pub fn euler_rates(phi: f64, theta: f64, pqr: DVec3) -> DVec3 {
     let (sf, cf) = phi.sin_cos();
     let (st, ct) = theta.sin_cos();
     let tt = st / ct;
-    DVec3::new(
-        pqr.x + sf * tt * pqr.y + cf * tt * pqr.z,
-        cf * pqr.y - sf * pqr.z,
-        (sf * pqr.y + cf * pqr.z) / ct,
-    )
+    DVec3::new(pqr.x + sf * tt * pqr.y + cf * tt * pqr.z, cf * pqr.y - sf * pqr.z, (sf * pqr.y + cf * pqr.z) / ct)
 }
 
 /// η̇ = J(Θ)·ν (the trigonometric functions are evaluated once for both blocks).
@@ -61,11 +57,7 @@ pub fn euler_from_rotation(r: &DMat3) -> DVec3 {
     let r33 = r.col(2).z;
     let r21 = r.col(0).y;
     let r11 = r.col(0).x;
-    DVec3::new(
-        r32.atan2(r33),
-        (-r31).clamp(-1.0, 1.0).asin(),
-        r21.atan2(r11),
-    )
+    DVec3::new(r32.atan2(r33), (-r31).clamp(-1.0, 1.0).asin(), r21.atan2(r11))
 }
 
 /// Position of a body-fixed point in the NED frame.
@@ -75,8 +67,7 @@ pub fn point_in_world(eta: &Vec6, point_in_body: DVec3) -> DVec3 {
 
 /// NED velocity of a body-fixed point: R·(ν₁ + ν₂ × r).
 pub fn point_velocity_in_world(eta: &Vec6, nu: &Vec6, point_in_body: DVec3) -> DVec3 {
-    let v_body =
-        DVec3::new(nu[0], nu[1], nu[2]) + DVec3::new(nu[3], nu[4], nu[5]).cross(point_in_body);
+    let v_body = DVec3::new(nu[0], nu[1], nu[2]) + DVec3::new(nu[3], nu[4], nu[5]).cross(point_in_body);
     world_from_body(eta[3], eta[4], eta[5]) * v_body
 }
 

@@ -26,6 +26,8 @@ pub mod run;
 pub mod scenario;
 pub mod tanker;
 pub mod towline;
+pub mod trials;
+pub mod tug;
 pub mod units;
 pub mod vessel;
 pub mod world;

@@ -17,11 +17,7 @@ pub const ZERO6: Mat6 = [[0.0; 6]; 6];
 /// Skew-symmetric matrix S(a) with S(a)·b = a × b (Fossen 2011, eq. 2.10).
 pub fn skew(a: DVec3) -> DMat3 {
     // glam matrices are column-major: from_cols(c0, c1, c2).
-    DMat3::from_cols(
-        DVec3::new(0.0, a.z, -a.y),
-        DVec3::new(-a.z, 0.0, a.x),
-        DVec3::new(a.y, -a.x, 0.0),
-    )
+    DMat3::from_cols(DVec3::new(0.0, a.z, -a.y), DVec3::new(-a.z, 0.0, a.x), DVec3::new(a.y, -a.x, 0.0))
 }
 
 /// Element (row, col) of a glam 3×3 matrix.
@@ -76,10 +72,7 @@ pub fn inverse(m: &Mat6) -> Option<Mat6> {
     for (i, row) in inv.iter_mut().enumerate() {
         row[i] = 1.0;
     }
-    let scale = m
-        .iter()
-        .flat_map(|r| r.iter())
-        .fold(0.0_f64, |acc, x| acc.max(x.abs()));
+    let scale = m.iter().flat_map(|r| r.iter()).fold(0.0_f64, |acc, x| acc.max(x.abs()));
     if !(scale.is_finite() && scale > 0.0) {
         return None;
     }
@@ -113,10 +106,7 @@ pub fn inverse(m: &Mat6) -> Option<Mat6> {
 /// True when the matrix is symmetric (to a relative tolerance) and positive definite
 /// (its Cholesky factorisation exists).
 pub fn is_symmetric_positive_definite(m: &Mat6) -> bool {
-    let scale = m
-        .iter()
-        .flat_map(|r| r.iter())
-        .fold(0.0_f64, |acc, x| acc.max(x.abs()));
+    let scale = m.iter().flat_map(|r| r.iter()).fold(0.0_f64, |acc, x| acc.max(x.abs()));
     for r in 0..6 {
         for c in 0..6 {
             if (m[r][c] - m[c][r]).abs() > 1e-9 * scale {

@@ -37,11 +37,7 @@ pub enum SummaryValue {
 
 impl From<f64> for SummaryValue {
     fn from(x: f64) -> Self {
-        if x.is_finite() {
-            SummaryValue::Number(x)
-        } else {
-            SummaryValue::Null
-        }
+        if x.is_finite() { SummaryValue::Number(x) } else { SummaryValue::Null }
     }
 }
 
@@ -109,11 +105,7 @@ impl ManoeuvreSpec {
 
 /// Reads the `[manoeuvre]` table.
 pub fn read_manoeuvre(t: &Table<'_>) -> Option<ManoeuvreSpec> {
-    let kind = t.choice(
-        "kind",
-        &["turning", "zigzag", "coastdown", "roll_decay"],
-        None,
-    )?;
+    let kind = t.choice("kind", &["turning", "zigzag", "coastdown", "roll_decay"], None)?;
     let vessel = t.string("vessel")?.to_string();
     Some(match kind {
         "turning" => ManoeuvreSpec::Turning {
@@ -197,34 +189,19 @@ impl Manoeuvre {
         let vessel = world.vessel_index(spec.vessel())?;
         let lpp_m = world.vessels()[vessel].length_m();
         let start_s = match &spec {
-            ManoeuvreSpec::Turning { start_s, .. }
-            | ManoeuvreSpec::ZigZag { start_s, .. }
-            | ManoeuvreSpec::Coastdown { start_s, .. } => *start_s,
+            ManoeuvreSpec::Turning { start_s, .. } | ManoeuvreSpec::ZigZag { start_s, .. } | ManoeuvreSpec::Coastdown { start_s, .. } => {
+                *start_s
+            }
             ManoeuvreSpec::RollDecay { .. } => 0.0,
         };
         let start_step = (start_s / world.dt_s()).round() as u64;
         let name = spec.vessel().to_string();
         match &spec {
-            ManoeuvreSpec::Turning { rudder_deg, .. }
-            | ManoeuvreSpec::ZigZag { rudder_deg, .. } => {
-                world.submit(
-                    start_step,
-                    Command::SetRudder {
-                        vessel: name,
-                        deg: *rudder_deg,
-                    },
-                );
+            ManoeuvreSpec::Turning { rudder_deg, .. } | ManoeuvreSpec::ZigZag { rudder_deg, .. } => {
+                world.submit(start_step, Command::SetRudder { vessel: name, deg: *rudder_deg });
             }
             ManoeuvreSpec::Coastdown { mode, .. } => {
-                world.submit(
-                    start_step,
-                    Command::Fail {
-                        fault: Fault::TankerPropulsion {
-                            vessel: name,
-                            mode: *mode,
-                        },
-                    },
-                );
+                world.submit(start_step, Command::Fail { fault: Fault::TankerPropulsion { vessel: name, mode: *mode } });
             }
             ManoeuvreSpec::RollDecay { .. } => {}
         }
@@ -263,15 +240,7 @@ impl Manoeuvre {
 
     fn sample(&self, world: &World) -> Sample {
         let x = world.vessel_state(self.vessel);
-        Sample {
-            t: world.time_s(),
-            x: x[0],
-            y: x[1],
-            psi: x[5],
-            phi: x[3],
-            speed: x[6].hypot(x[7]),
-            r: x[11],
-        }
+        Sample { t: world.time_s(), x: x[0], y: x[1], psi: x[5], phi: x[3], speed: x[6].hypot(x[7]), r: x[11] }
     }
 
     /// Observes the world after a step; returns commands for the next step (zig-zag reversals).
@@ -284,20 +253,11 @@ impl Manoeuvre {
         if let (Some(r), Some(p)) = (self.reference, self.previous) {
             if s.t > r.t {
                 match self.spec.clone() {
-                    ManoeuvreSpec::Turning { rudder_deg, .. } => {
-                        self.observe_turning(r, p, s, rudder_deg)
-                    }
-                    ManoeuvreSpec::ZigZag {
-                        rudder_deg,
-                        heading_deg,
-                        vessel,
-                        ..
-                    } => {
+                    ManoeuvreSpec::Turning { rudder_deg, .. } => self.observe_turning(r, p, s, rudder_deg),
+                    ManoeuvreSpec::ZigZag { rudder_deg, heading_deg, vessel, .. } => {
                         out.extend(self.observe_zigzag(r, p, s, rudder_deg, heading_deg, &vessel));
                     }
-                    ManoeuvreSpec::Coastdown {
-                        target_speed_kn, ..
-                    } => self.observe_coastdown(r, p, s, target_speed_kn),
+                    ManoeuvreSpec::Coastdown { target_speed_kn, .. } => self.observe_coastdown(r, p, s, target_speed_kn),
                     ManoeuvreSpec::RollDecay { .. } => self.observe_roll(p, s),
                 }
             }
@@ -311,21 +271,13 @@ impl Manoeuvre {
         let (c, sn) = (r.psi.cos(), r.psi.sin());
         let frame = |q: &Sample| {
             let (dx, dy) = (q.x - r.x, q.y - r.y);
-            (
-                dx * c + dy * sn,
-                side * (-dx * sn + dy * c),
-                side * (q.psi - r.psi),
-            )
+            (dx * c + dy * sn, side * (-dx * sn + dy * c), side * (q.psi - r.psi))
         };
         let (a0, c0, h0) = frame(&p);
         let (a1, c1, h1) = frame(&s);
         self.max_advance = self.max_advance.max(a1);
         let cross = |target: f64| {
-            if h0 < target && h1 >= target {
-                Some((target - h0) / (h1 - h0))
-            } else {
-                None
-            }
+            if h0 < target && h1 >= target { Some((target - h0) / (h1 - h0)) } else { None }
         };
         if let Some(f) = cross(90f64.to_radians()) {
             self.advance = Some(lerp(a0, a1, f));
@@ -346,53 +298,26 @@ impl Manoeuvre {
         }
     }
 
-    fn observe_zigzag(
-        &mut self,
-        r: Sample,
-        _p: Sample,
-        s: Sample,
-        rudder_deg: f64,
-        heading_deg: f64,
-        vessel: &str,
-    ) -> Vec<Command> {
+    fn observe_zigzag(&mut self, r: Sample, _p: Sample, s: Sample, rudder_deg: f64, heading_deg: f64, vessel: &str) -> Vec<Command> {
         let side = if rudder_deg >= 0.0 { 1.0 } else { -1.0 };
         let h = side * (s.psi - r.psi).to_degrees();
         // Phases: 0 = first swing towards +ψ; odd = after a reversal towards −ψ; even ≥ 2 towards +ψ.
         let towards_positive = self.phase % 2 == 0;
         if self.phase > 0 {
             // Track the extreme heading of the swing that follows each reversal.
-            self.extreme = if towards_positive {
-                self.extreme.min(h)
-            } else {
-                self.extreme.max(h)
-            };
+            self.extreme = if towards_positive { self.extreme.min(h) } else { self.extreme.max(h) };
         }
-        let reached = if towards_positive {
-            h >= heading_deg
-        } else {
-            h <= -heading_deg
-        };
+        let reached = if towards_positive { h >= heading_deg } else { h <= -heading_deg };
         if reached && self.overshoots.len() < 8 {
             if self.phase > 0 {
-                let overshoot = if towards_positive {
-                    -heading_deg - self.extreme
-                } else {
-                    self.extreme - heading_deg
-                };
+                let overshoot = if towards_positive { -heading_deg - self.extreme } else { self.extreme - heading_deg };
                 self.overshoots.push(overshoot);
             }
             self.phase += 1;
             self.extreme = h;
             self.reversal_times.push(s.t - r.t);
-            let deg = if self.phase % 2 == 1 {
-                -rudder_deg
-            } else {
-                rudder_deg
-            };
-            return vec![Command::SetRudder {
-                vessel: vessel.to_string(),
-                deg,
-            }];
+            let deg = if self.phase % 2 == 1 { -rudder_deg } else { rudder_deg };
+            return vec![Command::SetRudder { vessel: vessel.to_string(), deg }];
         }
         Vec::new()
     }
@@ -436,51 +361,23 @@ impl Manoeuvre {
                 put("transfer_m", self.transfer.into());
                 put("tactical_diameter_m", self.tactical.into());
                 put("steady_turning_diameter_m", self.steady_diameter.into());
-                put(
-                    "advance_over_lpp",
-                    self.advance.map(|a| a / self.lpp_m).into(),
-                );
-                put(
-                    "tactical_diameter_over_lpp",
-                    self.tactical.map(|a| a / self.lpp_m).into(),
-                );
-                put(
-                    "steady_turning_diameter_over_lpp",
-                    self.steady_diameter.map(|a| a / self.lpp_m).into(),
-                );
+                put("advance_over_lpp", self.advance.map(|a| a / self.lpp_m).into());
+                put("tactical_diameter_over_lpp", self.tactical.map(|a| a / self.lpp_m).into());
+                put("steady_turning_diameter_over_lpp", self.steady_diameter.map(|a| a / self.lpp_m).into());
                 put("max_advance_m", self.max_advance.into());
                 put("time_to_90deg_s", self.time_to_90.into());
                 put("time_to_180deg_s", self.time_to_180.into());
                 put("steady_speed_m_s", self.steady_speed.into());
-                put(
-                    "steady_rate_of_turn_deg_s",
-                    self.steady_rate.map(f64::to_degrees).into(),
-                );
+                put("steady_rate_of_turn_deg_s", self.steady_rate.map(f64::to_degrees).into());
             }
-            ManoeuvreSpec::ZigZag {
-                rudder_deg,
-                heading_deg,
-                ..
-            } => {
+            ManoeuvreSpec::ZigZag { rudder_deg, heading_deg, .. } => {
                 put("manoeuvre", SummaryValue::Text("zigzag".into()));
                 put("rudder_deg", (*rudder_deg).into());
                 put("heading_deg", (*heading_deg).into());
-                put(
-                    "first_overshoot_deg",
-                    self.overshoots.first().copied().into(),
-                );
-                put(
-                    "second_overshoot_deg",
-                    self.overshoots.get(1).copied().into(),
-                );
-                put(
-                    "third_overshoot_deg",
-                    self.overshoots.get(2).copied().into(),
-                );
-                put(
-                    "initial_turning_time_s",
-                    self.reversal_times.first().copied().into(),
-                );
+                put("first_overshoot_deg", self.overshoots.first().copied().into());
+                put("second_overshoot_deg", self.overshoots.get(1).copied().into());
+                put("third_overshoot_deg", self.overshoots.get(2).copied().into());
+                put("initial_turning_time_s", self.reversal_times.first().copied().into());
                 put(
                     "period_s",
                     match (self.reversal_times.first(), self.reversal_times.get(2)) {
@@ -490,40 +387,23 @@ impl Manoeuvre {
                 );
                 put("lpp_m", self.lpp_m.into());
             }
-            ManoeuvreSpec::Coastdown {
-                target_speed_kn, ..
-            } => {
+            ManoeuvreSpec::Coastdown { target_speed_kn, .. } => {
                 let tag = format!("{target_speed_kn}").replace('.', "_");
                 put("manoeuvre", SummaryValue::Text("coastdown".into()));
                 put(&format!("time_to_{tag}kn_s"), self.time_to_target.into());
-                put(
-                    &format!("distance_to_{tag}kn_m"),
-                    self.distance_to_target.into(),
-                );
-                put(
-                    &format!("head_reach_to_{tag}kn_m"),
-                    self.reach_to_target.into(),
-                );
+                put(&format!("distance_to_{tag}kn_m"), self.distance_to_target.into());
+                put(&format!("head_reach_to_{tag}kn_m"), self.reach_to_target.into());
                 put("lpp_m", self.lpp_m.into());
             }
             ManoeuvreSpec::RollDecay { .. } => {
                 put("manoeuvre", SummaryValue::Text("roll_decay".into()));
                 let periods: Vec<f64> = self.up_crossings.windows(2).map(|w| w[1] - w[0]).collect();
-                let period = if periods.is_empty() {
-                    None
-                } else {
-                    Some(periods.iter().sum::<f64>() / periods.len() as f64)
-                };
+                let period = if periods.is_empty() { None } else { Some(periods.iter().sum::<f64>() / periods.len() as f64) };
                 put("roll_period_s", period.into());
                 put("roll_cycles_measured", (periods.len() as f64).into());
                 // Logarithmic decrement between peaks one full period apart (every second extreme).
-                let decrements: Vec<f64> = self
-                    .peaks
-                    .windows(3)
-                    .filter(|w| w[0] > 0.0 && w[2] > 0.0)
-                    .map(|w| (w[0] / w[2]).ln())
-                    .take(3)
-                    .collect();
+                let decrements: Vec<f64> =
+                    self.peaks.windows(3).filter(|w| w[0] > 0.0 && w[2] > 0.0).map(|w| (w[0] / w[2]).ln()).take(3).collect();
                 let zeta = if decrements.is_empty() {
                     None
                 } else {
@@ -531,10 +411,7 @@ impl Manoeuvre {
                     Some(d / (4.0 * std::f64::consts::PI * std::f64::consts::PI + d * d).sqrt())
                 };
                 put("roll_damping_ratio", zeta.into());
-                put(
-                    "first_peak_deg",
-                    self.peaks.first().map(|p| p.to_degrees()).into(),
-                );
+                put("first_peak_deg", self.peaks.first().map(|p| p.to_degrees()).into());
             }
         }
         s

@@ -61,11 +61,7 @@ mod tests {
     use crate::linalg::{is_symmetric_positive_definite, mul_vec};
 
     fn body() -> MassProperties {
-        MassProperties {
-            mass_kg: 3.2e8,
-            cg_m: DVec3::new(11.2, 0.0, 2.2),
-            gyradius_m: DVec3::new(23.2, 80.0, 80.0),
-        }
+        MassProperties { mass_kg: 3.2e8, cg_m: DVec3::new(11.2, 0.0, 2.2), gyradius_m: DVec3::new(23.2, 80.0, 80.0) }
     }
 
     #[test]

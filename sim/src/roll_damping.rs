@@ -110,9 +110,7 @@ pub enum RollDampingError {
     #[error("roll damping table needs at least one speed")]
     EmptySpeedTable,
     /// The speed list of a [`RollDampingTable`] is not strictly increasing.
-    #[error(
-        "roll damping table speeds must be strictly increasing (speeds_m_s[{index}] = {value})"
-    )]
+    #[error("roll damping table speeds must be strictly increasing (speeds_m_s[{index}] = {value})")]
     SpeedsNotIncreasing {
         /// Index of the first speed that is not larger than its predecessor.
         index: usize,
@@ -170,14 +168,7 @@ impl IkedaInput {
     /// `lpp_m`, `beam_m`, `draught_m` (m); `block_coefficient`, `midship_coefficient` (-); `og_m` (m), positive
     /// when the roll axis is below the waterline.
     #[must_use]
-    pub fn new(
-        lpp_m: f64,
-        beam_m: f64,
-        draught_m: f64,
-        block_coefficient: f64,
-        midship_coefficient: f64,
-        og_m: f64,
-    ) -> Self {
+    pub fn new(lpp_m: f64, beam_m: f64, draught_m: f64, block_coefficient: f64, midship_coefficient: f64, og_m: f64) -> Self {
         Self {
             lpp_m,
             beam_m,
@@ -243,8 +234,7 @@ impl IkedaInput {
     /// Factor from nondimensional to dimensional damping, `rho nabla B^2 / sqrt(B/(2g))` (N m s/rad).
     #[must_use]
     pub fn dimensional_factor_n_m_s(&self) -> f64 {
-        self.rho_kg_m3 * self.displacement_m3() * self.beam_m * self.beam_m
-            / (self.beam_m / (2.0 * GRAVITY_M_S2)).sqrt()
+        self.rho_kg_m3 * self.displacement_m3() * self.beam_m * self.beam_m / (self.beam_m / (2.0 * GRAVITY_M_S2)).sqrt()
     }
 
     /// Checks that every field is finite and in its physical domain (not the regression's validity range).
@@ -298,11 +288,7 @@ pub struct IkedaResult {
 /// # Errors
 /// [`RollDampingError`] for non-finite or out-of-domain inputs (see [`IkedaInput::validate`]) and for a
 /// non-positive frequency or amplitude. Inputs outside the regression's validity range only add warnings.
-pub fn simplified_ikeda(
-    input: &IkedaInput,
-    omega_rad_s: f64,
-    roll_amplitude_rad: f64,
-) -> Result<IkedaResult, RollDampingError> {
+pub fn simplified_ikeda(input: &IkedaInput, omega_rad_s: f64, roll_amplitude_rad: f64) -> Result<IkedaResult, RollDampingError> {
     let (mut result, limits) = evaluate(input, omega_rad_s, roll_amplitude_rad)?;
     limits.describe(input, &mut result.warnings);
     Ok(result)
@@ -324,16 +310,11 @@ impl SpeedLimits {
     fn describe(&self, input: &IkedaInput, warnings: &mut Vec<String>) {
         let speed = input.speed_m_s;
         if let Some(ratio) = self.ratio_capped_from {
-            warnings.push(format!(
-                "wave damping speed ratio B_W/B_W0 = {ratio} at U = {speed} m/s capped at {}",
-                input.wave_speed_ratio_cap
-            ));
+            warnings
+                .push(format!("wave damping speed ratio B_W/B_W0 = {ratio} at U = {speed} m/s capped at {}", input.wave_speed_ratio_cap));
         }
         if let Some(hat) = self.hat_capped_from {
-            warnings.push(format!(
-                "wave damping at U = {speed} m/s, B^_W = {hat}, capped at {}",
-                input.wave_damping_hat_cap
-            ));
+            warnings.push(format!("wave damping at U = {speed} m/s, B^_W = {hat}, capped at {}", input.wave_damping_hat_cap));
         }
         if self.eddy_clamped {
             warnings.push(format!(
@@ -345,11 +326,7 @@ impl SpeedLimits {
 }
 
 /// [`simplified_ikeda`] with the validity warnings only and the applied speed-term limits returned apart.
-fn evaluate(
-    input: &IkedaInput,
-    omega_rad_s: f64,
-    roll_amplitude_rad: f64,
-) -> Result<(IkedaResult, SpeedLimits), RollDampingError> {
+fn evaluate(input: &IkedaInput, omega_rad_s: f64, roll_amplitude_rad: f64) -> Result<(IkedaResult, SpeedLimits), RollDampingError> {
     input.validate()?;
     positive("omega_rad_s", omega_rad_s)?;
     positive("roll_amplitude_rad", roll_amplitude_rad)?;
@@ -384,43 +361,21 @@ fn evaluate(
     check_range(&mut warnings, "block coefficient C_b", cb, 0.5, 0.85);
     check_range(&mut warnings, "B/d", bd, 2.5, 4.5);
     check_range(&mut warnings, "OG/d", ogd, -1.5, 0.2);
-    check_range(
-        &mut warnings,
-        "omega_hat = omega*sqrt(B/(2g))",
-        omega_hat,
-        0.0,
-        1.0,
-    );
+    check_range(&mut warnings, "omega_hat = omega*sqrt(B/(2g))", omega_hat, 0.0, 1.0);
     if bkl > 0.0 {
         check_range(&mut warnings, "bilge keel height/B", bbkb, 0.01, 0.06);
         check_range(&mut warnings, "bilge keel length/L", lbkl, 0.05, 0.4);
     } else if bkb > 0.0 {
-        warnings.push(
-            "bilge keel height is given but its length is zero: no bilge-keel damping".to_owned(),
-        );
+        warnings.push("bilge keel height is given but its length is zero: no bilge-keel damping".to_owned());
     }
     if lpp / beam > 100.0 {
         warnings.push(format!("L/B = {} is above 100", lpp / beam));
     }
 
-    let friction_hat = friction_component(
-        bd,
-        beam,
-        cb,
-        draft,
-        input.kinematic_viscosity_m2_s,
-        lpp,
-        ogd,
-        omega_rad_s,
-        phi_deg,
-    );
+    let friction_hat = friction_component(bd, beam, cb, draft, input.kinematic_viscosity_m2_s, lpp, ogd, omega_rad_s, phi_deg);
     let wave_hat_0 = wave_zero_speed_component(bd, cb, cmid, ogd, omega_hat);
     let eddy_hat_0 = eddy_zero_speed_component(bd, cb, cmid, ogd, omega_hat, phi_deg);
-    let bilge_keel_hat = if lbkl == 0.0 {
-        0.0
-    } else {
-        bilge_keel_component(bbkb, bd, cb, cmid, lbkl, ogd, omega_hat, phi_deg)
-    };
+    let bilge_keel_hat = if lbkl == 0.0 { 0.0 } else { bilge_keel_component(bbkb, bd, cb, cmid, lbkl, ogd, omega_hat, phi_deg) };
 
     let (mut wave_hat, mut eddy_hat, mut hull_lift_hat) = (wave_hat_0, eddy_hat_0, 0.0);
     let mut limits = SpeedLimits::default();
@@ -502,12 +457,7 @@ impl RollDamping {
 ///
 /// # Errors
 /// As [`simplified_ikeda`], and [`RollDampingError::EqualAmplitudes`] when the two amplitudes are equal.
-pub fn fit_linear_quadratic(
-    input: &IkedaInput,
-    omega_rad_s: f64,
-    phi_1_rad: f64,
-    phi_2_rad: f64,
-) -> Result<RollDamping, RollDampingError> {
+pub fn fit_linear_quadratic(input: &IkedaInput, omega_rad_s: f64, phi_1_rad: f64, phi_2_rad: f64) -> Result<RollDamping, RollDampingError> {
     fit(input, omega_rad_s, phi_1_rad, phi_2_rad).map(|(damping, _, _)| damping)
 }
 
@@ -529,10 +479,7 @@ fn fit(
     let (b_1, b_2) = (at_1.b44_n_m_s, at_2.b44_n_m_s);
     let b2_n_m_s2 = (b_2 - b_1) / (EQ_LIN_FACTOR * omega_rad_s * (phi_2_rad - phi_1_rad));
     let b1_n_m_s = b_1 - EQ_LIN_FACTOR * omega_rad_s * phi_1_rad * b2_n_m_s2;
-    let damping = RollDamping {
-        b1_n_m_s,
-        b2_n_m_s2,
-    };
+    let damping = RollDamping { b1_n_m_s, b2_n_m_s2 };
     Ok((damping, at_1.warnings, limits))
 }
 
@@ -570,18 +517,8 @@ impl RollDampingTable {
     ///
     /// # Errors
     /// As [`fit_linear_quadratic`], and for an empty or not strictly increasing speed list.
-    pub fn new(
-        input: &IkedaInput,
-        omega_rad_s: f64,
-        speeds_m_s: &[f64],
-    ) -> Result<Self, RollDampingError> {
-        Self::with_amplitudes(
-            input,
-            omega_rad_s,
-            Self::DEFAULT_PHI_1_RAD,
-            Self::DEFAULT_PHI_2_RAD,
-            speeds_m_s,
-        )
+    pub fn new(input: &IkedaInput, omega_rad_s: f64, speeds_m_s: &[f64]) -> Result<Self, RollDampingError> {
+        Self::with_amplitudes(input, omega_rad_s, Self::DEFAULT_PHI_1_RAD, Self::DEFAULT_PHI_2_RAD, speeds_m_s)
     }
 
     /// Table on `n_nodes` (>= 2) uniformly spaced speeds from 0 to `max_speed_m_s` (m/s) (e.g. 1.2 times the
@@ -589,17 +526,10 @@ impl RollDampingTable {
     ///
     /// # Errors
     /// As [`Self::new`]; `max_speed_m_s` must be finite and > 0.
-    pub fn uniform(
-        input: &IkedaInput,
-        omega_rad_s: f64,
-        max_speed_m_s: f64,
-        n_nodes: usize,
-    ) -> Result<Self, RollDampingError> {
+    pub fn uniform(input: &IkedaInput, omega_rad_s: f64, max_speed_m_s: f64, n_nodes: usize) -> Result<Self, RollDampingError> {
         positive("max_speed_m_s", max_speed_m_s)?;
         let n = n_nodes.max(2);
-        let speeds: Vec<f64> = (0..n)
-            .map(|i| max_speed_m_s * i as f64 / (n - 1) as f64)
-            .collect();
+        let speeds: Vec<f64> = (0..n).map(|i| max_speed_m_s * i as f64 / (n - 1) as f64).collect();
         Self::new(input, omega_rad_s, &speeds)
     }
 
@@ -628,19 +558,14 @@ impl RollDampingTable {
         // Speeds at which the ratio cap, the B^_W cap and the eddy clamp bound.
         let mut bound: [Vec<f64>; 3] = Default::default();
         for &speed in speeds_m_s {
-            let (damping, node_warnings, limits) =
-                fit(&input.with_speed(speed), omega_rad_s, phi_1_rad, phi_2_rad)?;
+            let (damping, node_warnings, limits) = fit(&input.with_speed(speed), omega_rad_s, phi_1_rad, phi_2_rad)?;
             nodes.push(damping);
             for w in node_warnings {
                 if !warnings.contains(&w) {
                     warnings.push(w);
                 }
             }
-            let flags = [
-                limits.ratio_capped_from.is_some(),
-                limits.hat_capped_from.is_some(),
-                limits.eddy_clamped,
-            ];
+            let flags = [limits.ratio_capped_from.is_some(), limits.hat_capped_from.is_some(), limits.eddy_clamped];
             for (speeds, flag) in bound.iter_mut().zip(flags) {
                 if flag {
                     speeds.push(speed);
@@ -648,23 +573,13 @@ impl RollDampingTable {
             }
         }
         let what = [
-            format!(
-                "wave damping speed ratio cap B_W/B_W0 <= {}",
-                input.wave_speed_ratio_cap
-            ),
+            format!("wave damping speed ratio cap B_W/B_W0 <= {}", input.wave_speed_ratio_cap),
             format!("wave damping cap B^_W <= {}", input.wave_damping_hat_cap),
-            format!(
-                "eddy damping clamp at 0 (speed_terms_scale {})",
-                input.speed_terms_scale
-            ),
+            format!("eddy damping clamp at 0 (speed_terms_scale {})", input.speed_terms_scale),
         ];
         for (what, speeds) in what.iter().zip(&bound) {
             if let (Some(first), Some(last)) = (speeds.first(), speeds.last()) {
-                warnings.push(format!(
-                    "{what} binds at {} of {} table speeds ({first} to {last} m/s)",
-                    speeds.len(),
-                    speeds_m_s.len()
-                ));
+                warnings.push(format!("{what} binds at {} of {} table speeds ({first} to {last} m/s)", speeds.len(), speeds_m_s.len()));
             }
         }
         Ok(Self {
@@ -687,10 +602,7 @@ impl RollDampingTable {
         let s = &self.speeds_m_s;
         let n = s.len();
         if a.is_nan() {
-            return RollDamping {
-                b1_n_m_s: f64::NAN,
-                b2_n_m_s2: f64::NAN,
-            };
+            return RollDamping { b1_n_m_s: f64::NAN, b2_n_m_s2: f64::NAN };
         }
         if n == 1 || a <= s[0] {
             return self.nodes[0];
@@ -705,10 +617,7 @@ impl RollDampingTable {
         };
         let t = (a - s[i]) / (s[i + 1] - s[i]);
         let (lo, hi) = (self.nodes[i], self.nodes[i + 1]);
-        RollDamping {
-            b1_n_m_s: lo.b1_n_m_s + t * (hi.b1_n_m_s - lo.b1_n_m_s),
-            b2_n_m_s2: lo.b2_n_m_s2 + t * (hi.b2_n_m_s2 - lo.b2_n_m_s2),
-        }
+        RollDamping { b1_n_m_s: lo.b1_n_m_s + t * (hi.b1_n_m_s - lo.b1_n_m_s), b2_n_m_s2: lo.b2_n_m_s2 + t * (hi.b2_n_m_s2 - lo.b2_n_m_s2) }
     }
 
     /// Node speeds (m/s).
@@ -751,53 +660,31 @@ fn uniform_inv_step(speeds: &[f64]) -> Option<f64> {
     }
     let step = (speeds[n - 1] - speeds[0]) / (n - 1) as f64;
     let tol = 1e-9 * speeds[n - 1].abs().max(step);
-    speeds
-        .iter()
-        .enumerate()
-        .all(|(i, &s)| (s - (speeds[0] + step * i as f64)).abs() <= tol)
-        .then_some(1.0 / step)
+    speeds.iter().enumerate().all(|(i, &s)| (s - (speeds[0] + step * i as f64)).abs() <= tol).then_some(1.0 / step)
 }
 
 fn finite(field: &'static str, value: f64) -> Result<(), RollDampingError> {
-    if value.is_finite() {
-        Ok(())
-    } else {
-        Err(RollDampingError::NonFinite { field, value })
-    }
+    if value.is_finite() { Ok(()) } else { Err(RollDampingError::NonFinite { field, value }) }
 }
 
 fn positive(field: &'static str, value: f64) -> Result<(), RollDampingError> {
     finite(field, value)?;
-    if value > 0.0 {
-        Ok(())
-    } else {
-        Err(RollDampingError::NonPositive { field, value })
-    }
+    if value > 0.0 { Ok(()) } else { Err(RollDampingError::NonPositive { field, value }) }
 }
 
 fn non_negative(field: &'static str, value: f64) -> Result<(), RollDampingError> {
     finite(field, value)?;
-    if value >= 0.0 {
-        Ok(())
-    } else {
-        Err(RollDampingError::Negative { field, value })
-    }
+    if value >= 0.0 { Ok(()) } else { Err(RollDampingError::Negative { field, value }) }
 }
 
 fn positive_or_infinite(field: &'static str, value: f64) -> Result<(), RollDampingError> {
-    if value == f64::INFINITY {
-        Ok(())
-    } else {
-        positive(field, value)
-    }
+    if value == f64::INFINITY { Ok(()) } else { positive(field, value) }
 }
 
 /// Adds a warning when `value` is outside `[lo, hi]` by more than the reference code's tolerance.
 fn check_range(warnings: &mut Vec<String>, name: &str, value: f64, lo: f64, hi: f64) {
     if value - lo < -RANGE_TOLERANCE || hi - value < -RANGE_TOLERANCE {
-        warnings.push(format!(
-            "{name} = {value} is outside the method's validity range {lo} to {hi}"
-        ));
+        warnings.push(format!("{name} = {value} is outside the method's validity range {lo} to {hi}"));
     }
 }
 
@@ -808,17 +695,7 @@ fn check_range(warnings: &mut Vec<String>, name: &str, value: f64, lo: f64, hi: 
 
 /// Friction `B^_F` (Kato). `phi` in degrees. The density cancels.
 #[allow(clippy::too_many_arguments)]
-fn friction_component(
-    bd: f64,
-    brth: f64,
-    cb: f64,
-    draft: f64,
-    kvc: f64,
-    lpp: f64,
-    ogd: f64,
-    omega: f64,
-    phi: f64,
-) -> f64 {
+fn friction_component(bd: f64, brth: f64, cb: f64, draft: f64, kvc: f64, lpp: f64, ogd: f64, omega: f64, phi: f64) -> f64 {
     let tw = 2.0 * PI / omega;
     let rf = draft * ((0.887 + 0.145 * cb) * (1.7 + cb * bd) - 2.0 * ogd) / PI;
     let sf = lpp * (1.75 * draft + cb * brth);
@@ -837,18 +714,10 @@ fn wave_zero_speed_component(bd: f64, cb: f64, cmid: f64, ogd: f64, omegahat: f6
     let a111 = -0.002222 * x1.powf(3.0) + 0.040871 * x1.powf(2.0) - 0.286866 * x1 + 0.599424;
     let a112 = 0.010185 * x1.powf(3.0) - 0.161176 * x1.powf(2.0) + 0.904989 * x1 - 1.641389;
     let a113 = -0.015422 * x1.powf(3.0) + 0.220371 * x1.powf(2.0) - 1.084987 * x1 + 1.834167;
-    let a121 = -0.0628667 * x1.powf(4.0) + 0.4989259 * x1.powf(3.0) + 0.52735 * x1.powf(2.0)
-        - 10.7918672 * x1
-        + 16.616327;
-    let a122 = 0.1140667 * x1.powf(4.0) - 0.8108963 * x1.powf(3.0) - 2.2186833 * x1.powf(2.0)
-        + 25.1269741 * x1
-        - 37.7729778;
-    let a123 = -0.0589333 * x1.powf(4.0) + 0.2639704 * x1.powf(3.0) + 3.1949667 * x1.powf(2.0)
-        - 21.8126569 * x1
-        + 31.4113508;
-    let a124 = 0.0107667 * x1.powf(4.0) + 0.0018704 * x1.powf(3.0) - 1.2494083 * x1.powf(2.0)
-        + 6.9427931 * x1
-        - 10.2018992;
+    let a121 = -0.0628667 * x1.powf(4.0) + 0.4989259 * x1.powf(3.0) + 0.52735 * x1.powf(2.0) - 10.7918672 * x1 + 16.616327;
+    let a122 = 0.1140667 * x1.powf(4.0) - 0.8108963 * x1.powf(3.0) - 2.2186833 * x1.powf(2.0) + 25.1269741 * x1 - 37.7729778;
+    let a123 = -0.0589333 * x1.powf(4.0) + 0.2639704 * x1.powf(3.0) + 3.1949667 * x1.powf(2.0) - 21.8126569 * x1 + 31.4113508;
+    let a124 = 0.0107667 * x1.powf(4.0) + 0.0018704 * x1.powf(3.0) - 1.2494083 * x1.powf(2.0) + 6.9427931 * x1 - 10.2018992;
     let a131 = 0.192207 * x1.powf(3.0) - 2.787462 * x1.powf(2.0) + 12.507855 * x1 - 14.764856;
     let a132 = -0.350563 * x1.powf(3.0) + 5.222348 * x1.powf(2.0) - 23.974852 * x1 + 29.007851;
     let a133 = 0.237096 * x1.powf(3.0) - 3.535062 * x1.powf(2.0) + 16.368376 * x1 - 20.539908;
@@ -867,46 +736,35 @@ fn wave_zero_speed_component(bd: f64, cb: f64, cmid: f64, ogd: f64, omegahat: f6
     let aa1 = (aa11 * x3 + aa12) * (1.0 - x4) + 1.0;
     let a1 = (a11 * x4.powf(2.0) + a12 * x4 + a13) * aa1;
     let a2 = -1.402 * x4.powf(3.0) + 7.189 * x4.powf(2.0) - 10.993 * x4 + 9.45;
-    let a31 = -7686.0287 * x2.powf(6.0) + 30131.5678 * x2.powf(5.0) - 49048.9664 * x2.powf(4.0)
-        + 42480.7709 * x2.powf(3.0)
+    let a31 = -7686.0287 * x2.powf(6.0) + 30131.5678 * x2.powf(5.0) - 49048.9664 * x2.powf(4.0) + 42480.7709 * x2.powf(3.0)
         - 20665.147 * x2.powf(2.0)
         + 5355.2035 * x2
         - 577.8827;
-    let a32 = 61639.9103 * x2.powf(6.0) - 241201.0598 * x2.powf(5.0) + 392579.5937 * x2.powf(4.0)
-        - 340629.4699 * x2.powf(3.0)
+    let a32 = 61639.9103 * x2.powf(6.0) - 241201.0598 * x2.powf(5.0) + 392579.5937 * x2.powf(4.0) - 340629.4699 * x2.powf(3.0)
         + 166348.6917 * x2.powf(2.0)
         - 43358.7938 * x2
         + 4714.7918;
-    let a33 = -130677.4903 * x2.powf(6.0) + 507996.2604 * x2.powf(5.0) - 826728.7127 * x2.powf(4.0)
-        + 722677.104 * x2.powf(3.0)
+    let a33 = -130677.4903 * x2.powf(6.0) + 507996.2604 * x2.powf(5.0) - 826728.7127 * x2.powf(4.0) + 722677.104 * x2.powf(3.0)
         - 358360.7392 * x2.powf(2.0)
         + 95501.4948 * x2
         - 10682.8619;
-    let a34 = -110034.6584 * x2.powf(6.0) + 446051.22 * x2.powf(5.0) - 724186.4643 * x2.powf(4.0)
-        + 599411.9264 * x2.powf(3.0)
+    let a34 = -110034.6584 * x2.powf(6.0) + 446051.22 * x2.powf(5.0) - 724186.4643 * x2.powf(4.0) + 599411.9264 * x2.powf(3.0)
         - 264294.7189 * x2.powf(2.0)
         + 58039.7328 * x2
         - 4774.6414;
-    let a35 = 709672.0656 * x2.powf(6.0) - 2803850.2395 * x2.powf(5.0)
-        + 4553780.5017 * x2.powf(4.0)
-        - 3888378.9905 * x2.powf(3.0)
+    let a35 = 709672.0656 * x2.powf(6.0) - 2803850.2395 * x2.powf(5.0) + 4553780.5017 * x2.powf(4.0) - 3888378.9905 * x2.powf(3.0)
         + 1839829.259 * x2.powf(2.0)
         - 457313.6939 * x2
         + 46600.823;
-    let a36 = -822735.9289 * x2.powf(6.0) + 3238899.7308 * x2.powf(5.0)
-        - 5256636.5472 * x2.powf(4.0)
-        + 4500543.147 * x2.powf(3.0)
+    let a36 = -822735.9289 * x2.powf(6.0) + 3238899.7308 * x2.powf(5.0) - 5256636.5472 * x2.powf(4.0) + 4500543.147 * x2.powf(3.0)
         - 2143487.3508 * x2.powf(2.0)
         + 538548.1194 * x2
         - 55751.1528;
-    let a37 = 299122.8727 * x2.powf(6.0) - 1175773.1606 * x2.powf(5.0)
-        + 1907356.1357 * x2.powf(4.0)
-        - 1634256.8172 * x2.powf(3.0)
+    let a37 = 299122.8727 * x2.powf(6.0) - 1175773.1606 * x2.powf(5.0) + 1907356.1357 * x2.powf(4.0) - 1634256.8172 * x2.powf(3.0)
         + 780020.9393 * x2.powf(2.0)
         - 196679.7143 * x2
         + 20467.0904;
-    let aa311 = (-17.102 * x2.powf(3.0) + 41.495 * x2.powf(2.0) - 33.234 * x2 + 8.8007) * x4
-        + 36.566 * x2.powf(3.0)
+    let aa311 = (-17.102 * x2.powf(3.0) + 41.495 * x2.powf(2.0) - 33.234 * x2 + 8.8007) * x4 + 36.566 * x2.powf(3.0)
         - 89.203 * x2.powf(2.0)
         + 71.8 * x2
         - 18.108;
@@ -914,8 +772,7 @@ fn wave_zero_speed_component(bd: f64, cb: f64, cmid: f64, ogd: f64, omegahat: f6
     let aa32 = -0.0727 * x1.powf(2.0) + 0.7 * x1 - 1.2818;
     let xx4 = x4 - aa32;
     let aa3 = aa31
-        * (-1.05584 * xx4.powf(9.0) + 12.688 * xx4.powf(8.0) - 63.70534 * xx4.powf(7.0)
-            + 172.84571 * xx4.powf(6.0)
+        * (-1.05584 * xx4.powf(9.0) + 12.688 * xx4.powf(8.0) - 63.70534 * xx4.powf(7.0) + 172.84571 * xx4.powf(6.0)
             - 274.05701 * xx4.powf(5.0)
             + 257.68705 * xx4.powf(4.0)
             - 141.40915 * xx4.powf(3.0)
@@ -924,37 +781,17 @@ fn wave_zero_speed_component(bd: f64, cb: f64, cmid: f64, ogd: f64, omegahat: f6
             - 0.0495 * x1.powf(2.0)
             + 0.4518 * x1
             - 0.61655);
-    let a3 = a31 * x4.powf(6.0)
-        + a32 * x4.powf(5.0)
-        + a33 * x4.powf(4.0)
-        + a34 * x4.powf(3.0)
-        + a35 * x4.powf(2.0)
-        + a36 * x4
-        + a37
-        + aa3;
+    let a3 = a31 * x4.powf(6.0) + a32 * x4.powf(5.0) + a33 * x4.powf(4.0) + a34 * x4.powf(3.0) + a35 * x4.powf(2.0) + a36 * x4 + a37 + aa3;
     a1 / x5 * (-a2 * (x5.ln() - a3).powf(2.0) / 1.44).exp()
 }
 
 /// Eddy damping at zero speed `B^_E0`. `phi` in degrees.
-fn eddy_zero_speed_component(
-    bd: f64,
-    cb: f64,
-    cmid: f64,
-    ogd: f64,
-    omegahat: f64,
-    phi: f64,
-) -> f64 {
+fn eddy_zero_speed_component(bd: f64, cb: f64, cmid: f64, ogd: f64, omegahat: f64, phi: f64) -> f64 {
     let fe1 = (-0.0182 * cb + 0.0155) * (bd - 1.8).powf(3.0);
-    let fe2 = -79.414 * cb.powf(4.0) + 215.695 * cb.powf(3.0) - 215.883 * cb.powf(2.0)
-        + 93.894 * cb
-        - 14.848;
+    let fe2 = -79.414 * cb.powf(4.0) + 215.695 * cb.powf(3.0) - 215.883 * cb.powf(2.0) + 93.894 * cb - 14.848;
     let ae = fe1 + fe2;
-    let be1 = (3.98 * cb - 5.1525)
-        * (-0.2 * bd + 1.6)
-        * ogd
-        * ((0.9717 * cb.powf(2.0) - 1.55 * cb + 0.723) * ogd + 0.04567 * cb + 0.9408);
-    let be2 =
-        (0.25 * ogd + 0.95) * ogd - 219.2 * cb.powf(3.0) + 443.7 * cb.powf(2.0) - 283.3 * cb + 59.6;
+    let be1 = (3.98 * cb - 5.1525) * (-0.2 * bd + 1.6) * ogd * ((0.9717 * cb.powf(2.0) - 1.55 * cb + 0.723) * ogd + 0.04567 * cb + 0.9408);
+    let be2 = (0.25 * ogd + 0.95) * ogd - 219.2 * cb.powf(3.0) + 443.7 * cb.powf(2.0) - 283.3 * cb + 59.6;
     let be3 = -15.0 * cb * bd + 46.5 * cb + 11.2 * bd - 28.6;
     let cr = ae * (be1 + be2 * cmid.powf(be3)).exp();
     4.0 * omegahat * phi * PI / 180.0 / (3.0 * PI * cb * bd.powf(3.0)) * cr
@@ -962,23 +799,12 @@ fn eddy_zero_speed_component(
 
 /// Bilge-keel damping `B^_BK` for a non-zero bilge-keel length. `phi` in degrees.
 #[allow(clippy::too_many_arguments)]
-fn bilge_keel_component(
-    bbkb: f64,
-    bd: f64,
-    cb: f64,
-    cmid: f64,
-    lbkl: f64,
-    ogd: f64,
-    omegahat: f64,
-    phi: f64,
-) -> f64 {
+fn bilge_keel_component(bbkb: f64, bd: f64, cb: f64, cmid: f64, lbkl: f64, ogd: f64, omegahat: f64, phi: f64) -> f64 {
     let fbk1 = (-0.3651 * cb + 0.3907) * (bd - 2.83).powf(2.0) - 2.21 * cb + 2.632;
     let fbk2 = 0.00255 * phi.powf(2.0) + 0.122 * phi + 0.4794;
-    let fbk3 = (-0.8913 * bbkb.powf(2.0) - 0.0733 * bbkb) * lbkl.powf(2.0)
-        + (5.2857 * bbkb.powf(2.0) - 0.01185 * bbkb + 0.00189) * lbkl;
+    let fbk3 = (-0.8913 * bbkb.powf(2.0) - 0.0733 * bbkb) * lbkl.powf(2.0) + (5.2857 * bbkb.powf(2.0) - 0.01185 * bbkb + 0.00189) * lbkl;
     let abk = fbk1 * fbk2 * fbk3;
-    let bbk1 =
-        (5.0 * bbkb + 0.3 * bd - 0.2 * lbkl + 0.00125 * phi.powf(2.0) - 0.0425 * phi - 1.86) * ogd;
+    let bbk1 = (5.0 * bbkb + 0.3 * bd - 0.2 * lbkl + 0.00125 * phi.powf(2.0) - 0.0425 * phi - 1.86) * ogd;
     let bbk2 = -15.0 * bbkb + 1.2 * cb - 0.1 * bd - 0.0657 * ogd.powf(2.0) + 0.0586 * ogd + 1.6164;
     let bbk3 = 2.5 * ogd + 15.75;
     abk * (bbk1 + bbk2 * cmid.powf(bbk3)).exp() * omegahat
@@ -992,10 +818,7 @@ fn wave_speed_ratio(w: f64, v: f64, d: f64) -> f64 {
     let a1 = 1.0 + zeta_d.powf(-1.2) * (-2.0 * zeta_d).exp();
     let a2 = 0.5 + zeta_d.powf(-1.0) * (-2.0 * zeta_d).exp();
     let b = 20.0 * 0.3;
-    0.5 * (a2
-        + 1.0
-        + (a2 - 1.0) * (20.0 * tau - b).tanh()
-        + (2.0 * a1 - a2 - 1.0) * (-150.0 * (tau - 0.25).powf(2.0)).exp())
+    0.5 * (a2 + 1.0 + (a2 - 1.0) * (20.0 * tau - b).tanh() + (2.0 * a1 - a2 - 1.0) * (-150.0 * (tau - 0.25).powf(2.0)).exp())
 }
 
 /// Hull-lift damping `B^_L` (Journee & Adegeest), nondimensionalised with `disp` (m^3). The density cancels.
@@ -1004,14 +827,7 @@ fn hull_lift_component(v: f64, b: f64, d: f64, og: f64, l: f64, c_mid: f64, disp
     let lr = 0.5 * d;
     let k = 106.0 * (c_mid - 0.91).powf(2.0) - 700.0 * (c_mid - 0.91).powf(3.0);
     let kn = 2.0 * PI * d / l + k * (4.1 * b / l - 0.045);
-    let b44l_per_rho = 1.0 / 2.0
-        * v
-        * l
-        * d
-        * kn
-        * lo
-        * lr
-        * (1.0 - 1.4 * og / lr + 0.7 * og.powf(2.0) / (lo * lr));
+    let b44l_per_rho = 1.0 / 2.0 * v * l * d * kn * lo * lr * (1.0 - 1.4 * og / lr + 0.7 * og.powf(2.0) / (lo * lr));
     b44l_per_rho * ((b / (2.0 * GRAVITY_M_S2)).sqrt() / (disp * b.powf(2.0)))
 }
 
@@ -1132,28 +948,13 @@ mod tests {
         (actual - expected).abs() <= rel * expected.abs() + 1e-18
     }
 
-    fn check_against_reference(
-        name: &str,
-        input: &IkedaInput,
-        omega: f64,
-        reference: &[[f64; 6]; 3],
-    ) {
+    fn check_against_reference(name: &str, input: &IkedaInput, omega: f64, reference: &[[f64; 6]; 3]) {
         for (phi_deg, row) in AMPLITUDES_DEG.iter().zip(reference) {
             let r = simplified_ikeda(input, omega, deg(*phi_deg)).unwrap();
-            let got = [
-                r.b44_hat,
-                r.friction_hat,
-                r.wave_hat,
-                r.eddy_hat,
-                r.bilge_keel_hat,
-                r.hull_lift_hat,
-            ];
+            let got = [r.b44_hat, r.friction_hat, r.wave_hat, r.eddy_hat, r.bilge_keel_hat, r.hull_lift_hat];
             let labels = ["B44", "friction", "wave", "eddy", "bilge keel", "hull lift"];
             for ((label, g), e) in labels.iter().zip(got).zip(row) {
-                assert!(
-                    close(g, *e, 1e-9),
-                    "{name}, phi {phi_deg} deg, {label}: got {g:e}, reference {e:e}"
-                );
+                assert!(close(g, *e, 1e-9), "{name}, phi {phi_deg} deg, {label}: got {g:e}, reference {e:e}");
             }
         }
     }
@@ -1180,19 +981,10 @@ mod tests {
         let at_10kn = tug().with_speed(10.0 * KN);
         check_against_reference("tug 10 kn", &at_10kn, omega_tug(), &TUG_10KN);
         let r = simplified_ikeda(&at_10kn, omega_tug(), deg(10.0)).unwrap();
-        assert!(
-            r.warnings.iter().any(|w| w.contains("capped at 0.005")),
-            "{:?}",
-            r.warnings
-        );
+        assert!(r.warnings.iter().any(|w| w.contains("capped at 0.005")), "{:?}", r.warnings);
 
         let no_caps = at_10kn.with_wave_caps(f64::INFINITY, f64::INFINITY);
-        check_against_reference(
-            "tug 10 kn, no caps",
-            &no_caps,
-            omega_tug(),
-            &TUG_10KN_NOCAPS,
-        );
+        check_against_reference("tug 10 kn, no caps", &no_caps, omega_tug(), &TUG_10KN_NOCAPS);
     }
 
     #[test]
@@ -1204,16 +996,10 @@ mod tests {
 
     #[test]
     fn wave_speed_ratio_cap_matches_reference() {
-        let capped = kvlcc2()
-            .with_speed(12.0)
-            .with_wave_caps(12.0, f64::INFINITY);
+        let capped = kvlcc2().with_speed(12.0).with_wave_caps(12.0, f64::INFINITY);
         check_against_reference("KVLCC2 ratio cap", &capped, 0.2, &KVLCC2_W0P2_RATIO_CAP);
         let r = simplified_ikeda(&capped, 0.2, deg(10.0)).unwrap();
-        assert!(
-            r.warnings.iter().any(|w| w.contains("B_W/B_W0")),
-            "{:?}",
-            r.warnings
-        );
+        assert!(r.warnings.iter().any(|w| w.contains("B_W/B_W0")), "{:?}", r.warnings);
         let free = capped.with_wave_caps(f64::INFINITY, f64::INFINITY);
         check_against_reference("KVLCC2 no caps", &free, 0.2, &KVLCC2_W0P2_NOCAPS);
     }
@@ -1234,48 +1020,25 @@ mod tests {
         fat.block_coefficient = 0.9;
         let r = simplified_ikeda(&fat, omega_kvlcc2(), deg(10.0)).unwrap();
         assert!(r.b44_hat.is_finite());
-        assert!(
-            r.warnings.iter().any(|w| w.contains("C_b")),
-            "{:?}",
-            r.warnings
-        );
+        assert!(r.warnings.iter().any(|w| w.contains("C_b")), "{:?}", r.warnings);
 
         let r = simplified_ikeda(&kvlcc2(), 1.0, deg(10.0)).unwrap();
-        assert!(
-            r.warnings.iter().any(|w| w.contains("omega_hat")),
-            "{:?}",
-            r.warnings
-        );
+        assert!(r.warnings.iter().any(|w| w.contains("omega_hat")), "{:?}", r.warnings);
 
         let r = simplified_ikeda(&tug_bk(), omega_tug(), deg(10.0)).unwrap();
         assert!(r.warnings.is_empty(), "{:?}", r.warnings);
         let small_keel = tug().with_bilge_keels(9.15, 0.05);
         let r = simplified_ikeda(&small_keel, omega_tug(), deg(10.0)).unwrap();
-        assert!(
-            r.warnings.iter().any(|w| w.contains("bilge keel height")),
-            "{:?}",
-            r.warnings
-        );
+        assert!(r.warnings.iter().any(|w| w.contains("bilge keel height")), "{:?}", r.warnings);
     }
 
     /// Kato's laminar skin-friction roll damping, written independently of the module:
     /// `B_F = 0.787 rho S_f r_f^2 sqrt(omega nu)`, where 0.787 is `4/(3 pi) * 1.328 * sqrt(2 pi / 3.22)`.
     fn kato_friction_hat(input: &IkedaInput, omega: f64, kato_constant: f64) -> f64 {
-        let (l, b, d, cb, og) = (
-            input.lpp_m,
-            input.beam_m,
-            input.draught_m,
-            input.block_coefficient,
-            input.og_m,
-        );
+        let (l, b, d, cb, og) = (input.lpp_m, input.beam_m, input.draught_m, input.block_coefficient, input.og_m);
         let s_f = l * (1.75 * d + cb * b);
         let r_f = ((0.887 + 0.145 * cb) * (1.7 * d + cb * b) - 2.0 * og) / PI;
-        let b_f = kato_constant
-            * input.rho_kg_m3
-            * s_f
-            * r_f
-            * r_f
-            * (omega * input.kinematic_viscosity_m2_s).sqrt();
+        let b_f = kato_constant * input.rho_kg_m3 * s_f * r_f * r_f * (omega * input.kinematic_viscosity_m2_s).sqrt();
         let nabla = l * b * d * cb;
         b_f / (input.rho_kg_m3 * nabla * b * b) * (b / (2.0 * G)).sqrt()
     }
@@ -1283,20 +1046,11 @@ mod tests {
     #[test]
     fn friction_equals_kato_closed_form() {
         let exact = 4.0 / (3.0 * PI) * 1.328 * (2.0 * PI / 3.22).sqrt();
-        for (input, omega) in [
-            (kvlcc2(), omega_kvlcc2()),
-            (tug(), omega_tug()),
-            (tug_bk(), 0.6),
-        ] {
+        for (input, omega) in [(kvlcc2(), omega_kvlcc2()), (tug(), omega_tug()), (tug_bk(), 0.6)] {
             for phi in [2.0, 5.0, 10.0, 25.0] {
                 let r = simplified_ikeda(&input, omega, deg(phi)).unwrap();
                 let kato = kato_friction_hat(&input, omega, exact);
-                assert!(
-                    close(r.friction_hat, kato, 1e-12),
-                    "{} vs {}",
-                    r.friction_hat,
-                    kato
-                );
+                assert!(close(r.friction_hat, kato, 1e-12), "{} vs {}", r.friction_hat, kato);
                 let rounded = kato_friction_hat(&input, omega, 0.787);
                 assert!(close(r.friction_hat, rounded, 5e-4));
                 // No speed correction of friction in the method.
@@ -1311,18 +1065,11 @@ mod tests {
         for (input, omega) in [(kvlcc2(), omega_kvlcc2()), (tug(), omega_tug())] {
             let at_rest = simplified_ikeda(&input, omega, deg(10.0)).unwrap();
             assert_eq!(at_rest.hull_lift_hat, 0.0);
-            let lift = |u: f64| {
-                simplified_ikeda(&input.with_speed(u), omega, deg(10.0))
-                    .unwrap()
-                    .hull_lift_hat
-            };
+            let lift = |u: f64| simplified_ikeda(&input.with_speed(u), omega, deg(10.0)).unwrap().hull_lift_hat;
             let mut previous = 0.0;
             for u in [0.5, 1.0, 2.0, 4.0, 8.0] {
                 let l = lift(u);
-                assert!(
-                    l > previous,
-                    "hull lift must grow with speed: {l} at {u} m/s"
-                );
+                assert!(l > previous, "hull lift must grow with speed: {l} at {u} m/s");
                 assert!(close(l, lift(1.0) * u, 1e-12));
                 previous = l;
             }
@@ -1335,10 +1082,7 @@ mod tests {
             let lo = simplified_ikeda(&input, omega_kvlcc2(), deg(5.0)).unwrap();
             let hi = simplified_ikeda(&input, omega_kvlcc2(), deg(15.0)).unwrap();
             assert!(hi.b44_hat > lo.b44_hat && hi.eddy_hat > lo.eddy_hat);
-            assert!(
-                close(hi.eddy_hat, 3.0 * lo.eddy_hat, 1e-12),
-                "eddy is proportional to phi_a"
-            );
+            assert!(close(hi.eddy_hat, 3.0 * lo.eddy_hat, 1e-12), "eddy is proportional to phi_a");
             let fit = fit_linear_quadratic(&input, omega_kvlcc2(), deg(5.0), deg(15.0)).unwrap();
             assert!(fit.b1_n_m_s > 0.0 && fit.b2_n_m_s2 > 0.0, "{fit:?}");
         }
@@ -1355,8 +1099,7 @@ mod tests {
         let nabla = 320.0 * 58.0 * 20.8 * 0.81;
         let expected = r.b44_hat * 1025.0 * nabla * 58.0 * 58.0 / (58.0 / (2.0 * G)).sqrt();
         assert!(close(r.b44_n_m_s, expected, 1e-12));
-        let fresh =
-            simplified_ikeda(&input.with_water(1000.0, NU), omega_kvlcc2(), deg(10.0)).unwrap();
+        let fresh = simplified_ikeda(&input.with_water(1000.0, NU), omega_kvlcc2(), deg(10.0)).unwrap();
         assert_eq!(fresh.b44_hat, r.b44_hat);
         assert!(close(fresh.b44_n_m_s, r.b44_n_m_s * 1000.0 / 1025.0, 1e-12));
     }
@@ -1372,20 +1115,11 @@ mod tests {
         assert_eq!(off.hull_lift_hat, 0.0);
         let half = kvlcc2().with_speed(15.5 * KN).with_speed_terms_scale(0.5);
         let half = simplified_ikeda(&half, omega, deg(10.0)).unwrap();
-        assert!(close(
-            half.b44_hat,
-            0.5 * (at_rest.b44_hat + full.b44_hat),
-            1e-12
-        ));
+        assert!(close(half.b44_hat, 0.5 * (at_rest.b44_hat + full.b44_hat), 1e-12));
         let overdone = kvlcc2().with_speed(15.5 * KN).with_speed_terms_scale(2.0);
         let overdone = simplified_ikeda(&overdone, omega, deg(10.0)).unwrap();
         assert_eq!(overdone.eddy_hat, 0.0);
-        assert!(
-            overdone
-                .warnings
-                .iter()
-                .any(|w| w.contains("eddy damping negative"))
-        );
+        assert!(overdone.warnings.iter().any(|w| w.contains("eddy damping negative")));
     }
 
     #[test]
@@ -1409,23 +1143,11 @@ mod tests {
         // Against the reference numbers directly (tug with bilge keels, where the law is not exact).
         let factor = tug_bk().dimensional_factor_n_m_s();
         let fit = fit_linear_quadratic(&tug_bk(), omega_tug(), deg(5.0), deg(15.0)).unwrap();
-        assert!(close(
-            fit.equivalent_linear_n_m_s(omega_tug(), deg(5.0)),
-            TUG_BK_0KN[0][0] * factor,
-            1e-9
-        ));
-        assert!(close(
-            fit.equivalent_linear_n_m_s(omega_tug(), deg(15.0)),
-            TUG_BK_0KN[2][0] * factor,
-            1e-9
-        ));
+        assert!(close(fit.equivalent_linear_n_m_s(omega_tug(), deg(5.0)), TUG_BK_0KN[0][0] * factor, 1e-9));
+        assert!(close(fit.equivalent_linear_n_m_s(omega_tug(), deg(15.0)), TUG_BK_0KN[2][0] * factor, 1e-9));
         // The 10 deg point is not fitted; the linear-quadratic law stays within 10 % of the method there.
         let mid = fit.equivalent_linear_n_m_s(omega_tug(), deg(10.0));
-        assert!(
-            close(mid, TUG_BK_0KN[1][0] * factor, 0.1),
-            "{mid} vs {}",
-            TUG_BK_0KN[1][0] * factor
-        );
+        assert!(close(mid, TUG_BK_0KN[1][0] * factor, 0.1), "{mid} vs {}", TUG_BK_0KN[1][0] * factor);
     }
 
     #[test]
@@ -1436,17 +1158,13 @@ mod tests {
         assert!(close(a.b1_n_m_s, b.b1_n_m_s, 1e-9) && close(a.b2_n_m_s2, b.b2_n_m_s2, 1e-9));
         // B2 is the eddy part alone: B_E = (8/(3 pi)) omega phi_a B2.
         let r = simplified_ikeda(&input, omega_kvlcc2(), deg(10.0)).unwrap();
-        let b2 = r.eddy_hat * input.dimensional_factor_n_m_s()
-            / (EQ_LIN_FACTOR * omega_kvlcc2() * deg(10.0));
+        let b2 = r.eddy_hat * input.dimensional_factor_n_m_s() / (EQ_LIN_FACTOR * omega_kvlcc2() * deg(10.0));
         assert!(close(a.b2_n_m_s2, b2, 1e-9));
     }
 
     #[test]
     fn damping_moment_opposes_roll_rate() {
-        let d = RollDamping {
-            b1_n_m_s: 2.0e9,
-            b2_n_m_s2: 5.0e10,
-        };
+        let d = RollDamping { b1_n_m_s: 2.0e9, b2_n_m_s2: 5.0e10 };
         assert_eq!(d.moment_n_m(0.0), 0.0);
         assert_eq!(d.moment_n_m(0.1), -(2.0e9 * 0.1 + 5.0e10 * 0.1 * 0.1));
         assert_eq!(d.moment_n_m(-0.1), -d.moment_n_m(0.1));
@@ -1474,16 +1192,8 @@ mod tests {
                 if i + 1 < s.len() {
                     let mid = table.at_speed(0.5 * (u + s[i + 1]));
                     let (lo, hi) = (table.nodes()[i], table.nodes()[i + 1]);
-                    assert!(close(
-                        mid.b1_n_m_s,
-                        0.5 * (lo.b1_n_m_s + hi.b1_n_m_s),
-                        1e-12
-                    ));
-                    assert!(close(
-                        mid.b2_n_m_s2,
-                        0.5 * (lo.b2_n_m_s2 + hi.b2_n_m_s2),
-                        1e-12
-                    ));
+                    assert!(close(mid.b1_n_m_s, 0.5 * (lo.b1_n_m_s + hi.b1_n_m_s), 1e-12));
+                    assert!(close(mid.b2_n_m_s2, 0.5 * (lo.b2_n_m_s2 + hi.b2_n_m_s2), 1e-12));
                 }
             }
             let last = *table.nodes().last().unwrap();
@@ -1493,25 +1203,12 @@ mod tests {
         }
         // A 0.2 m/s grid follows the method to a few per cent between its nodes.
         for u in [0.3, 1.1, 2.5, 2.9, 3.3, 4.7] {
-            let direct =
-                fit_linear_quadratic(&tug().with_speed(u), omega, deg(5.0), deg(15.0)).unwrap();
+            let direct = fit_linear_quadratic(&tug().with_speed(u), omega, deg(5.0), deg(15.0)).unwrap();
             let t = uniform.at_speed(u);
-            assert!(
-                close(t.b1_n_m_s, direct.b1_n_m_s, 0.05),
-                "{u}: {t:?} vs {direct:?}"
-            );
+            assert!(close(t.b1_n_m_s, direct.b1_n_m_s, 0.05), "{u}: {t:?} vs {direct:?}");
         }
-        let caps: Vec<_> = uniform
-            .warnings()
-            .iter()
-            .filter(|w| w.contains("B^_W <= 0.005"))
-            .collect();
-        assert_eq!(
-            caps.len(),
-            1,
-            "one summary line for the B^_W cap: {:?}",
-            uniform.warnings()
-        );
+        let caps: Vec<_> = uniform.warnings().iter().filter(|w| w.contains("B^_W <= 0.005")).collect();
+        assert_eq!(caps.len(), 1, "one summary line for the B^_W cap: {:?}", uniform.warnings());
         let mut sspa = kvlcc2();
         sspa.midship_coefficient = 0.995;
         let table = RollDampingTable::uniform(&sspa, omega_kvlcc2(), 9.6, 5).unwrap();
@@ -1541,12 +1238,8 @@ mod tests {
             ("bilge_keel_height_m", |i| i.bilge_keel_height_m = f64::NAN),
             ("speed_m_s", |i| i.speed_m_s = -1.0),
             ("rho_kg_m3", |i| i.rho_kg_m3 = 0.0),
-            ("kinematic_viscosity_m2_s", |i| {
-                i.kinematic_viscosity_m2_s = -1e-6
-            }),
-            ("wave_speed_ratio_cap", |i| {
-                i.wave_speed_ratio_cap = f64::NAN
-            }),
+            ("kinematic_viscosity_m2_s", |i| i.kinematic_viscosity_m2_s = -1e-6),
+            ("wave_speed_ratio_cap", |i| i.wave_speed_ratio_cap = f64::NAN),
             ("wave_damping_hat_cap", |i| i.wave_damping_hat_cap = 0.0),
             ("speed_terms_scale", |i| i.speed_terms_scale = -0.5),
         ];
@@ -1565,20 +1258,11 @@ mod tests {
             fit_linear_quadratic(&kvlcc2(), omega, deg(5.0), deg(5.0)),
             Err(RollDampingError::EqualAmplitudes { phi_rad: deg(5.0) })
         );
-        assert_eq!(
-            field_of(fit_linear_quadratic(&kvlcc2(), omega, -0.1, 0.2).unwrap_err()),
-            "phi_1_rad"
-        );
-        assert_eq!(
-            RollDampingTable::new(&kvlcc2(), omega, &[]),
-            Err(RollDampingError::EmptySpeedTable)
-        );
+        assert_eq!(field_of(fit_linear_quadratic(&kvlcc2(), omega, -0.1, 0.2).unwrap_err()), "phi_1_rad");
+        assert_eq!(RollDampingTable::new(&kvlcc2(), omega, &[]), Err(RollDampingError::EmptySpeedTable));
         assert_eq!(
             RollDampingTable::new(&kvlcc2(), omega, &[0.0, 2.0, 2.0]),
-            Err(RollDampingError::SpeedsNotIncreasing {
-                index: 2,
-                value: 2.0
-            })
+            Err(RollDampingError::SpeedsNotIncreasing { index: 2, value: 2.0 })
         );
         let e = RollDampingTable::new(&kvlcc2(), omega, &[-1.0, 2.0]).unwrap_err();
         assert_eq!(field_of(e), "speeds_m_s");

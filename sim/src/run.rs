@@ -21,10 +21,7 @@ impl Run {
     /// Starts a scenario: builds the world, schedules its events and its manoeuvre's commands.
     pub fn new(scenario: &Scenario) -> Result<Self, BuildError> {
         let mut world = scenario.build_world()?;
-        let manoeuvre = scenario
-            .manoeuvre
-            .clone()
-            .and_then(|m| Manoeuvre::new(m, &mut world));
+        let manoeuvre = scenario.manoeuvre.clone().and_then(|m| Manoeuvre::new(m, &mut world));
         Ok(Self::assemble(scenario, world, manoeuvre, true))
     }
 
@@ -45,12 +42,7 @@ impl Run {
         Ok(Self::assemble(scenario, world, manoeuvre, false))
     }
 
-    fn assemble(
-        scenario: &Scenario,
-        world: World,
-        manoeuvre: Option<Manoeuvre>,
-        drive: bool,
-    ) -> Self {
+    fn assemble(scenario: &Scenario, world: World, manoeuvre: Option<Manoeuvre>, drive: bool) -> Self {
         let output_every = ((scenario.output_interval_s / scenario.dt_s).round() as u64).max(1);
         Self {
             world,
@@ -95,10 +87,7 @@ impl Run {
     /// The run summary: general keys, then the manoeuvre's quantities.
     pub fn summary(&self) -> Summary {
         let mut s: Summary = vec![
-            (
-                "scenario".into(),
-                SummaryValue::Text(self.scenario_name.clone()),
-            ),
+            ("scenario".into(), SummaryValue::Text(self.scenario_name.clone())),
             ("simulated_s".into(), self.world.time_s().into()),
             ("steps".into(), (self.world.step_index() as f64).into()),
             ("completed".into(), SummaryValue::Bool(self.done())),

@@ -115,13 +115,7 @@ pub fn read_scenario(path: &Path) -> Result<Scenario, Problems> {
     let scenario = read(&root);
     root.finish();
     let scenario = diag.finish(scenario)?;
-    scenario.ok_or_else(|| {
-        Problems::single(
-            &doc.label().to_string(),
-            "",
-            "the scenario could not be read",
-        )
-    })
+    scenario.ok_or_else(|| Problems::single(&doc.label().to_string(), "", "the scenario could not be read"))
 }
 
 fn read(root: &Table<'_>) -> Option<Scenario> {
@@ -136,10 +130,7 @@ fn read(root: &Table<'_>) -> Option<Scenario> {
             let out_dt = s.number_or("output_interval_s", 1.0, Check::Positive);
             if let (Some(d), Some(dt)) = (duration, dt) {
                 if dt > d {
-                    s.report(
-                        "dt_s",
-                        format!("the step ({dt} s) is longer than the run ({d} s)"),
-                    );
+                    s.report("dt_s", format!("the step ({dt} s) is longer than the run ({d} s)"));
                 }
             }
             (name, duration, dt, out_dt)
@@ -157,14 +148,8 @@ fn read(root: &Table<'_>) -> Option<Scenario> {
     let mut vessels = Vec::new();
     for vt in vessel_tables {
         if let Some(v) = read_vessel(&vt) {
-            if vessels
-                .iter()
-                .any(|o: &VesselSpec| o.vessel.name == v.vessel.name)
-            {
-                vt.report(
-                    "name",
-                    format!("two vessels are named \"{}\"", v.vessel.name),
-                );
+            if vessels.iter().any(|o: &VesselSpec| o.vessel.name == v.vessel.name) {
+                vt.report("name", format!("two vessels are named \"{}\"", v.vessel.name));
             }
             vessels.push(v);
         }
@@ -187,25 +172,14 @@ fn read(root: &Table<'_>) -> Option<Scenario> {
         let spec = crate::manoeuvre::read_manoeuvre(&m);
         if let Some(spec) = &spec {
             if !vessels.iter().any(|v| v.vessel.name == spec.vessel()) {
-                m.report(
-                    "vessel",
-                    format!("no vessel named \"{}\" in this scenario", spec.vessel()),
-                );
+                m.report("vessel", format!("no vessel named \"{}\" in this scenario", spec.vessel()));
             }
         }
         m.finish();
         spec
     });
 
-    Some(Scenario {
-        name: name?.to_string(),
-        duration_s: duration?,
-        dt_s: dt?,
-        output_interval_s: out_dt,
-        vessels,
-        events,
-        manoeuvre,
-    })
+    Some(Scenario { name: name?.to_string(), duration_s: duration?, dt_s: dt?, output_interval_s: out_dt, vessels, events, manoeuvre })
 }
 
 fn check_target(t: &Table<'_>, c: &Command, vessels: &[VesselSpec]) {
@@ -218,18 +192,13 @@ fn check_target(t: &Table<'_>, c: &Command, vessels: &[VesselSpec]) {
         | Command::SetClutch { vessel, .. }
         | Command::SetEscortController { vessel, .. } => vessel,
         Command::Fail { fault } | Command::Restore { fault } => match fault {
-            Fault::TankerPropulsion { vessel, .. }
-            | Fault::TankerSteering { vessel }
-            | Fault::TugEngine { vessel, .. } => vessel,
+            Fault::TankerPropulsion { vessel, .. } | Fault::TankerSteering { vessel } | Fault::TugEngine { vessel, .. } => vessel,
             Fault::WinchBrake { .. } | Fault::TowlineBreak { .. } => return,
         },
         Command::Winch { .. } => return,
     };
     if !vessels.iter().any(|v| &v.vessel.name == name) {
-        t.report(
-            "vessel",
-            format!("no vessel named \"{name}\" in this scenario"),
-        );
+        t.report("vessel", format!("no vessel named \"{name}\" in this scenario"));
     }
 }
 
@@ -243,110 +212,71 @@ fn read_vessel(vt: &Table<'_>) -> Option<VesselSpec> {
     });
     let file = file?;
     let path = vt.document().resolve(file);
-    let doc = match Document::read(&path) {
-        Ok(d) => d,
-        Err(_) => {
-            vt.report(
-                "file",
-                format!(
-                    "cannot read the vessel file {} (looked for {})",
-                    file,
-                    path.display()
-                ),
-            );
-            return None;
-        }
-    };
-    let tree = match doc.parse() {
-        Ok(t) => t,
+    if !path.is_file() {
+        vt.report("file", format!("cannot read the vessel file {} (looked for {})", file, path.display()));
+        return None;
+    }
+    let model = match read_vessel_file(&path) {
+        Ok(m) => Some(m),
         Err(p) => {
             vt.diagnostics().extend(p);
-            return None;
-        }
-    };
-    let vdiag = Diagnostics::new();
-    let vroot = Table::root(&doc, &vdiag, &tree);
-    let kind = vroot.opt_table("vessel").and_then(|v| {
-        let k = v.choice("kind", &["mmg_tanker"], None);
-        k
-    });
-    let model = match kind {
-        Some("mmg_tanker") => read_tanker(&vroot).map(|t| VesselModel::Tanker(Box::new(t))),
-        _ => {
-            vroot.report("vessel.kind", "expected kind = \"mmg_tanker\"");
             None
         }
     };
-    vroot.finish();
-    if let Err(p) = vdiag.finish(()) {
-        vt.diagnostics().extend(p);
-        return None;
-    }
-    Some(VesselSpec {
-        vessel: Vessel {
-            name: name?.to_string(),
-            model: model?,
-        },
-        initial: initial?,
-    })
+    Some(VesselSpec { vessel: Vessel { name: name?.to_string(), model: model? }, initial: initial? })
+}
+
+/// Reads a vessel file (tanker or tug) on its own, reporting every problem.
+pub fn read_vessel_file(path: &Path) -> Result<VesselModel, Problems> {
+    let doc = Document::read(path)?;
+    let tree = doc.parse()?;
+    let diag = Diagnostics::new();
+    let root = Table::root(&doc, &diag, &tree);
+    let kind = root.opt_table("vessel").and_then(|v| v.choice("kind", &["mmg_tanker", "asd_tug"], None));
+    let model = match kind {
+        Some("mmg_tanker") => read_tanker(&root).map(|t| VesselModel::Tanker(Box::new(t))),
+        Some("asd_tug") => crate::tug::read_tug(&root).map(|t| VesselModel::Tug(Box::new(t))),
+        _ => {
+            root.report("vessel.kind", "expected kind = \"mmg_tanker\" or \"asd_tug\"");
+            None
+        }
+    };
+    root.finish();
+    let model = diag.finish(model)?;
+    model.ok_or_else(|| Problems::single(doc.label(), "", "the vessel file could not be read"))
 }
 
 fn read_initial(t: &Table<'_>) -> Option<InitialState> {
-    let position = t
-        .opt_numbers("position_m", Check::Any)
-        .unwrap_or_else(|| vec![0.0, 0.0]);
+    let position = t.opt_numbers("position_m", Check::Any).unwrap_or_else(|| vec![0.0, 0.0]);
     if position.len() != 2 {
         t.report("position_m", "expected [north, east] in metres");
     }
     let speed = match (t.contains("speed_kn"), t.contains("speed_m_s")) {
         (true, true) => {
-            t.report(
-                "speed_m_s",
-                "give the initial speed once: speed_kn or speed_m_s",
-            );
+            t.report("speed_m_s", "give the initial speed once: speed_kn or speed_m_s");
             None
         }
-        (true, false) => t
-            .number("speed_kn", Check::Range(-20.0, 30.0))
-            .map(crate::units::kn_to_m_s),
+        (true, false) => t.number("speed_kn", Check::Range(-20.0, 30.0)).map(crate::units::kn_to_m_s),
         (false, true) => t.number("speed_m_s", Check::Range(-10.0, 15.0)),
         (false, false) => Some(0.0),
     };
     let propeller = match (t.contains("propeller"), t.contains("propeller_rpm")) {
         (true, true) => {
-            t.report(
-                "propeller_rpm",
-                "give either propeller = \"self_propulsion\" or propeller_rpm, not both",
-            );
+            t.report("propeller_rpm", "give either propeller = \"self_propulsion\" or propeller_rpm, not both");
             None
         }
-        (true, false) => t
-            .choice("propeller", &["self_propulsion"], None)
-            .map(|_| PropellerStart::SelfPropulsion),
-        (false, true) => t
-            .number("propeller_rpm", Check::Range(-500.0, 3000.0))
-            .map(PropellerStart::Rpm),
+        (true, false) => t.choice("propeller", &["self_propulsion"], None).map(|_| PropellerStart::SelfPropulsion),
+        (false, true) => t.number("propeller_rpm", Check::Range(-500.0, 3000.0)).map(PropellerStart::Rpm),
         (false, false) => Some(PropellerStart::Rpm(0.0)),
     };
     Some(InitialState {
-        position_m: [
-            position.first().copied().unwrap_or(0.0),
-            position.get(1).copied().unwrap_or(0.0),
-        ],
-        heading_rad: t
-            .number_or("heading_deg", 0.0, Check::Range(-360.0, 360.0))
-            .to_radians(),
+        position_m: [position.first().copied().unwrap_or(0.0), position.get(1).copied().unwrap_or(0.0)],
+        heading_rad: t.number_or("heading_deg", 0.0, Check::Range(-360.0, 360.0)).to_radians(),
         speed_m_s: speed?,
-        heel_rad: t
-            .number_or("heel_deg", 0.0, Check::Range(-60.0, 60.0))
-            .to_radians(),
-        trim_rad: t
-            .number_or("trim_deg", 0.0, Check::Range(-10.0, 10.0))
-            .to_radians(),
+        heel_rad: t.number_or("heel_deg", 0.0, Check::Range(-60.0, 60.0)).to_radians(),
+        trim_rad: t.number_or("trim_deg", 0.0, Check::Range(-10.0, 10.0)).to_radians(),
         sinkage_m: t.number_or("sinkage_m", 0.0, Check::Range(-5.0, 5.0)),
-        rudder_rad: t
-            .number_or("rudder_deg", 0.0, Check::Range(-90.0, 90.0))
-            .to_radians(),
+        rudder_rad: t.number_or("rudder_deg", 0.0, Check::Range(-90.0, 90.0)).to_radians(),
         propeller: propeller?,
     })
 }
@@ -370,51 +300,19 @@ pub fn read_command(t: &Table<'_>) -> Option<Command> {
     let vessel = |t: &Table<'_>| t.string("vessel").map(str::to_string);
     let unit = |t: &Table<'_>| t.number("unit", Check::Range(0.0, 7.0)).map(|u| u as usize);
     Some(match kind {
-        "set_rudder" => Command::SetRudder {
-            vessel: vessel(t)?,
-            deg: t.number("deg", Check::Range(-90.0, 90.0))?,
-        },
-        "set_propeller_rpm" => Command::SetPropellerRpm {
-            vessel: vessel(t)?,
-            rpm: t.number("rpm", Check::Range(-3000.0, 3000.0))?,
-        },
-        "set_engine_order" => Command::SetEngineOrder {
-            vessel: vessel(t)?,
-            order: t.number("order", Check::Range(-1.0, 1.0))?,
-        },
-        "set_azimuth" => Command::SetAzimuth {
-            vessel: vessel(t)?,
-            unit: unit(t)?,
-            deg: t.number("deg", Check::Range(-720.0, 720.0))?,
-        },
-        "set_throttle" => Command::SetThrottle {
-            vessel: vessel(t)?,
-            unit: unit(t)?,
-            frac: t.number("frac", Check::Range(0.0, 1.0))?,
-        },
-        "set_clutch" => Command::SetClutch {
-            vessel: vessel(t)?,
-            unit: unit(t)?,
-            engaged: t.bool_or("engaged", true),
-        },
-        "set_escort_controller" => Command::SetEscortController {
-            vessel: vessel(t)?,
-            enabled: t.bool_or("enabled", true),
-        },
+        "set_rudder" => Command::SetRudder { vessel: vessel(t)?, deg: t.number("deg", Check::Range(-90.0, 90.0))? },
+        "set_propeller_rpm" => Command::SetPropellerRpm { vessel: vessel(t)?, rpm: t.number("rpm", Check::Range(-3000.0, 3000.0))? },
+        "set_engine_order" => Command::SetEngineOrder { vessel: vessel(t)?, order: t.number("order", Check::Range(-1.0, 1.0))? },
+        "set_azimuth" => Command::SetAzimuth { vessel: vessel(t)?, unit: unit(t)?, deg: t.number("deg", Check::Range(-720.0, 720.0))? },
+        "set_throttle" => Command::SetThrottle { vessel: vessel(t)?, unit: unit(t)?, frac: t.number("frac", Check::Range(0.0, 1.0))? },
+        "set_clutch" => Command::SetClutch { vessel: vessel(t)?, unit: unit(t)?, engaged: t.bool_or("engaged", true) },
+        "set_escort_controller" => Command::SetEscortController { vessel: vessel(t)?, enabled: t.bool_or("enabled", true) },
         "winch" => {
             let line = t.string("line").map(str::to_string);
-            let mode = t.choice(
-                "mode",
-                &["pay_out", "heave_in", "hold", "render", "emergency_release"],
-                None,
-            )?;
+            let mode = t.choice("mode", &["pay_out", "heave_in", "hold", "render", "emergency_release"], None)?;
             let action = match mode {
-                "pay_out" => WinchAction::PayOut {
-                    speed_m_s: t.number("speed_m_s", Check::NonNegative)?,
-                },
-                "heave_in" => WinchAction::HeaveIn {
-                    speed_m_s: t.number("speed_m_s", Check::NonNegative)?,
-                },
+                "pay_out" => WinchAction::PayOut { speed_m_s: t.number("speed_m_s", Check::NonNegative)? },
+                "heave_in" => WinchAction::HeaveIn { speed_m_s: t.number("speed_m_s", Check::NonNegative)? },
                 "hold" => WinchAction::Hold,
                 "render" => WinchAction::Render {
                     set_tension_t: t.number("set_tension_t", Check::Positive)?,
@@ -422,23 +320,10 @@ pub fn read_command(t: &Table<'_>) -> Option<Command> {
                 },
                 _ => WinchAction::EmergencyRelease,
             };
-            Command::Winch {
-                line: line?,
-                action,
-            }
+            Command::Winch { line: line?, action }
         }
         "fail" | "restore" => {
-            let f = t.choice(
-                "fault",
-                &[
-                    "tanker_propulsion",
-                    "tanker_steering",
-                    "tug_engine",
-                    "winch_brake",
-                    "towline_break",
-                ],
-                None,
-            )?;
+            let f = t.choice("fault", &["tanker_propulsion", "tanker_steering", "tug_engine", "winch_brake", "towline_break"], None)?;
             let fault = match f {
                 "tanker_propulsion" => Fault::TankerPropulsion {
                     vessel: vessel(t)?,
@@ -448,22 +333,11 @@ pub fn read_command(t: &Table<'_>) -> Option<Command> {
                     },
                 },
                 "tanker_steering" => Fault::TankerSteering { vessel: vessel(t)? },
-                "tug_engine" => Fault::TugEngine {
-                    vessel: vessel(t)?,
-                    unit: unit(t)?,
-                },
-                "winch_brake" => Fault::WinchBrake {
-                    line: t.string("line")?.to_string(),
-                },
-                _ => Fault::TowlineBreak {
-                    line: t.string("line")?.to_string(),
-                },
+                "tug_engine" => Fault::TugEngine { vessel: vessel(t)?, unit: unit(t)? },
+                "winch_brake" => Fault::WinchBrake { line: t.string("line")?.to_string() },
+                _ => Fault::TowlineBreak { line: t.string("line")?.to_string() },
             };
-            if kind == "fail" {
-                Command::Fail { fault }
-            } else {
-                Command::Restore { fault }
-            }
+            if kind == "fail" { Command::Fail { fault } } else { Command::Restore { fault } }
         }
         _ => return None,
     })
@@ -502,18 +376,26 @@ impl Scenario {
                     debug_assert_eq!(x.len(), TANKER_STATES);
                     x[RUDDER] = i.rudder_rad;
                     t.rudder_cmd_rad = i.rudder_rad;
-                    let rps =
-                        match i.propeller {
-                            PropellerStart::Rpm(rpm) => rpm / 60.0,
-                            PropellerStart::SelfPropulsion => t
-                                .self_propulsion_rps(i.speed_m_s, 0.0)
-                                .ok_or_else(|| BuildError::NoSelfPropulsionPoint {
-                                    vessel: vessel.name.clone(),
-                                    speed_m_s: i.speed_m_s,
-                                })?,
-                        };
+                    let rps = match i.propeller {
+                        PropellerStart::Rpm(rpm) => rpm / 60.0,
+                        PropellerStart::SelfPropulsion => t
+                            .self_propulsion_rps(i.speed_m_s, 0.0)
+                            .ok_or_else(|| BuildError::NoSelfPropulsionPoint { vessel: vessel.name.clone(), speed_m_s: i.speed_m_s })?,
+                    };
                     x[PROPELLER] = rps;
                     t.rps_cmd = rps;
+                }
+                VesselModel::Tug(t) => {
+                    let ok = match i.propeller {
+                        PropellerStart::SelfPropulsion => t.initial_state(&mut x, i.speed_m_s, 0.0),
+                        PropellerStart::Rpm(rpm) => {
+                            t.set_shaft_speed(&mut x, rpm / 60.0 * std::f64::consts::TAU, i.speed_m_s);
+                            true
+                        }
+                    };
+                    if !ok {
+                        return Err(BuildError::NoSelfPropulsionPoint { vessel: vessel.name.clone(), speed_m_s: i.speed_m_s });
+                    }
                 }
             }
             list.push((vessel, x));

@@ -75,10 +75,7 @@ mod tests {
             let a = f64::from(k) * 0.7;
             let w = wrap_to_pi(a);
             assert!(w > -PI && w <= PI, "{a} -> {w}");
-            assert!(
-                ((a - w) / std::f64::consts::TAU).fract().abs() < 1e-9
-                    || ((a - w) / std::f64::consts::TAU).fract().abs() > 1.0 - 1e-9
-            );
+            assert!(((a - w) / std::f64::consts::TAU).fract().abs() < 1e-9 || ((a - w) / std::f64::consts::TAU).fract().abs() > 1.0 - 1e-9);
         }
         assert!((wrap_to_pi(-PI) - PI).abs() < 1e-15);
         assert!((wrap_to_pi(3.0 * PI) - PI).abs() < 1e-12);

@@ -6,12 +6,15 @@ use glam::DVec3;
 use crate::command::{Command, Fault};
 use crate::linalg::Vec6;
 use crate::tanker::{ShaftFailureMode, ShaftState, TANKER_STATES, Tanker};
+use crate::tug::Tug;
 
 /// The model behind a vessel.
 #[derive(Clone, Debug)]
 pub enum VesselModel {
     /// An MMG tanker.
     Tanker(Box<Tanker>),
+    /// A twin-ASD escort tug.
+    Tug(Box<Tug>),
 }
 
 /// A vessel with its scenario name.
@@ -72,13 +75,15 @@ impl Vessel {
     pub fn kind(&self) -> &'static str {
         match self.model {
             VesselModel::Tanker(_) => "tanker",
+            VesselModel::Tug(_) => "tug",
         }
     }
 
     /// Number of integrated states.
     pub fn state_len(&self) -> usize {
-        match self.model {
+        match &self.model {
             VesselModel::Tanker(_) => TANKER_STATES,
+            VesselModel::Tug(t) => t.state_len(),
         }
     }
 
@@ -86,45 +91,52 @@ impl Vessel {
     pub fn derivative(&self, x: &[f64], tau_ext: &Vec6, dx: &mut [f64]) {
         match &self.model {
             VesselModel::Tanker(t) => t.derivative(x, tau_ext, dx),
+            VesselModel::Tug(t) => t.derivative(x, tau_ext, dx),
         }
     }
 
-    /// Discrete updates after a completed step.
-    pub fn after_step(&mut self, x: &mut [f64]) {
+    /// Discrete updates after a completed step; returns event messages.
+    pub fn after_step(&mut self, x: &mut [f64]) -> Vec<String> {
         match &mut self.model {
-            VesselModel::Tanker(t) => t.after_step(x),
+            VesselModel::Tanker(t) => {
+                t.after_step(x);
+                Vec::new()
+            }
+            VesselModel::Tug(t) => t.after_step(x),
+        }
+    }
+
+    /// The named towing points in the body frame [m].
+    pub fn towing_points(&self) -> &[(String, DVec3)] {
+        match &self.model {
+            VesselModel::Tanker(t) => &t.towing_points,
+            VesselModel::Tug(t) => &t.towing_points,
         }
     }
 
     /// A named towing point in the body frame.
     pub fn towing_point(&self, name: &str) -> Option<DVec3> {
-        match &self.model {
-            VesselModel::Tanker(t) => t
-                .towing_points
-                .iter()
-                .find(|(n, _)| n == name)
-                .map(|(_, p)| *p),
-        }
+        self.towing_points().iter().find(|(n, _)| n == name).map(|(_, p)| *p)
     }
 
     /// Names of the towing points.
     pub fn towing_point_names(&self) -> Vec<String> {
-        match &self.model {
-            VesselModel::Tanker(t) => t.towing_points.iter().map(|(n, _)| n.clone()).collect(),
-        }
+        self.towing_points().iter().map(|(n, _)| n.clone()).collect()
     }
 
     /// Length between perpendiculars (or waterline length) [m].
     pub fn length_m(&self) -> f64 {
         match &self.model {
             VesselModel::Tanker(t) => t.particulars.lpp_m,
+            VesselModel::Tug(t) => t.particulars.lwl_m,
         }
     }
 
     /// Names of the model-specific output channels (after [`BODY_CHANNELS`]).
-    pub fn channel_names(&self) -> Vec<&'static str> {
+    pub fn channel_names(&self) -> Vec<String> {
         match &self.model {
-            VesselModel::Tanker(_) => Tanker::channel_names().to_vec(),
+            VesselModel::Tanker(_) => Tanker::channel_names().iter().map(|s| s.to_string()).collect(),
+            VesselModel::Tug(t) => t.channel_names(),
         }
     }
 
@@ -152,27 +164,21 @@ impl Vessel {
                 let loads = t.loads(x, tau_ext);
                 t.channel_values(x, &loads, out);
             }
+            VesselModel::Tug(t) => {
+                let loads = t.loads(x, tau_ext);
+                t.channel_values(x, &loads, out);
+            }
         }
     }
 
     fn not_applicable(&self, action: &'static str) -> CommandError {
-        CommandError::NotApplicable {
-            vessel: self.name.clone(),
-            kind: self.kind(),
-            action,
-        }
+        CommandError::NotApplicable { vessel: self.name.clone(), kind: self.kind(), action }
     }
 
     /// Applies a command addressed to this vessel. `x` is the vessel's state slice.
     pub fn apply(&mut self, cmd: &Command, x: &mut [f64]) -> Result<(), CommandError> {
         let finite = |v: f64, what: &str| {
-            if v.is_finite() {
-                Ok(v)
-            } else {
-                Err(CommandError::BadValue(format!(
-                    "{what} must be a finite number, got {v}"
-                )))
-            }
+            if v.is_finite() { Ok(v) } else { Err(CommandError::BadValue(format!("{what} must be a finite number, got {v}"))) }
         };
         match (&mut self.model, cmd) {
             (VesselModel::Tanker(t), Command::SetRudder { deg, .. }) => {
@@ -186,68 +192,84 @@ impl Vessel {
             (VesselModel::Tanker(t), Command::SetEngineOrder { order, .. }) => {
                 let o = finite(*order, "engine order")?;
                 if !(-1.0..=1.0).contains(&o) {
-                    return Err(CommandError::BadValue(format!(
-                        "engine order must be in [-1, 1], got {o}"
-                    )));
+                    return Err(CommandError::BadValue(format!("engine order must be in [-1, 1], got {o}")));
                 }
                 let rated = t.rated_rps;
                 t.order_rps(o * rated);
                 Ok(())
             }
-            (
-                VesselModel::Tanker(t),
-                Command::Fail {
-                    fault: Fault::TankerPropulsion { mode, .. },
-                },
-            ) => {
+            (VesselModel::Tanker(t), Command::Fail { fault: Fault::TankerPropulsion { mode, .. } }) => {
                 t.shaft = match mode {
-                    ShaftFailureMode::Locked => ShaftState::SpinningDown {
-                        from_rps: x[crate::tanker::PROPELLER],
-                    },
+                    ShaftFailureMode::Locked => ShaftState::SpinningDown { from_rps: x[crate::tanker::PROPELLER] },
                     ShaftFailureMode::Windmilling => ShaftState::Windmilling,
                 };
                 Ok(())
             }
-            (
-                VesselModel::Tanker(t),
-                Command::Restore {
-                    fault: Fault::TankerPropulsion { .. },
-                },
-            ) => {
+            (VesselModel::Tanker(t), Command::Restore { fault: Fault::TankerPropulsion { .. } }) => {
                 t.shaft = ShaftState::Driven;
                 Ok(())
             }
-            (
-                VesselModel::Tanker(t),
-                Command::Fail {
-                    fault: Fault::TankerSteering { .. },
-                },
-            ) => {
+            (VesselModel::Tanker(t), Command::Fail { fault: Fault::TankerSteering { .. } }) => {
                 t.rudder_jammed = true;
                 Ok(())
             }
-            (
-                VesselModel::Tanker(t),
-                Command::Restore {
-                    fault: Fault::TankerSteering { .. },
-                },
-            ) => {
+            (VesselModel::Tanker(t), Command::Restore { fault: Fault::TankerSteering { .. } }) => {
                 t.rudder_jammed = false;
                 Ok(())
             }
+            (VesselModel::Tug(t), Command::SetAzimuth { unit, deg, .. }) => {
+                let d = finite(*deg, "azimuth")?;
+                let c = t.controls.get_mut(*unit).ok_or_else(|| CommandError::BadValue(format!("{} has no unit {unit}", self.name)))?;
+                c.azimuth_cmd_rad = d.to_radians();
+                Ok(())
+            }
+            (VesselModel::Tug(t), Command::SetThrottle { unit, frac, .. }) => {
+                let f = finite(*frac, "throttle")?;
+                let c = t.controls.get_mut(*unit).ok_or_else(|| CommandError::BadValue(format!("{} has no unit {unit}", self.name)))?;
+                c.throttle = f.clamp(0.0, 1.0);
+                Ok(())
+            }
+            (VesselModel::Tug(t), Command::SetClutch { unit, engaged, .. }) => {
+                let k = *unit;
+                if k >= t.units.len() {
+                    return Err(CommandError::BadValue(format!("{} has no unit {k}", self.name)));
+                }
+                let range = Tug::unit_range(k);
+                let (un, ctl) = (&t.units[k], &mut t.controls[k]);
+                un.set_clutch(&mut x[range], ctl, *engaged);
+                Ok(())
+            }
+            (VesselModel::Tug(t), Command::Fail { fault: Fault::TugEngine { unit, .. } }) => {
+                let k = *unit;
+                if k >= t.units.len() {
+                    return Err(CommandError::BadValue(format!("{} has no unit {k}", self.name)));
+                }
+                let range = Tug::unit_range(k);
+                let (un, ctl) = (&t.units[k], &mut t.controls[k]);
+                ctl.engine_running = false;
+                un.set_clutch(&mut x[range], ctl, false);
+                Ok(())
+            }
+            (VesselModel::Tug(t), Command::Restore { fault: Fault::TugEngine { unit, .. } }) => {
+                let k = *unit;
+                let range = Tug::unit_range(k);
+                let (un, ctl) = match (t.units.get(k), t.controls.get_mut(k)) {
+                    (Some(u), Some(c)) => (u, c),
+                    _ => return Err(CommandError::BadValue(format!("{} has no unit {k}", self.name))),
+                };
+                // Restart: the engine is brought to idle declutched, then clutched in.
+                ctl.engine_running = true;
+                x[range.start + crate::tug::asd::ENGINE] = un.engine.idle_rad_s;
+                x[range.start + crate::tug::asd::GOVERNOR] = 0.2;
+                un.set_clutch(&mut x[range], ctl, true);
+                Ok(())
+            }
             (_, Command::SetRudder { .. }) => Err(self.not_applicable("take a rudder order")),
-            (_, Command::SetPropellerRpm { .. } | Command::SetEngineOrder { .. }) => {
-                Err(self.not_applicable("take an engine order"))
+            (_, Command::SetPropellerRpm { .. } | Command::SetEngineOrder { .. }) => Err(self.not_applicable("take an engine order")),
+            (_, Command::SetAzimuth { .. } | Command::SetThrottle { .. } | Command::SetClutch { .. }) => {
+                Err(self.not_applicable("take an azimuth-drive order"))
             }
-            (
-                _,
-                Command::SetAzimuth { .. }
-                | Command::SetThrottle { .. }
-                | Command::SetClutch { .. },
-            ) => Err(self.not_applicable("take an azimuth-drive order")),
-            (_, Command::SetEscortController { .. }) => {
-                Err(self.not_applicable("run an escort controller"))
-            }
+            (_, Command::SetEscortController { .. }) => Err(self.not_applicable("run an escort controller")),
             (_, _) => Err(self.not_applicable("take this fault")),
         }
     }

@@ -22,6 +22,18 @@ pub struct StampedCommand {
     pub command: Command,
 }
 
+/// How a vessel's rigid-body motion is determined.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Motion {
+    /// Integrated from the forces (the normal case).
+    #[default]
+    Free,
+    /// Restrained: the body velocities ν stay at their current values (all DOFs), the position
+    /// follows from them; actuators and engines still evolve. ν = 0 holds a vessel fixed (bollard
+    /// trial); a constant forward speed gives the towing-tank "captive" ship of the escort mimic.
+    Prescribed,
+}
+
 /// Something that happened during a step and deserves a line in the event log.
 #[derive(Clone, Debug, PartialEq)]
 pub struct WorldEvent {
@@ -35,9 +47,7 @@ pub struct WorldEvent {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum SimError {
     /// A state became NaN or infinite.
-    #[error(
-        "state {state} of vessel {vessel} became {value} at t = {time_s:.3} s (step {step}); the previous state was {previous:?}"
-    )]
+    #[error("state {state} of vessel {vessel} became {value} at t = {time_s:.3} s (step {step}); the previous state was {previous:?}")]
     NonFinite {
         /// Simulated time.
         time_s: f64,
@@ -53,9 +63,7 @@ pub enum SimError {
         previous: Vec<f64>,
     },
     /// Pitch approached the Euler singularity.
-    #[error(
-        "vessel {vessel} pitched to {theta_deg:.1}° at t = {time_s:.3} s; the Euler-angle kinematics are only valid well below 90°"
-    )]
+    #[error("vessel {vessel} pitched to {theta_deg:.1}° at t = {time_s:.3} s; the Euler-angle kinematics are only valid well below 90°")]
     Attitude {
         /// Vessel name.
         vessel: String,
@@ -73,6 +81,7 @@ pub struct World {
     step_index: u64,
     dt_s: f64,
     vessels: Vec<Vessel>,
+    motions: Vec<Motion>,
     offsets: Vec<usize>,
     state: Vec<f64>,
     previous: Vec<f64>,
@@ -84,6 +93,7 @@ pub struct World {
 
 struct Dynamics<'a> {
     vessels: &'a [Vessel],
+    motions: &'a [Motion],
     offsets: &'a [usize],
 }
 
@@ -93,6 +103,9 @@ impl OdeSystem for Dynamics<'_> {
             let (a, b) = (self.offsets[i], self.offsets[i + 1]);
             let tau_ext: Vec6 = [0.0; 6];
             v.derivative(&x[a..b], &tau_ext, &mut dx[a..b]);
+            if self.motions[i] == Motion::Prescribed {
+                dx[a + 6..a + 12].fill(0.0);
+            }
         }
     }
 }
@@ -110,11 +123,13 @@ impl World {
         }
         let rk = Rk4::new(state.len());
         let previous = state.clone();
+        let motions = vec![Motion::Free; vs.len()];
         Self {
             time_s: 0.0,
             step_index: 0,
             dt_s,
             vessels: vs,
+            motions,
             offsets,
             state,
             previous,
@@ -143,6 +158,17 @@ impl World {
     /// The vessels.
     pub fn vessels(&self) -> &[Vessel] {
         &self.vessels
+    }
+
+    /// Sets how vessel `i` moves (free or prescribed).
+    pub fn set_motion(&mut self, i: usize, motion: Motion) {
+        self.motions[i] = motion;
+    }
+
+    /// Mutable access to vessel `i`'s model and state together (for tools that set up trials).
+    pub fn vessel_mut(&mut self, i: usize) -> (&mut Vessel, &mut [f64]) {
+        let (a, b) = (self.offsets[i], self.offsets[i + 1]);
+        (&mut self.vessels[i], &mut self.state[a..b])
     }
 
     /// Index of a vessel by name.
@@ -180,14 +206,8 @@ impl World {
     /// Applies a command immediately (at the current step boundary) and journals it.
     pub fn apply_now(&mut self, command: Command) -> Result<(), CommandError> {
         self.apply(&command)?;
-        self.events.push(WorldEvent {
-            time_s: self.time_s,
-            message: command.describe(),
-        });
-        self.journal.push(StampedCommand {
-            step: self.step_index,
-            command,
-        });
+        self.events.push(WorldEvent { time_s: self.time_s, message: command.describe() });
+        self.journal.push(StampedCommand { step: self.step_index, command });
         Ok(())
     }
 
@@ -204,28 +224,16 @@ impl World {
                 crate::command::Fault::TankerPropulsion { vessel, .. }
                 | crate::command::Fault::TankerSteering { vessel }
                 | crate::command::Fault::TugEngine { vessel, .. } => Some(vessel.as_str()),
-                crate::command::Fault::WinchBrake { line }
-                | crate::command::Fault::TowlineBreak { line } => {
-                    return Err(CommandError::UnknownTarget {
-                        what: "towline",
-                        name: line.clone(),
-                    });
+                crate::command::Fault::WinchBrake { line } | crate::command::Fault::TowlineBreak { line } => {
+                    return Err(CommandError::UnknownTarget { what: "towline", name: line.clone() });
                 }
             },
             Command::Winch { line, .. } => {
-                return Err(CommandError::UnknownTarget {
-                    what: "towline",
-                    name: line.clone(),
-                });
+                return Err(CommandError::UnknownTarget { what: "towline", name: line.clone() });
             }
         };
         let name = vessel_name.unwrap_or_default();
-        let i = self
-            .vessel_index(name)
-            .ok_or_else(|| CommandError::UnknownTarget {
-                what: "vessel",
-                name: name.to_string(),
-            })?;
+        let i = self.vessel_index(name).ok_or_else(|| CommandError::UnknownTarget { what: "vessel", name: name.to_string() })?;
         let (a, b) = (self.offsets[i], self.offsets[i + 1]);
         self.vessels[i].apply(command, &mut self.state[a..b])
     }
@@ -233,29 +241,20 @@ impl World {
     /// Advances the world by one step: applies the commands due, integrates, applies discrete
     /// updates, and checks the state. On error the state is left as it was before the step.
     pub fn step(&mut self) -> Result<(), SimError> {
-        while self
-            .pending
-            .first()
-            .is_some_and(|c| c.step <= self.step_index)
-        {
+        while self.pending.first().is_some_and(|c| c.step <= self.step_index) {
             let c = self.pending.remove(0);
             if let Err(e) = self.apply_now(c.command.clone()) {
-                self.events.push(WorldEvent {
-                    time_s: self.time_s,
-                    message: format!("command ignored: {} ({e})", c.command.describe()),
-                });
+                self.events.push(WorldEvent { time_s: self.time_s, message: format!("command ignored: {} ({e})", c.command.describe()) });
             }
         }
         self.previous.copy_from_slice(&self.state);
-        let mut dynamics = Dynamics {
-            vessels: &self.vessels,
-            offsets: &self.offsets,
-        };
-        self.rk
-            .step(&mut dynamics, self.time_s, self.dt_s, &mut self.state);
+        let mut dynamics = Dynamics { vessels: &self.vessels, motions: &self.motions, offsets: &self.offsets };
+        self.rk.step(&mut dynamics, self.time_s, self.dt_s, &mut self.state);
         for (i, v) in self.vessels.iter_mut().enumerate() {
             let (a, b) = (self.offsets[i], self.offsets[i + 1]);
-            v.after_step(&mut self.state[a..b]);
+            for m in v.after_step(&mut self.state[a..b]) {
+                self.events.push(WorldEvent { time_s: self.time_s + self.dt_s, message: format!("{}: {m}", v.name) });
+            }
         }
         for (i, v) in self.vessels.iter().enumerate() {
             let (a, b) = (self.offsets[i], self.offsets[i + 1]);
@@ -274,11 +273,7 @@ impl World {
             let theta = self.state[a + 4];
             if theta.abs() > 80f64.to_radians() {
                 self.state.copy_from_slice(&self.previous);
-                return Err(SimError::Attitude {
-                    vessel: v.name.clone(),
-                    theta_deg: theta.to_degrees(),
-                    time_s: self.time_s,
-                });
+                return Err(SimError::Attitude { vessel: v.name.clone(), theta_deg: theta.to_degrees(), time_s: self.time_s });
             }
         }
         self.step_index += 1;
@@ -290,11 +285,7 @@ impl World {
     pub fn channel_names(&self) -> Vec<String> {
         let mut names = vec!["t_s".to_string()];
         for v in &self.vessels {
-            for c in crate::vessel::BODY_CHANNELS
-                .iter()
-                .copied()
-                .chain(v.channel_names())
-            {
+            for c in crate::vessel::BODY_CHANNELS.iter().map(|s| s.to_string()).chain(v.channel_names()) {
                 names.push(format!("{}_{c}", v.name));
             }
         }

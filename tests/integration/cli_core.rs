@@ -23,13 +23,7 @@ fn check_fails(name: &str, body: &str, expect_line: usize, expect_field: &str) {
     let p = write_scenario(&dir, "s.toml", body);
     for args in [
         vec!["check", p.to_str().expect("path")],
-        vec![
-            "run",
-            p.to_str().expect("path"),
-            "--headless",
-            "--out",
-            dir.join("out").to_str().expect("path"),
-        ],
+        vec!["run", p.to_str().expect("path"), "--headless", "--out", dir.join("out").to_str().expect("path")],
     ] {
         let o = run(&args);
         let t = text(&o);
@@ -37,10 +31,7 @@ fn check_fails(name: &str, body: &str, expect_line: usize, expect_field: &str) {
         assert!(!t.contains("panicked"), "{name}: panic:\n{t}");
         let loc = format!("s.toml:{expect_line}:");
         assert!(t.contains(&loc), "{name}: no {loc} in:\n{t}");
-        assert!(
-            t.contains(expect_field),
-            "{name}: field {expect_field} not named in:\n{t}"
-        );
+        assert!(t.contains(expect_field), "{name}: field {expect_field} not named in:\n{t}");
     }
 }
 
@@ -51,25 +42,11 @@ fn good_scenario_checks_and_runs() {
     let o = run(&["check", p.to_str().expect("path")]);
     assert!(o.status.success(), "{}", text(&o));
     let out = dir.join("out");
-    let o = run(&[
-        "run",
-        p.to_str().expect("path"),
-        "--headless",
-        "--out",
-        out.to_str().expect("path"),
-    ]);
+    let o = run(&["run", p.to_str().expect("path"), "--headless", "--out", out.to_str().expect("path")]);
     assert!(o.status.success(), "{}", text(&o));
     let csv = std::fs::read_to_string(out.join("timeseries.csv")).expect("csv");
     let header: Vec<&str> = csv.lines().next().expect("header").split(',').collect();
-    for col in [
-        "t_s",
-        "tanker_x_m",
-        "tanker_psi_deg",
-        "tanker_u_m_s",
-        "tanker_rudder_deg",
-        "tanker_prop_rpm",
-        "tanker_X_hull_N",
-    ] {
+    for col in ["t_s", "tanker_x_m", "tanker_psi_deg", "tanker_u_m_s", "tanker_rudder_deg", "tanker_prop_rpm", "tanker_X_hull_N"] {
         assert!(header.contains(&col), "missing column {col}");
     }
     assert_eq!(csv.lines().count(), 1 + 31, "one row per second plus t = 0");
@@ -79,73 +56,40 @@ fn good_scenario_checks_and_runs() {
 
 #[test]
 fn misspelt_field_is_reported() {
-    check_fails(
-        "misspelt",
-        &GOOD.replace("duration_s", "duraton_s"),
-        4,
-        "scenario.duraton_s",
-    );
+    check_fails("misspelt", &GOOD.replace("duration_s", "duraton_s"), 4, "scenario.duraton_s");
 }
 
 #[test]
 fn missing_vessel_file_is_reported() {
-    check_fails(
-        "missing-file",
-        &GOOD.replace("kvlcc2.toml", "no_such_ship.toml"),
-        10,
-        "vessel[0].file",
-    );
+    check_fails("missing-file", &GOOD.replace("kvlcc2.toml", "no_such_ship.toml"), 10, "vessel[0].file");
 }
 
 #[test]
 fn negative_duration_is_reported() {
-    check_fails(
-        "negative",
-        &GOOD.replace("duration_s = 30.0", "duration_s = -30.0"),
-        4,
-        "scenario.duration_s",
-    );
+    check_fails("negative", &GOOD.replace("duration_s = 30.0", "duration_s = -30.0"), 4, "scenario.duration_s");
 }
 
 #[test]
 fn nan_is_reported() {
-    check_fails(
-        "nan",
-        &GOOD.replace("speed_kn = 10.0", "speed_kn = nan"),
-        12,
-        "vessel[0].initial.speed_kn",
-    );
+    check_fails("nan", &GOOD.replace("speed_kn = 10.0", "speed_kn = nan"), 12, "vessel[0].initial.speed_kn");
 }
 
 #[test]
 fn unit_error_is_reported() {
-    check_fails(
-        "unit",
-        &GOOD.replace("speed_kn = 10.0", "speed_kn = \"10 m/s\""),
-        12,
-        "vessel[0].initial.speed_kn",
-    );
+    check_fails("unit", &GOOD.replace("speed_kn = 10.0", "speed_kn = \"10 m/s\""), 12, "vessel[0].initial.speed_kn");
 }
 
 #[test]
 fn every_problem_is_printed() {
     let dir = scratch("many");
-    let bad = GOOD
-        .replace("duration_s = 30.0", "duration_s = -30.0")
-        .replace("speed_kn = 10.0", "speed_kn = nan")
-        .replace("dt_s", "dt_seconds");
+    let bad =
+        GOOD.replace("duration_s = 30.0", "duration_s = -30.0").replace("speed_kn = 10.0", "speed_kn = nan").replace("dt_s", "dt_seconds");
     let p = write_scenario(&dir, "s.toml", &bad);
     let o = run(&["check", p.to_str().expect("path")]);
     let t = text(&o);
     assert!(!o.status.success());
-    assert!(
-        t.contains("3 problem(s)") || t.contains("4 problem(s)"),
-        "{t}"
-    );
-    assert!(
-        t.contains("duration_s") && t.contains("speed_kn") && t.contains("dt_seconds"),
-        "{t}"
-    );
+    assert!(t.contains("3 problem(s)") || t.contains("4 problem(s)"), "{t}");
+    assert!(t.contains("duration_s") && t.contains("speed_kn") && t.contains("dt_seconds"), "{t}");
 }
 
 #[test]
@@ -166,13 +110,7 @@ fn runs_are_byte_identical() {
     let mut files = Vec::new();
     for k in 0..2 {
         let out = dir.join(format!("out{k}"));
-        let o = run(&[
-            "run",
-            sc.to_str().expect("path"),
-            "--headless",
-            "--out",
-            out.to_str().expect("path"),
-        ]);
+        let o = run(&["run", sc.to_str().expect("path"), "--headless", "--out", out.to_str().expect("path")]);
         assert!(o.status.success(), "{}", text(&o));
         files.push(std::fs::read(out.join("timeseries.csv")).expect("csv"));
     }
@@ -186,13 +124,7 @@ fn replay_reproduces_the_run() {
     let dir = scratch("replay");
     let sc = asset("scenarios/kvlcc2_zigzag_20_20.toml");
     let out = dir.join("live");
-    let o = run(&[
-        "run",
-        sc.to_str().expect("path"),
-        "--headless",
-        "--out",
-        out.to_str().expect("path"),
-    ]);
+    let o = run(&["run", sc.to_str().expect("path"), "--headless", "--out", out.to_str().expect("path")]);
     assert!(o.status.success(), "{}", text(&o));
     let o = run(&["replay", out.to_str().expect("path")]);
     assert!(o.status.success(), "{}", text(&o));
@@ -219,30 +151,17 @@ fn memory_stays_flat_with_duration() {
     let peak = |duration: f64| {
         let p = long_scenario(&dir, duration);
         let out = dir.join(format!("out{duration}"));
-        let o = run(&[
-            "run",
-            p.to_str().expect("path"),
-            "--headless",
-            "--out",
-            out.to_str().expect("path"),
-            "--print-peak-memory",
-        ]);
+        let o = run(&["run", p.to_str().expect("path"), "--headless", "--out", out.to_str().expect("path"), "--print-peak-memory"]);
         assert!(o.status.success(), "{}", text(&o));
         let t = text(&o);
-        let kb: Option<u64> = t
-            .lines()
-            .find_map(|l| l.strip_prefix("peak_rss_kb "))
-            .and_then(|v| v.trim().parse().ok());
+        let kb: Option<u64> = t.lines().find_map(|l| l.strip_prefix("peak_rss_kb ")).and_then(|v| v.trim().parse().ok());
         kb
     };
     let (Some(short), Some(long)) = (peak(600.0), peak(6.0 * 3600.0)) else {
         eprintln!("no /proc/self/status on this system: memory check skipped");
         return;
     };
-    assert!(
-        long < short + 4096,
-        "peak RSS {long} kB for 6 h vs {short} kB for 10 min"
-    );
+    assert!(long < short + 4096, "peak RSS {long} kB for 6 h vs {short} kB for 10 min");
 }
 
 /// A run killed midway leaves a valid CSV: every line complete, with the header's column count.
@@ -251,16 +170,8 @@ fn killed_run_leaves_a_valid_csv() {
     let dir = scratch("killed");
     let p = long_scenario(&dir, 48.0 * 3600.0);
     let out = dir.join("out");
-    let mut child = bin()
-        .args([
-            "run",
-            p.to_str().expect("path"),
-            "--headless",
-            "--out",
-            out.to_str().expect("path"),
-        ])
-        .spawn()
-        .expect("spawn");
+    let mut child =
+        bin().args(["run", p.to_str().expect("path"), "--headless", "--out", out.to_str().expect("path")]).spawn().expect("spawn");
     std::thread::sleep(std::time::Duration::from_millis(1500));
     child.kill().expect("kill");
     let _ = child.wait();
@@ -271,10 +182,7 @@ fn killed_run_leaves_a_valid_csv() {
     let mut rows = 0;
     for l in lines {
         assert_eq!(l.split(',').count(), n, "short row");
-        assert!(
-            l.split(',').all(|v| v.parse::<f64>().is_ok()),
-            "bad value in {l}"
-        );
+        assert!(l.split(',').all(|v| v.parse::<f64>().is_ok()), "bad value in {l}");
         rows += 1;
     }
     assert!(rows > 100, "only {rows} rows written before the kill");

@@ -11,9 +11,7 @@ pub fn bin() -> Command {
 }
 
 pub fn asset(rel: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("assets")
-        .join(rel)
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets").join(rel)
 }
 
 /// A fresh temporary folder for one test.
@@ -29,21 +27,13 @@ pub fn run(args: &[&str]) -> Output {
 }
 
 pub fn text(o: &Output) -> String {
-    format!(
-        "{}{}",
-        String::from_utf8_lossy(&o.stdout),
-        String::from_utf8_lossy(&o.stderr)
-    )
+    format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr))
 }
 
 /// Writes a scenario file next to the real assets' folder layout so `../vessels/...` resolves.
 pub fn write_scenario(dir: &Path, name: &str, body: &str) -> PathBuf {
     let p = dir.join(name);
-    std::fs::write(
-        &p,
-        body.replace("@VESSELS@", &asset("vessels").display().to_string()),
-    )
-    .expect("write scenario");
+    std::fs::write(&p, body.replace("@VESSELS@", &asset("vessels").display().to_string())).expect("write scenario");
     p
 }
 

@@ -61,10 +61,7 @@ impl BSeriesPoly {
     /// `t`, `u`, `v` of equal length (exponents of J, P/D, Ae/A0 and Z, integers 0…10).
     pub fn from_toml_str(text: &str) -> Result<Self> {
         let root = tf::parse_table(text)?;
-        Ok(Self {
-            kt: parse_terms(&root, "kt")?,
-            kq: parse_terms(&root, "kq")?,
-        })
+        Ok(Self { kt: parse_terms(&root, "kt")?, kq: parse_terms(&root, "kq")? })
     }
 
     /// Number of terms of the K_T and K_Q polynomials.
@@ -78,11 +75,7 @@ impl BSeriesPoly {
         check_range("Z (B-series polynomial)", geometry.blades, BLADES_RANGE)?;
         check_range("Ae/A0 (B-series polynomial)", geometry.ear, EAR_RANGE)?;
         check_range("P/D (B-series polynomial)", geometry.pd, PD_RANGE)?;
-        Ok(BSeriesScrew {
-            geometry,
-            kt: collapse(&self.kt, geometry),
-            kq: collapse(&self.kq, geometry),
-        })
+        Ok(BSeriesScrew { geometry, kt: collapse(&self.kt, geometry), kq: collapse(&self.kq, geometry) })
     }
 
     /// K_T at advance ratio `j` for `geometry` (convenience for [`Self::screw`]).
@@ -137,24 +130,13 @@ impl BSeriesScrew {
 
     /// J_0, the first advance ratio in [0, 3] where K_T = 0.
     pub fn j0(&self) -> Result<f64> {
-        first_root(|j| self.kt(j), 0.0, 3.0, 0.005).ok_or_else(|| PropellerError::NoRoot {
-            what: "K_T(J) of the B-series polynomial".into(),
-            j_max: 3.0,
-        })
+        first_root(|j| self.kt(j), 0.0, 3.0, 0.005)
+            .ok_or_else(|| PropellerError::NoRoot { what: "K_T(J) of the B-series polynomial".into(), j_max: 3.0 })
     }
 }
 
 fn check_range(field: &str, value: f64, (min, max): (f64, f64)) -> Result<()> {
-    if value >= min && value <= max {
-        Ok(())
-    } else {
-        Err(PropellerError::OutOfRange {
-            field: field.to_owned(),
-            value,
-            min,
-            max,
-        })
-    }
+    if value >= min && value <= max { Ok(()) } else { Err(PropellerError::OutOfRange { field: field.to_owned(), value, min, max }) }
 }
 
 fn collapse(terms: &[Term], g: ScrewGeometry) -> Polynomial {
@@ -162,8 +144,7 @@ fn collapse(terms: &[Term], g: ScrewGeometry) -> Polynomial {
     let mut c = vec![0.0; degree + 1];
     for t in terms {
         // Exponents are at most 10 (checked when parsing), so the i32 casts are exact.
-        c[t.s as usize] +=
-            t.c * g.pd.powi(t.t as i32) * g.ear.powi(t.u as i32) * g.blades.powi(t.v as i32);
+        c[t.s as usize] += t.c * g.pd.powi(t.t as i32) * g.ear.powi(t.u as i32) * g.blades.powi(t.v as i32);
     }
     Polynomial::new(&c)
 }
@@ -173,24 +154,13 @@ fn parse_terms(root: &toml::Table, key: &str) -> Result<Vec<Term>> {
     let c = tf::numbers(t, key, "c")?;
     let n = c.len();
     if n == 0 {
-        return Err(PropellerError::Invalid {
-            field: format!("{key}.c"),
-            reason: "no terms".into(),
-        });
+        return Err(PropellerError::Invalid { field: format!("{key}.c"), reason: "no terms".into() });
     }
     let s = tf::exponents(t, key, "s", n, 10)?;
     let tt = tf::exponents(t, key, "t", n, 10)?;
     let u = tf::exponents(t, key, "u", n, 10)?;
     let v = tf::exponents(t, key, "v", n, 10)?;
-    Ok((0..n)
-        .map(|i| Term {
-            c: c[i],
-            s: s[i],
-            t: tt[i],
-            u: u[i],
-            v: v[i],
-        })
-        .collect())
+    Ok((0..n).map(|i| Term { c: c[i], s: s[i], t: tt[i], u: u[i], v: v[i] }).collect())
 }
 
 #[cfg(test)]
@@ -210,15 +180,7 @@ mod tests {
 
     /// Direct evaluation of the sum, term by term, as a cross-check of the collapse to J.
     fn direct(terms: &[Term], j: f64, g: ScrewGeometry) -> f64 {
-        terms
-            .iter()
-            .map(|t| {
-                t.c * j.powi(t.s as i32)
-                    * g.pd.powi(t.t as i32)
-                    * g.ear.powi(t.u as i32)
-                    * g.blades.powi(t.v as i32)
-            })
-            .sum()
+        terms.iter().map(|t| t.c * j.powi(t.s as i32) * g.pd.powi(t.t as i32) * g.ear.powi(t.u as i32) * g.blades.powi(t.v as i32)).sum()
     }
 
     #[test]
@@ -270,16 +232,8 @@ mod tests {
             let v = v.as_table().unwrap();
             let num = |k: &str| tf::value_as_f64(&v[k], k).unwrap();
             let s = p.screw(g(num("blades"), num("ear"), num("pd"))).unwrap();
-            assert!(
-                (s.kt(0.0) - num("kt0_poly")).abs() < 5e-5,
-                "{name} KT0 {}",
-                s.kt(0.0)
-            );
-            assert!(
-                (s.kq(0.0) - num("kq0_poly")).abs() < 5e-6,
-                "{name} KQ0 {}",
-                s.kq(0.0)
-            );
+            assert!((s.kt(0.0) - num("kt0_poly")).abs() < 5e-5, "{name} KT0 {}", s.kt(0.0));
+            assert!((s.kq(0.0) - num("kq0_poly")).abs() < 5e-6, "{name} KQ0 {}", s.kq(0.0));
             n += 1;
         }
         assert_eq!(n, 14);
@@ -296,25 +250,18 @@ mod tests {
             (g(4.0, f64::NAN, 1.0), "Ae/A0"),
         ] {
             let e = p.screw(geo).unwrap_err();
-            assert!(
-                matches!(&e, PropellerError::OutOfRange { field: f, .. } if f.contains(field)),
-                "{e}"
-            );
+            assert!(matches!(&e, PropellerError::OutOfRange { field: f, .. } if f.contains(field)), "{e}");
         }
         assert!(p.kt(0.0, g(4.0, 0.7, 1.41)).is_err());
     }
 
     #[test]
     fn bad_data_is_reported() {
-        let e = BSeriesPoly::from_toml_str("[kt]\nc = [1.0]\ns = [0]\nt = [0]\nu = [0]\nv = [0]")
-            .unwrap_err();
+        let e = BSeriesPoly::from_toml_str("[kt]\nc = [1.0]\ns = [0]\nt = [0]\nu = [0]\nv = [0]").unwrap_err();
         assert!(e.to_string().contains("kq"), "{e}");
         let bad = POLY.replacen("s = [0, 1, 0, 0, 2,", "s = [1, 0, 0, 2,", 1);
         let e = BSeriesPoly::from_toml_str(&bad).unwrap_err();
-        assert!(
-            matches!(&e, PropellerError::LengthMismatch { field, expected: 39, found: 38 } if field == "kt.s"),
-            "{e}"
-        );
+        assert!(matches!(&e, PropellerError::LengthMismatch { field, expected: 39, found: 38 } if field == "kt.s"), "{e}");
         let bad = POLY.replacen("c = [0.00880496,", "c = [inf,", 1);
         let e = BSeriesPoly::from_toml_str(&bad).unwrap_err();
         assert!(e.to_string().contains("kt.c[0]"), "{e}");

@@ -39,10 +39,7 @@
 use super::error::{PropellerError, Result};
 use super::fourier::{DEFAULT_TABLE_INTERVALS, FourierSet, FourierTable};
 use super::numerics::{HermiteSegment, Polynomial, central_difference, first_root, smoothstep};
-use super::open_water::{
-    FourQuadrantCurves, KT_PER_CT_STAR_AT_J0, SEVEN_TENTHS_PI, beta_from_j, kt_per_ct_star,
-    wrap_beta,
-};
+use super::open_water::{FourQuadrantCurves, KT_PER_CT_STAR_AT_J0, SEVEN_TENTHS_PI, beta_from_j, kt_per_ct_star, wrap_beta};
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 /// Step \[rad\] of the central differences that give the bridge-end slopes.
@@ -68,11 +65,7 @@ pub struct QuadrantScales {
 
 impl Default for QuadrantScales {
     fn default() -> Self {
-        Self {
-            q2: 1.0,
-            q3: 1.0,
-            q4: 1.0,
-        }
+        Self { q2: 1.0, q3: 1.0, q4: 1.0 }
     }
 }
 
@@ -147,11 +140,7 @@ struct QuadrantFactor {
 
 impl QuadrantFactor {
     fn new(scales: QuadrantScales, w: f64) -> Self {
-        Self {
-            scales,
-            w,
-            identity: scales == QuadrantScales::default(),
-        }
+        Self { scales, w, identity: scales == QuadrantScales::default() }
     }
 
     #[inline]
@@ -161,8 +150,7 @@ impl QuadrantFactor {
         }
         let QuadrantScales { q2, q3, q4 } = self.scales;
         let w = self.w;
-        let ramp =
-            |a: f64, b: f64, lo: f64, hi: f64| a + (b - a) * smoothstep((beta - lo) / (hi - lo));
+        let ramp = |a: f64, b: f64, lo: f64, hi: f64| a + (b - a) * smoothstep((beta - lo) / (hi - lo));
         if beta < FRAC_PI_2 + 2.0 * w {
             ramp(1.0, q2, FRAC_PI_2, FRAC_PI_2 + 2.0 * w)
         } else if beta < PI - w {
@@ -239,40 +227,20 @@ impl CompositeCurves {
     /// Errors if an option is out of range, a polynomial has no zero in [0, 3] or it lies
     /// beyond the bridge end, the shape is zero at beta = 0, or a scale factor comes out
     /// non-positive or non-finite.
-    pub fn new(
-        shape: FourierSet,
-        thrust: CurveSpec,
-        torque: CurveSpec,
-        options: CompositeOptions,
-    ) -> Result<Self> {
+    pub fn new(shape: FourierSet, thrust: CurveSpec, torque: CurveSpec, options: CompositeOptions) -> Result<Self> {
         let beta_b = options.beta_bridge_rad;
         if !(beta_b > 0.0 && beta_b <= FRAC_PI_2) {
-            return Err(PropellerError::OutOfRange {
-                field: "beta_bridge_rad".into(),
-                value: beta_b,
-                min: 0.0,
-                max: FRAC_PI_2,
-            });
+            return Err(PropellerError::OutOfRange { field: "beta_bridge_rad".into(), value: beta_b, min: 0.0, max: FRAC_PI_2 });
         }
         let w = options.transition_half_width_rad;
         let w_max = 20f64.to_radians();
         if !(w > 0.0 && w <= w_max) {
-            return Err(PropellerError::OutOfRange {
-                field: "transition_half_width_rad".into(),
-                value: w,
-                min: 0.0,
-                max: w_max,
-            });
+            return Err(PropellerError::OutOfRange { field: "transition_half_width_rad".into(), value: w, min: 0.0, max: w_max });
         }
-        for (name, s) in [
-            ("thrust_scales", options.thrust_scales),
-            ("torque_scales", options.torque_scales),
-        ] {
+        for (name, s) in [("thrust_scales", options.thrust_scales), ("torque_scales", options.torque_scales)] {
             for (q, v) in [("q2", s.q2), ("q3", s.q3), ("q4", s.q4)] {
                 if !v.is_finite() {
-                    return Err(PropellerError::NonFinite {
-                        field: format!("{name}.{q}"),
-                    });
+                    return Err(PropellerError::NonFinite { field: format!("{name}.{q}") });
                 }
             }
         }
@@ -281,29 +249,9 @@ impl CompositeCurves {
             n => Some(FourierTable::new(&shape, n)?),
         };
         let eval = |b: f64| shape_ct_cq(&shape, table.as_ref(), b);
-        let ct = build_curve(
-            shape.name(),
-            thrust,
-            beta_b,
-            QuadrantFactor::new(options.thrust_scales, w),
-            "CT*",
-            |b| eval(b).0,
-        )?;
-        let cq = build_curve(
-            shape.name(),
-            torque,
-            beta_b,
-            QuadrantFactor::new(options.torque_scales, w),
-            "CQ*",
-            |b| eval(b).1,
-        )?;
-        Ok(Self {
-            shape,
-            table,
-            ct,
-            cq,
-            beta_bridge: beta_b,
-        })
+        let ct = build_curve(shape.name(), thrust, beta_b, QuadrantFactor::new(options.thrust_scales, w), "CT*", |b| eval(b).0)?;
+        let cq = build_curve(shape.name(), torque, beta_b, QuadrantFactor::new(options.torque_scales, w), "CQ*", |b| eval(b).1)?;
+        Ok(Self { shape, table, ct, cq, beta_bridge: beta_b })
     }
 
     /// The unscaled Fourier shape.
@@ -411,20 +359,14 @@ fn build_curve(
     if !(scale.is_finite() && scale > 0.0) {
         return Err(PropellerError::Invalid {
             field: format!("{name} scale factor"),
-            reason: format!(
-                "K(0) = {k0} and shape value {xb0} at beta = 0 give s = {scale}; need s > 0"
-            ),
+            reason: format!("K(0) = {k0} and shape value {xb0} at beta = 0 give s = {scale}; need s > 0"),
         });
     }
     let q1 = match poly {
         None => None,
         Some(k_of_j) => {
-            let j0 = first_root(|j| k_of_j.value(j), 0.0, J_SCAN_MAX, 0.005).ok_or_else(|| {
-                PropellerError::NoRoot {
-                    what: format!("the {name} first-quadrant polynomial"),
-                    j_max: J_SCAN_MAX,
-                }
-            })?;
+            let j0 = first_root(|j| k_of_j.value(j), 0.0, J_SCAN_MAX, 0.005)
+                .ok_or_else(|| PropellerError::NoRoot { what: format!("the {name} first-quadrant polynomial"), j_max: J_SCAN_MAX })?;
             let beta0 = beta_from_j(j0);
             if beta0 >= beta_b - 1f64.to_radians() {
                 return Err(PropellerError::Invalid {
@@ -441,18 +383,11 @@ fn build_curve(
             let m0 = central_difference(|b| x_from_k(&k_of_j, b), beta0, h);
             let y1 = scale * x_b(beta_b);
             let m1 = scale * central_difference(&x_b, beta_b, h);
-            let bridge = HermiteSegment::new(beta0, beta_b, y0, m0, y1, m1).ok_or_else(|| {
-                PropellerError::Invalid {
-                    field: format!("{name} bridge"),
-                    reason: "non-finite end values or slopes".into(),
-                }
+            let bridge = HermiteSegment::new(beta0, beta_b, y0, m0, y1, m1).ok_or_else(|| PropellerError::Invalid {
+                field: format!("{name} bridge"),
+                reason: "non-finite end values or slopes".into(),
             })?;
-            Some(Q1Part {
-                k_of_j,
-                j0,
-                beta0,
-                bridge,
-            })
+            Some(Q1Part { k_of_j, j0, beta0, bridge })
         }
     };
     Ok(Curve { q1, scale, factor })
@@ -467,18 +402,11 @@ pub(crate) mod tests {
     const RODDY: &str = include_str!("../../../assets/propellers/bseries_4q_roddy.toml");
 
     fn shape() -> FourierSet {
-        RoddyTable::from_toml_str(RODDY)
-            .unwrap()
-            .get("B4_70_1")
-            .cloned()
-            .unwrap()
+        RoddyTable::from_toml_str(RODDY).unwrap().get("B4_70_1").cloned().unwrap()
     }
 
     /// Largest |fast - direct| of CT* and CQ* on a 0.001-deg scan, and the peak |values|.
-    pub(crate) fn max_difference(
-        fast: &dyn FourQuadrantCurves,
-        direct: &dyn FourQuadrantCurves,
-    ) -> ([f64; 2], [f64; 2]) {
+    pub(crate) fn max_difference(fast: &dyn FourQuadrantCurves, direct: &dyn FourQuadrantCurves) -> ([f64; 2], [f64; 2]) {
         let (mut e, mut peak) = ([0.0f64; 2], [0.0f64; 2]);
         for i in 0..360_000 {
             let b = TAU * f64::from(i) / 360_000.0;
@@ -514,10 +442,7 @@ pub(crate) mod tests {
             let (l, r) = (c.ct_star(b - 1e-12), c.ct_star(b + 1e-12));
             assert!((l - r).abs() < 1e-10, "value jump at {b}: {l} {r}");
             let (sl, sr) = one_sided_slopes(|x| c.ct_star(x), b, 1e-4);
-            assert!(
-                (sl - sr).abs() < 1e-5 + 1e-4 * sl.abs(),
-                "slope jump at {b}: {sl} {sr}"
-            );
+            assert!((sl - sr).abs() < 1e-5 + 1e-4 * sl.abs(), "slope jump at {b}: {sl} {sr}");
         }
         // Exact polynomial in Q1.
         for j in [0.0, 0.2, 0.5, 0.79] {
@@ -549,31 +474,16 @@ pub(crate) mod tests {
         )
         .unwrap();
         let opts = CompositeOptions {
-            thrust_scales: QuadrantScales {
-                q2: 0.5,
-                q3: 2.0,
-                q4: 1.5,
-            },
-            torque_scales: QuadrantScales {
-                q2: 0.8,
-                q3: 1.0,
-                q4: 1.2,
-            },
+            thrust_scales: QuadrantScales { q2: 0.5, q3: 2.0, q4: 1.5 },
+            torque_scales: QuadrantScales { q2: 0.8, q3: 1.0, q4: 1.2 },
             ..CompositeOptions::default()
         };
-        let scaled = CompositeCurves::new(
-            shape(),
-            CurveSpec::ScaledShape { k_at_j0: 0.45 },
-            CurveSpec::ScaledShape { k_at_j0: 0.06 },
-            opts,
-        )
-        .unwrap();
+        let scaled =
+            CompositeCurves::new(shape(), CurveSpec::ScaledShape { k_at_j0: 0.45 }, CurveSpec::ScaledShape { k_at_j0: 0.06 }, opts)
+                .unwrap();
         let r = |deg: f64| {
             let b = f64::to_radians(deg);
-            (
-                scaled.ct_star(b) / base.ct_star(b),
-                scaled.cq_star(b) / base.cq_star(b),
-            )
+            (scaled.ct_star(b) / base.ct_star(b), scaled.cq_star(b) / base.cq_star(b))
         };
         for deg in [0.0, 30.0, 60.0, 90.0] {
             assert_eq!(r(deg), (1.0, 1.0), "{deg}");
@@ -586,10 +496,7 @@ pub(crate) mod tests {
         // Back to 1 at 360.
         assert!((r(359.999_999).0 - 1.0).abs() < 1e-9);
         // Smooth: no step larger than its neighbours in a 0.01-deg scan.
-        for f in [
-            &(|b: f64| scaled.ct_star(b)) as &dyn Fn(f64) -> f64,
-            &|b: f64| scaled.cq_star(b),
-        ] {
+        for f in [&(|b: f64| scaled.ct_star(b)) as &dyn Fn(f64) -> f64, &|b: f64| scaled.cq_star(b)] {
             let (ratio, at) = jump_scan(f, 0.01);
             assert!(ratio < 1.05, "jump ratio {ratio} at {at} deg");
         }
@@ -602,20 +509,14 @@ pub(crate) mod tests {
                 shape(),
                 CurveSpec::PolynomialQ1 { k_of_j: quad() },
                 CurveSpec::ScaledShape { k_at_j0: 0.05 },
-                CompositeOptions {
-                    shape_table_intervals: intervals,
-                    ..CompositeOptions::default()
-                },
+                CompositeOptions { shape_table_intervals: intervals, ..CompositeOptions::default() },
             )
             .unwrap()
         };
         let (fast, direct) = (build(DEFAULT_TABLE_INTERVALS), build(0));
         assert!(fast.is_tabulated() && !direct.is_tabulated());
         let (e, peak) = max_difference(&fast, &direct);
-        assert!(
-            e[0] < 1e-6 * peak[0] && e[1] < 1e-6 * peak[1],
-            "{e:?} {peak:?}"
-        );
+        assert!(e[0] < 1e-6 * peak[0] && e[1] < 1e-6 * peak[1], "{e:?} {peak:?}");
     }
 
     #[test]
@@ -638,43 +539,18 @@ pub(crate) mod tests {
         .unwrap_err();
         assert!(e.to_string().contains("CT* scale"), "{e}");
         // Bridge end before beta_0 (J_0 = 0.8 -> 20 deg).
-        let opts = CompositeOptions {
-            beta_bridge_rad: 15f64.to_radians(),
-            ..CompositeOptions::default()
-        };
-        let e = CompositeCurves::new(
-            shape(),
-            CurveSpec::PolynomialQ1 { k_of_j: quad() },
-            CurveSpec::ScaledShape { k_at_j0: 0.05 },
-            opts,
-        )
-        .unwrap_err();
+        let opts = CompositeOptions { beta_bridge_rad: 15f64.to_radians(), ..CompositeOptions::default() };
+        let e = CompositeCurves::new(shape(), CurveSpec::PolynomialQ1 { k_of_j: quad() }, CurveSpec::ScaledShape { k_at_j0: 0.05 }, opts)
+            .unwrap_err();
         assert!(e.to_string().contains("beta_bridge_rad"), "{e}");
         for opts in [
-            CompositeOptions {
-                beta_bridge_rad: 2.0,
-                ..CompositeOptions::default()
-            },
-            CompositeOptions {
-                transition_half_width_rad: 0.0,
-                ..CompositeOptions::default()
-            },
-            CompositeOptions {
-                thrust_scales: QuadrantScales {
-                    q2: f64::NAN,
-                    ..QuadrantScales::default()
-                },
-                ..CompositeOptions::default()
-            },
+            CompositeOptions { beta_bridge_rad: 2.0, ..CompositeOptions::default() },
+            CompositeOptions { transition_half_width_rad: 0.0, ..CompositeOptions::default() },
+            CompositeOptions { thrust_scales: QuadrantScales { q2: f64::NAN, ..QuadrantScales::default() }, ..CompositeOptions::default() },
         ] {
             assert!(
-                CompositeCurves::new(
-                    shape(),
-                    CurveSpec::ScaledShape { k_at_j0: 0.4 },
-                    CurveSpec::ScaledShape { k_at_j0: 0.05 },
-                    opts
-                )
-                .is_err()
+                CompositeCurves::new(shape(), CurveSpec::ScaledShape { k_at_j0: 0.4 }, CurveSpec::ScaledShape { k_at_j0: 0.05 }, opts)
+                    .is_err()
             );
         }
     }

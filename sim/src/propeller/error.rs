@@ -89,26 +89,12 @@ mod tests {
 
     #[test]
     fn messages_name_the_field() {
-        let e = PropellerError::MissingField {
-            field: "propellers.B4_70_1.a_t".into(),
-        };
+        let e = PropellerError::MissingField { field: "propellers.B4_70_1.a_t".into() };
         assert!(e.to_string().contains("propellers.B4_70_1.a_t"));
-        let e = PropellerError::OutOfRange {
-            field: "P/D".into(),
-            value: 1.6,
-            min: 0.6,
-            max: 1.4,
-        };
+        let e = PropellerError::OutOfRange { field: "P/D".into(), value: 1.6, min: 0.6, max: 1.4 };
         let s = e.to_string();
-        assert!(
-            s.contains("P/D") && s.contains("1.6") && s.contains("1.4"),
-            "{s}"
-        );
-        let e = PropellerError::LengthMismatch {
-            field: "kq.coef".into(),
-            expected: 10,
-            found: 9,
-        };
+        assert!(s.contains("P/D") && s.contains("1.6") && s.contains("1.4"), "{s}");
+        let e = PropellerError::LengthMismatch { field: "kq.coef".into(), expected: 10, found: 9 };
         assert!(e.to_string().contains("kq.coef"));
     }
 

@@ -49,33 +49,17 @@ impl FourierSet {
     ///
     /// All four arrays must have the same, non-zero length K + 1 (harmonics 0…K) and be
     /// finite. `geometry` (Z, Ae/A0, P/D at 0.7R) is descriptive.
-    pub fn from_coefficients(
-        name: &str,
-        geometry: ScrewGeometry,
-        a_t: &[f64],
-        b_t: &[f64],
-        a_q: &[f64],
-        b_q: &[f64],
-    ) -> Result<Self> {
+    pub fn from_coefficients(name: &str, geometry: ScrewGeometry, a_t: &[f64], b_t: &[f64], a_q: &[f64], b_q: &[f64]) -> Result<Self> {
         let n = a_t.len();
         if n == 0 {
-            return Err(PropellerError::Invalid {
-                field: format!("{name}.a_t"),
-                reason: "no harmonics".into(),
-            });
+            return Err(PropellerError::Invalid { field: format!("{name}.a_t"), reason: "no harmonics".into() });
         }
         for (field, arr) in [("a_t", a_t), ("b_t", b_t), ("a_q", a_q), ("b_q", b_q)] {
             if arr.len() != n {
-                return Err(PropellerError::LengthMismatch {
-                    field: format!("{name}.{field}"),
-                    expected: n,
-                    found: arr.len(),
-                });
+                return Err(PropellerError::LengthMismatch { field: format!("{name}.{field}"), expected: n, found: arr.len() });
             }
             if let Some(i) = arr.iter().position(|x| !x.is_finite()) {
-                return Err(PropellerError::NonFinite {
-                    field: format!("{name}.{field}[{i}]"),
-                });
+                return Err(PropellerError::NonFinite { field: format!("{name}.{field}[{i}]") });
             }
         }
         let coeffs = (0..n).map(|k| [a_t[k], b_t[k], a_q[k], b_q[k]]).collect();
@@ -176,20 +160,13 @@ impl FourierSet {
         let mut y1 = [0.0; 4];
         let mut y2 = [0.0; 4];
         for h in self.coeffs[1..].iter().rev() {
-            let y0 = [
-                h[0] + two_c * y1[0] - y2[0],
-                h[1] + two_c * y1[1] - y2[1],
-                h[2] + two_c * y1[2] - y2[2],
-                h[3] + two_c * y1[3] - y2[3],
-            ];
+            let y0 =
+                [h[0] + two_c * y1[0] - y2[0], h[1] + two_c * y1[1] - y2[1], h[2] + two_c * y1[2] - y2[2], h[3] + two_c * y1[3] - y2[3]];
             y2 = y1;
             y1 = y0;
         }
         let h0 = self.coeffs[0];
-        (
-            h0[0] + c * y1[0] - y2[0] + s * y1[1],
-            h0[2] + c * y1[2] - y2[2] + s * y1[3],
-        )
+        (h0[0] + c * y1[0] - y2[0] + s * y1[1], h0[2] + c * y1[2] - y2[2] + s * y1[3])
     }
 
     /// The set with CT* multiplied by `s_t` and CQ* by `s_q`.
@@ -280,14 +257,7 @@ impl FourierTable {
             let (dt, dq) = d.ct_cq(b);
             (t, dt * h, q, dq * h)
         };
-        let cubic = |y0: f64, d0: f64, y1: f64, d1: f64| {
-            [
-                y0,
-                d0,
-                -3.0 * y0 - 2.0 * d0 + 3.0 * y1 - d1,
-                2.0 * y0 + d0 - 2.0 * y1 + d1,
-            ]
-        };
+        let cubic = |y0: f64, d0: f64, y1: f64, d1: f64| [y0, d0, -3.0 * y0 - 2.0 * d0 + 3.0 * y1 - d1, 2.0 * y0 + d0 - 2.0 * y1 + d1];
         let mut intervals = Vec::with_capacity(n_intervals);
         let mut left = node(0);
         for i in 0..n_intervals {
@@ -297,10 +267,7 @@ impl FourierTable {
             intervals.push([ct[0], ct[1], ct[2], ct[3], cq[0], cq[1], cq[2], cq[3]]);
             left = right;
         }
-        Ok(Self {
-            inv_h: 1.0 / h,
-            intervals,
-        })
+        Ok(Self { inv_h: 1.0 / h, intervals })
     }
 
     /// Number of intervals over one turn.
@@ -321,10 +288,7 @@ impl FourierTable {
         let i = (x as usize).min(self.intervals.len() - 1);
         let t = x - i as f64;
         let c = &self.intervals[i];
-        (
-            c[0] + t * (c[1] + t * (c[2] + t * c[3])),
-            c[4] + t * (c[5] + t * (c[6] + t * c[7])),
-        )
+        (c[0] + t * (c[1] + t * (c[2] + t * c[3])), c[4] + t * (c[5] + t * (c[6] + t * c[7])))
     }
 }
 
@@ -368,31 +332,21 @@ impl RoddyTable {
         let props = tf::table(&root, "", "propellers")?;
         for (key, value) in props {
             let path = format!("propellers.{key}");
-            let t = value.as_table().ok_or_else(|| PropellerError::WrongType {
-                field: path.clone(),
-                expected: "a table",
-            })?;
+            let t = value.as_table().ok_or_else(|| PropellerError::WrongType { field: path.clone(), expected: "a table" })?;
             sets.push(parse_set(t, &path, key, s_t, s_q, Some(n_harm))?);
         }
         let n_main = sets.len();
         if let Some(value) = root.get("propellers_ct_units") {
-            let units = value.as_table().ok_or_else(|| PropellerError::WrongType {
-                field: "propellers_ct_units".into(),
-                expected: "a table",
-            })?;
+            let units =
+                value.as_table().ok_or_else(|| PropellerError::WrongType { field: "propellers_ct_units".into(), expected: "a table" })?;
             for (key, value) in units {
                 let path = format!("propellers_ct_units.{key}");
-                let t = value.as_table().ok_or_else(|| PropellerError::WrongType {
-                    field: path.clone(),
-                    expected: "a table",
-                })?;
+                let t = value.as_table().ok_or_else(|| PropellerError::WrongType { field: path.clone(), expected: "a table" })?;
                 sets.push(parse_set(t, &path, key, 1.0, 1.0, None)?);
             }
         }
         if n_main == 0 {
-            return Err(PropellerError::MissingField {
-                field: "propellers.*".into(),
-            });
+            return Err(PropellerError::MissingField { field: "propellers.*".into() });
         }
         Ok(Self { sets, n_main })
     }
@@ -409,10 +363,8 @@ impl RoddyTable {
 
     /// The B4-70 sets of the `[propellers.*]` table (Z = 4, Ae/A0 = 0.70), sorted by P/D.
     pub fn b4_70_family(&self) -> Vec<&FourierSet> {
-        let mut fam: Vec<&FourierSet> = self.sets[..self.n_main]
-            .iter()
-            .filter(|s| s.blades == 4.0 && (s.ear - 0.70).abs() < 1e-9)
-            .collect();
+        let mut fam: Vec<&FourierSet> =
+            self.sets[..self.n_main].iter().filter(|s| s.blades == 4.0 && (s.ear - 0.70).abs() < 1e-9).collect();
         fam.sort_by(|a, b| a.pd.total_cmp(&b.pd));
         fam
     }
@@ -425,9 +377,7 @@ impl RoddyTable {
     pub fn b4_70_at_pd(&self, pd: f64) -> Result<FourierSet> {
         let fam = self.b4_70_family();
         let (Some(first), Some(last)) = (fam.first(), fam.last()) else {
-            return Err(PropellerError::MissingField {
-                field: "propellers.B4_70_* (Z = 4, Ae/A0 = 0.70)".into(),
-            });
+            return Err(PropellerError::MissingField { field: "propellers.B4_70_* (Z = 4, Ae/A0 = 0.70)".into() });
         };
         if fam.len() < 2 {
             return Err(PropellerError::Invalid {
@@ -449,10 +399,7 @@ impl RoddyTable {
                 max: last.pd,
             });
         }
-        let i = fam
-            .windows(2)
-            .position(|w| pd <= w[1].pd)
-            .unwrap_or(fam.len() - 2);
+        let i = fam.windows(2).position(|w| pd <= w[1].pd).unwrap_or(fam.len() - 2);
         let (lo, hi) = (fam[i], fam[i + 1]);
         if lo.coeffs.len() != hi.coeffs.len() {
             return Err(PropellerError::LengthMismatch {
@@ -462,17 +409,9 @@ impl RoddyTable {
             });
         }
         let w = (pd - lo.pd) / (hi.pd - lo.pd);
-        let coeffs = lo
-            .coeffs
-            .iter()
-            .zip(&hi.coeffs)
-            .map(|(a, b)| std::array::from_fn(|m| a[m] + w * (b[m] - a[m])))
-            .collect();
+        let coeffs = lo.coeffs.iter().zip(&hi.coeffs).map(|(a, b)| std::array::from_fn(|m| a[m] + w * (b[m] - a[m]))).collect();
         Ok(FourierSet {
-            name: format!(
-                "B4-70 at P/D {pd} (linear between {} and {})",
-                lo.name, hi.name
-            ),
+            name: format!("B4-70 at P/D {pd} (linear between {} and {})", lo.name, hi.name),
             blades: 4.0,
             ear: lo.ear,
             pd,
@@ -485,14 +424,7 @@ impl RoddyTable {
     }
 }
 
-fn parse_set(
-    t: &toml::Table,
-    path: &str,
-    key: &str,
-    s_t: f64,
-    s_q: f64,
-    n_expected: Option<usize>,
-) -> Result<FourierSet> {
+fn parse_set(t: &toml::Table, path: &str, key: &str, s_t: f64, s_q: f64, n_expected: Option<usize>) -> Result<FourierSet> {
     let blades = tf::number(t, path, "blades")?;
     let ear = tf::number(t, path, "ear")?;
     let pd = tf::number(t, path, "pd")?;
@@ -500,17 +432,10 @@ fn parse_set(
     if let Some(n) = n_expected
         && k.len() != n
     {
-        return Err(PropellerError::LengthMismatch {
-            field: tf::join(path, "k"),
-            expected: n,
-            found: k.len(),
-        });
+        return Err(PropellerError::LengthMismatch { field: tf::join(path, "k"), expected: n, found: k.len() });
     }
     if k.is_empty() {
-        return Err(PropellerError::Invalid {
-            field: tf::join(path, "k"),
-            reason: "no harmonics".into(),
-        });
+        return Err(PropellerError::Invalid { field: tf::join(path, "k"), reason: "no harmonics".into() });
     }
     if let Some(i) = k.iter().enumerate().position(|(i, &x)| x != i as f64) {
         return Err(PropellerError::Invalid {
@@ -564,23 +489,13 @@ mod tests {
             assert!(s.kt0_check().is_some(), "{}", s.name());
         }
         let fam: Vec<&str> = t.b4_70_family().iter().map(|s| s.name()).collect();
-        assert_eq!(
-            fam,
-            [
-                "B4_70_5", "B4_70_6", "B4_70_8", "B4_70_1", "B4_70_12", "B4_70_14"
-            ]
-        );
+        assert_eq!(fam, ["B4_70_5", "B4_70_6", "B4_70_8", "B4_70_1", "B4_70_12", "B4_70_14"]);
         let s = t.get("B4_70_1").unwrap();
         assert_eq!(s.max_harmonic(), 30);
         // Scaling: 100 CT* and -1000 CQ* in the file.
         assert!((s.harmonic(0).unwrap()[0] - 0.026617).abs() < 1e-15);
         assert!((s.harmonic(1).unwrap()[3] - (-0.11038)).abs() < 1e-15);
-        assert_eq!(
-            t.get("MarPowSim_B4_70_PD1_inferred")
-                .unwrap()
-                .max_harmonic(),
-            20
-        );
+        assert_eq!(t.get("MarPowSim_B4_70_PD1_inferred").unwrap().max_harmonic(), 20);
     }
 
     #[test]
@@ -591,16 +506,8 @@ mod tests {
             let kq = s.kq0();
             let kt_ref = s.kt0_check().unwrap();
             let kq_ref = s.kq0_check().unwrap();
-            assert!(
-                (kt - kt_ref).abs() < 5e-5,
-                "{}: KT0 {kt} vs {kt_ref}",
-                s.name()
-            );
-            assert!(
-                (kq - kq_ref).abs() < 5e-6,
-                "{}: KQ0 {kq} vs {kq_ref}",
-                s.name()
-            );
+            assert!((kt - kt_ref).abs() < 5e-5, "{}: KT0 {kt} vs {kt_ref}", s.name());
+            assert!((kq - kq_ref).abs() < 5e-6, "{}: KQ0 {kq} vs {kq_ref}", s.name());
         }
         let s = table().get("B4_70_1").cloned().unwrap();
         assert!((s.kt0() - 0.4499).abs() < 5e-5);
@@ -616,11 +523,7 @@ mod tests {
                 let beta = TAU * f64::from(i) / 3600.0 - 0.3;
                 let (dt, dq) = direct(s, beta);
                 let (ct, cq) = s.ct_cq(beta);
-                worst = worst
-                    .max((ct - dt).abs())
-                    .max((cq - dq).abs())
-                    .max((s.ct(beta) - dt).abs())
-                    .max((s.cq(beta) - dq).abs());
+                worst = worst.max((ct - dt).abs()).max((cq - dq).abs()).max((s.ct(beta) - dt).abs()).max((s.cq(beta) - dq).abs());
             }
         }
         assert!(worst < 1e-12, "max |recurrence - direct| = {worst:e}");
@@ -632,8 +535,7 @@ mod tests {
         for s in t.sets() {
             let tab = FourierTable::new(s, DEFAULT_TABLE_INTERVALS).unwrap();
             assert_eq!(tab.len(), 1440);
-            let (mut peak_t, mut peak_q, mut err_t, mut err_q): (f64, f64, f64, f64) =
-                (0.0, 0.0, 0.0, 0.0);
+            let (mut peak_t, mut peak_q, mut err_t, mut err_q): (f64, f64, f64, f64) = (0.0, 0.0, 0.0, 0.0);
             for i in 0..=100_000 {
                 let b = TAU * f64::from(i) / 100_000.0;
                 let (ct, cq) = s.ct_cq(b);
@@ -643,18 +545,8 @@ mod tests {
                 err_t = err_t.max((tt - ct).abs());
                 err_q = err_q.max((tq - cq).abs());
             }
-            assert!(
-                err_t / peak_t < 5e-8,
-                "{}: CT* {:e}",
-                s.name(),
-                err_t / peak_t
-            );
-            assert!(
-                err_q / peak_q < 5e-8,
-                "{}: CQ* {:e}",
-                s.name(),
-                err_q / peak_q
-            );
+            assert!(err_t / peak_t < 5e-8, "{}: CT* {:e}", s.name(), err_t / peak_t);
+            assert!(err_q / peak_q < 5e-8, "{}: CQ* {:e}", s.name(), err_q / peak_q);
             // Exact at the nodes, periodic, and NaN-safe.
             let b = 17.0 * TAU / 1440.0;
             assert!((tab.ct_cq(b).0 - s.ct(b)).abs() < 1e-14);
@@ -736,10 +628,7 @@ mod tests {
             assert!(matches!(e, PropellerError::OutOfRange { .. }), "{bad}: {e}");
         }
         // KT0 grows with P/D.
-        let kts: Vec<f64> = [0.5, 0.6, 0.721, 0.8, 1.0, 1.2, 1.4]
-            .iter()
-            .map(|&pd| t.b4_70_at_pd(pd).unwrap().kt0())
-            .collect();
+        let kts: Vec<f64> = [0.5, 0.6, 0.721, 0.8, 1.0, 1.2, 1.4].iter().map(|&pd| t.b4_70_at_pd(pd).unwrap().kt0()).collect();
         assert!(kts.windows(2).all(|w| w[1] > w[0]), "{kts:?}");
     }
 
@@ -763,27 +652,16 @@ mod tests {
         // Non-finite entry.
         let bad = RODDY.replacen("a_q = [-2.2945,", "a_q = [nan,", 1);
         let e = RoddyTable::from_toml_str(&bad).unwrap_err();
-        assert!(
-            matches!(&e, PropellerError::NonFinite { field } if field == "propellers.B4_70_1.a_q[0]"),
-            "{e}"
-        );
+        assert!(matches!(&e, PropellerError::NonFinite { field } if field == "propellers.B4_70_1.a_q[0]"), "{e}");
         // Wrong harmonic numbering.
         let bad = RODDY.replacen("k = [0, 1, 2,", "k = [0, 2, 2,", 1);
         let e = RoddyTable::from_toml_str(&bad).unwrap_err();
         assert!(e.to_string().contains(".k[1]"), "{e}");
         // Not TOML.
-        assert!(matches!(
-            RoddyTable::from_toml_str("[meta"),
-            Err(PropellerError::Toml(_))
-        ));
+        assert!(matches!(RoddyTable::from_toml_str("[meta"), Err(PropellerError::Toml(_))));
         // Direct construction.
-        let g = ScrewGeometry {
-            blades: 4.0,
-            ear: 0.7,
-            pd: 1.0,
-        };
-        let e =
-            FourierSet::from_coefficients("x", g, &[1.0], &[0.0, 1.0], &[1.0], &[0.0]).unwrap_err();
+        let g = ScrewGeometry { blades: 4.0, ear: 0.7, pd: 1.0 };
+        let e = FourierSet::from_coefficients("x", g, &[1.0], &[0.0, 1.0], &[1.0], &[0.0]).unwrap_err();
         assert!(e.to_string().contains("x.b_t"), "{e}");
     }
 

@@ -86,12 +86,7 @@ impl Ka470Poly {
                 max: self.pd_max,
             });
         }
-        let screw = Ka470Screw {
-            pd,
-            kt: collapse(&self.kt_total, pd),
-            ktn: collapse(&self.kt_nozzle, pd),
-            kq: collapse(&self.kq, pd),
-        };
+        let screw = Ka470Screw { pd, kt: collapse(&self.kt_total, pd), ktn: collapse(&self.kt_nozzle, pd), kq: collapse(&self.kq, pd) };
         for (name, v) in [("K_T", screw.kt(0.0)), ("K_Q", screw.kq(0.0))] {
             if v.is_nan() || v <= 0.0 {
                 return Err(PropellerError::Invalid {
@@ -151,18 +146,14 @@ impl Ka470Screw {
 
     /// J_0: the first J in [0, [`J_SCAN_MAX`]] where the total K_T = 0.
     pub fn j0_thrust(&self) -> Result<f64> {
-        first_root(|j| self.kt(j), 0.0, J_SCAN_MAX, 0.005).ok_or_else(|| PropellerError::NoRoot {
-            what: format!("K_T(J) of Ka 4-70/19A at P/D {}", self.pd),
-            j_max: J_SCAN_MAX,
-        })
+        first_root(|j| self.kt(j), 0.0, J_SCAN_MAX, 0.005)
+            .ok_or_else(|| PropellerError::NoRoot { what: format!("K_T(J) of Ka 4-70/19A at P/D {}", self.pd), j_max: J_SCAN_MAX })
     }
 
     /// The first J in [0, [`J_SCAN_MAX`]] where K_Q = 0.
     pub fn j0_torque(&self) -> Result<f64> {
-        first_root(|j| self.kq(j), 0.0, J_SCAN_MAX, 0.005).ok_or_else(|| PropellerError::NoRoot {
-            what: format!("K_Q(J) of Ka 4-70/19A at P/D {}", self.pd),
-            j_max: J_SCAN_MAX,
-        })
+        first_root(|j| self.kq(j), 0.0, J_SCAN_MAX, 0.005)
+            .ok_or_else(|| PropellerError::NoRoot { what: format!("K_Q(J) of Ka 4-70/19A at P/D {}", self.pd), j_max: J_SCAN_MAX })
     }
 }
 
@@ -181,20 +172,11 @@ fn parse_terms(root: &toml::Table, key: &str) -> Result<Vec<Term>> {
     let coef = tf::numbers(t, key, "coef")?;
     let n = coef.len();
     if n == 0 {
-        return Err(PropellerError::Invalid {
-            field: format!("{key}.coef"),
-            reason: "no terms".into(),
-        });
+        return Err(PropellerError::Invalid { field: format!("{key}.coef"), reason: "no terms".into() });
     }
     let x = tf::exponents(t, key, "x", n, 10)?;
     let y = tf::exponents(t, key, "y", n, 10)?;
-    Ok((0..n)
-        .map(|i| Term {
-            coef: coef[i],
-            x: x[i],
-            y: y[i],
-        })
-        .collect())
+    Ok((0..n).map(|i| Term { coef: coef[i], x: x[i], y: y[i] }).collect())
 }
 
 #[cfg(test)]
@@ -211,10 +193,7 @@ mod tests {
     #[test]
     fn term_counts_and_range() {
         let p = poly();
-        assert_eq!(
-            (p.kt_total.len(), p.kt_nozzle.len(), p.kq.len()),
-            (8, 18, 10)
-        );
+        assert_eq!((p.kt_total.len(), p.kt_nozzle.len(), p.kq.len()), (8, 18, 10));
         assert_eq!(p.pd_range(), (0.6, 1.4));
     }
 
@@ -238,11 +217,7 @@ mod tests {
             let get = |k: &str| tf::value_as_f64(&v[k], k).unwrap();
             let s = p.at_pd(pd).unwrap();
             assert!((s.kt(j) - get("kt")).abs() <= 5e-5, "{key} kt {}", s.kt(j));
-            assert!(
-                (s.ktn(j) - get("ktn")).abs() <= 5e-5,
-                "{key} ktn {}",
-                s.ktn(j)
-            );
+            assert!((s.ktn(j) - get("ktn")).abs() <= 5e-5, "{key} ktn {}", s.ktn(j));
             // K_Q is listed to 5 decimals (10 K_Q to 4).
             assert!((s.kq(j) - get("kq")).abs() <= 5e-6, "{key} kq {}", s.kq(j));
             n += 1;
@@ -270,11 +245,7 @@ mod tests {
         }
         let j = 0.5 * (a + b);
         assert!((j - 0.566).abs() < 5e-4, "{j}");
-        assert!(
-            (s.efficiency(j) - 0.578).abs() < 5e-4,
-            "{}",
-            s.efficiency(j)
-        );
+        assert!((s.efficiency(j) - 0.578).abs() < 5e-4, "{}", s.efficiency(j));
     }
 
     #[test]
@@ -333,16 +304,10 @@ mod tests {
         assert!(p.at_pd(0.6).is_ok() && p.at_pd(1.4).is_ok());
         let bad = KA.replacen("coef = [0.03055, -0.148687,", "coef = [-0.148687,", 1);
         let e = Ka470Poly::from_toml_str(&bad).unwrap_err();
-        assert!(
-            matches!(&e, PropellerError::LengthMismatch { field, .. } if field == "kt_total.x"),
-            "{e}"
-        );
+        assert!(matches!(&e, PropellerError::LengthMismatch { field, .. } if field == "kt_total.x"), "{e}");
         let bad = KA.replacen("[kq]", "[kq_renamed]", 1);
         let e = Ka470Poly::from_toml_str(&bad).unwrap_err();
-        assert!(
-            matches!(&e, PropellerError::MissingField { field } if field == "kq"),
-            "{e}"
-        );
+        assert!(matches!(&e, PropellerError::MissingField { field } if field == "kq"), "{e}");
         let bad = KA.replacen("pd_max = 1.4", "pd_max = 0.5", 1);
         assert!(Ka470Poly::from_toml_str(&bad).is_err());
         let bad = KA.replacen("pd_min = 0.6\n", "", 1);

@@ -85,9 +85,7 @@ pub struct Polynomial {
 impl Polynomial {
     /// Polynomial with ascending coefficients `c_0, c_1, …` (an empty slice is p = 0).
     pub fn new(coeffs: &[f64]) -> Self {
-        Self {
-            coeffs: coeffs.to_vec(),
-        }
+        Self { coeffs: coeffs.to_vec() }
     }
 
     /// Ascending coefficients.
@@ -103,12 +101,7 @@ impl Polynomial {
 
     /// Derivative `dp/dx` at `x`.
     pub fn slope(&self, x: f64) -> f64 {
-        self.coeffs
-            .iter()
-            .enumerate()
-            .skip(1)
-            .rev()
-            .fold(0.0, |acc, (i, &c)| acc * x + i as f64 * c)
+        self.coeffs.iter().enumerate().skip(1).rev().fold(0.0, |acc, (i, &c)| acc * x + i as f64 * c)
     }
 }
 
@@ -147,18 +140,8 @@ impl HermiteSegment {
         let h = x1 - x0;
         let (d0, d1) = (h * m0, h * m1);
         // Expand the Hermite basis into monomials of t.
-        let c = [
-            y0,
-            d0,
-            -3.0 * y0 - 2.0 * d0 + 3.0 * y1 - d1,
-            2.0 * y0 + d0 - 2.0 * y1 + d1,
-        ];
-        Some(Self {
-            x0,
-            x1,
-            inv_h: 1.0 / h,
-            c,
-        })
+        let c = [y0, d0, -3.0 * y0 - 2.0 * d0 + 3.0 * y1 - d1, 2.0 * y0 + d0 - 2.0 * y1 + d1];
+        Some(Self { x0, x1, inv_h: 1.0 / h, c })
     }
 
     /// Value at `x` (the cubic is extrapolated outside `[x0, x1]`).
@@ -217,8 +200,7 @@ mod tests {
         assert!((r - std::f64::consts::PI).abs() < 1e-13, "{r}");
         // Quadratic root of the MMG K_T polynomial (J_0 = 0.768 in models.md 3.4).
         let r = first_root(|j| 0.2931 - 0.2753 * j - 0.1385 * j * j, 0.0, 3.0, 0.01).unwrap();
-        let exact =
-            (-(-0.2753) - (0.2753f64.powi(2) + 4.0 * 0.1385 * 0.2931).sqrt()) / (2.0 * -0.1385);
+        let exact = (-(-0.2753) - (0.2753f64.powi(2) + 4.0 * 0.1385 * 0.2931).sqrt()) / (2.0 * -0.1385);
         assert!((r - exact).abs() < 1e-12, "{r} vs {exact}");
         assert!((r - 0.768).abs() < 5e-4);
     }

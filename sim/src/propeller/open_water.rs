@@ -88,11 +88,7 @@ pub fn beta_4q(n_rps: f64, va_m_s: f64, diameter_m: f64) -> f64 {
 /// Maps an angle \[rad\] to `[0, 2π)`.
 #[inline]
 pub fn wrap_beta(beta: f64) -> f64 {
-    let b = if (0.0..TAU).contains(&beta) {
-        beta
-    } else {
-        beta.rem_euclid(TAU)
-    };
+    let b = if (0.0..TAU).contains(&beta) { beta } else { beta.rem_euclid(TAU) };
     // rem_euclid of a tiny negative number can round up to exactly 2π.
     if b >= TAU { 0.0 } else { b }
 }
@@ -138,42 +134,20 @@ pub fn beta_from_j(j: f64) -> f64 {
 /// Returns T \[N\], Q [N·m], beta_4q, the quadrant and J (`None` at n = 0). Non-finite inputs
 /// give non-finite loads; the function never panics.
 #[inline]
-pub fn open_water<C: FourQuadrantCurves + ?Sized>(
-    curves: &C,
-    n_rps: f64,
-    va_m_s: f64,
-    diameter_m: f64,
-    rho: f64,
-) -> OpenWaterLoads {
+pub fn open_water<C: FourQuadrantCurves + ?Sized>(curves: &C, n_rps: f64, va_m_s: f64, diameter_m: f64, rho: f64) -> OpenWaterLoads {
     let tip = positive_zero(SEVEN_TENTHS_PI * n_rps * diameter_m);
     let va = positive_zero(va_m_s);
     let beta = wrap_beta(va.atan2(tip));
     let vr2 = va * va + tip * tip;
     let quadrant = quadrant(n_rps, va_m_s);
-    let j = if n_rps == 0.0 {
-        None
-    } else {
-        Some(va_m_s / (n_rps * diameter_m))
-    };
+    let j = if n_rps == 0.0 { None } else { Some(va_m_s / (n_rps * diameter_m)) };
     if vr2 < V_R_MIN_M_S * V_R_MIN_M_S {
-        return OpenWaterLoads {
-            thrust_n: 0.0,
-            torque_nm: 0.0,
-            beta_4q_rad: beta,
-            quadrant,
-            j,
-        };
+        return OpenWaterLoads { thrust_n: 0.0, torque_nm: 0.0, beta_4q_rad: beta, quadrant, j };
     }
     let (ct, cq) = curves.coefficients(beta);
     // ½ρV_r²(π/4)D²
     let force_scale = 0.5 * rho * vr2 * (PI / 4.0) * diameter_m * diameter_m;
-    OpenWaterLoads {
-        thrust_n: ct * force_scale,
-        torque_nm: cq * force_scale * diameter_m,
-        beta_4q_rad: beta,
-        quadrant,
-        j,
-    }
+    OpenWaterLoads { thrust_n: ct * force_scale, torque_nm: cq * force_scale * diameter_m, beta_4q_rad: beta, quadrant, j }
 }
 
 /// Turns −0.0 into +0.0 so that `atan2` puts n = 0 / V_a = 0 on the documented side.
@@ -223,11 +197,7 @@ mod tests {
         ];
         for (n, va, expect_deg, q) in cases {
             let b = beta_4q(n, va, d);
-            assert!(
-                (deg(b) - expect_deg).abs() < 1e-10,
-                "n {n} va {va}: {}",
-                deg(b)
-            );
+            assert!((deg(b) - expect_deg).abs() < 1e-10, "n {n} va {va}: {}", deg(b));
             assert_eq!(quadrant(n, va), q, "n {n} va {va}");
             let l = open_water(&Cosine, n, va, d, 1025.0);
             assert_eq!(l.quadrant, q);

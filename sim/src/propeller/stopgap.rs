@@ -47,22 +47,13 @@ impl Ka470StopGap {
     ///
     /// Errors if `pd` is outside the Ka validity range (0.6…1.4) or the B4-70 table range,
     /// or if the construction fails (see [`CompositeCurves::new`]).
-    pub fn new(
-        poly: &Ka470Poly,
-        roddy: &RoddyTable,
-        pd: f64,
-        options: CompositeOptions,
-    ) -> Result<Self> {
+    pub fn new(poly: &Ka470Poly, roddy: &RoddyTable, pd: f64, options: CompositeOptions) -> Result<Self> {
         let screw = poly.at_pd(pd)?;
         let shape = roddy.b4_70_at_pd(pd)?;
         let curves = CompositeCurves::new(
             shape,
-            CurveSpec::PolynomialQ1 {
-                k_of_j: screw.kt_polynomial().clone(),
-            },
-            CurveSpec::PolynomialQ1 {
-                k_of_j: screw.kq_polynomial().clone(),
-            },
+            CurveSpec::PolynomialQ1 { k_of_j: screw.kt_polynomial().clone() },
+            CurveSpec::PolynomialQ1 { k_of_j: screw.kq_polynomial().clone() },
             options,
         )?;
         Ok(Self { screw, curves })
@@ -70,12 +61,7 @@ impl Ka470StopGap {
 
     /// Convenience: parses the texts of `ka470_19a_poly.toml` and `bseries_4q_roddy.toml`
     /// and calls [`Self::new`].
-    pub fn from_toml_strs(
-        ka_poly_toml: &str,
-        roddy_toml: &str,
-        pd: f64,
-        options: CompositeOptions,
-    ) -> Result<Self> {
+    pub fn from_toml_strs(ka_poly_toml: &str, roddy_toml: &str, pd: f64, options: CompositeOptions) -> Result<Self> {
         let poly = Ka470Poly::from_toml_str(ka_poly_toml)?;
         let roddy = RoddyTable::from_toml_str(roddy_toml)?;
         Self::new(&poly, &roddy, pd, options)
@@ -217,22 +203,13 @@ mod tests {
     fn continuous_with_continuous_slope_at_the_bridge_ends() {
         for pd in [0.6, 1.0, 1.4] {
             let c = stopgap(pd);
-            for (name, f) in [
-                ("CT*", &(|b: f64| c.ct_star(b)) as &dyn Fn(f64) -> f64),
-                ("CQ*", &|b: f64| c.cq_star(b)),
-            ] {
+            for (name, f) in [("CT*", &(|b: f64| c.ct_star(b)) as &dyn Fn(f64) -> f64), ("CQ*", &|b: f64| c.cq_star(b))] {
                 let (ratio, at) = jump_scan(f, 0.01);
-                assert!(
-                    ratio < 1.05,
-                    "P/D {pd} {name}: jump ratio {ratio} at {at} deg"
-                );
+                assert!(ratio < 1.05, "P/D {pd} {name}: jump ratio {ratio} at {at} deg");
                 // No jump at 0 = 360 deg.
                 assert!((f(TAU - 1e-10) - f(0.0)).abs() < 1e-8, "P/D {pd} {name}");
             }
-            let ends = [
-                (c.beta0_t(), c.curves().beta_bridge(), true),
-                (c.beta0_q(), c.curves().beta_bridge(), false),
-            ];
+            let ends = [(c.beta0_t(), c.curves().beta_bridge(), true), (c.beta0_q(), c.curves().beta_bridge(), false)];
             for (b0, bb, thrust) in ends {
                 let f = |b: f64| if thrust { c.ct_star(b) } else { c.cq_star(b) };
                 for b in [b0, bb] {
@@ -296,10 +273,7 @@ mod tests {
         // Q4 (n > 0, V_a < 0, the escort case): thrust ahead, positive torque.
         for va in [-0.05 * v, -0.5 * v, -2.0 * v] {
             let l = ow(n, va);
-            assert!(
-                l.thrust_n > 0.0 && l.torque_nm > 0.0 && l.quadrant == 4,
-                "{va}"
-            );
+            assert!(l.thrust_n > 0.0 && l.torque_nm > 0.0 && l.quadrant == 4, "{va}");
         }
         // At rest: nothing.
         let l = ow(0.0, 0.0);
@@ -310,14 +284,8 @@ mod tests {
     fn sensitivity_factors_act_outside_quadrant_1_only() {
         let base = stopgap(1.0);
         let opts = CompositeOptions {
-            thrust_scales: QuadrantScales {
-                q4: 0.8,
-                ..QuadrantScales::default()
-            },
-            torque_scales: QuadrantScales {
-                q2: 1.3,
-                ..QuadrantScales::default()
-            },
+            thrust_scales: QuadrantScales { q4: 0.8, ..QuadrantScales::default() },
+            torque_scales: QuadrantScales { q2: 1.3, ..QuadrantScales::default() },
             ..CompositeOptions::default()
         };
         let c = Ka470StopGap::from_toml_strs(KA, RODDY, 1.0, opts).unwrap();
@@ -338,10 +306,7 @@ mod tests {
     fn tabulated_shape_matches_the_direct_composite() {
         for pd in [0.6, 1.0, 1.4] {
             let fast = stopgap(pd);
-            let opts = CompositeOptions {
-                shape_table_intervals: 0,
-                ..CompositeOptions::default()
-            };
+            let opts = CompositeOptions { shape_table_intervals: 0, ..CompositeOptions::default() };
             let direct = Ka470StopGap::from_toml_strs(KA, RODDY, pd, opts).unwrap();
             assert!(fast.curves().is_tabulated() && !direct.curves().is_tabulated());
             let (e, peak) = max_difference(&fast, &direct);
@@ -354,14 +319,11 @@ mod tests {
     #[test]
     fn invalid_inputs_are_errors() {
         // P/D 0.5 exists in the Roddy table but not in the Ka regression.
-        let e =
-            Ka470StopGap::from_toml_strs(KA, RODDY, 0.5, CompositeOptions::default()).unwrap_err();
+        let e = Ka470StopGap::from_toml_strs(KA, RODDY, 0.5, CompositeOptions::default()).unwrap_err();
         assert!(matches!(e, PropellerError::OutOfRange { .. }), "{e}");
-        let e =
-            Ka470StopGap::from_toml_strs(KA, RODDY, 1.5, CompositeOptions::default()).unwrap_err();
+        let e = Ka470StopGap::from_toml_strs(KA, RODDY, 1.5, CompositeOptions::default()).unwrap_err();
         assert!(e.to_string().contains("P/D"), "{e}");
-        let e = Ka470StopGap::from_toml_strs(KA, "[meta]", 1.0, CompositeOptions::default())
-            .unwrap_err();
+        let e = Ka470StopGap::from_toml_strs(KA, "[meta]", 1.0, CompositeOptions::default()).unwrap_err();
         assert!(e.to_string().contains("meta.scaling_thrust"), "{e}");
         let opts = CompositeOptions {
             beta_bridge_rad: 22f64.to_radians(), // before beta_0 of K_Q (25 deg)

@@ -49,10 +49,8 @@ impl MmgThrustPolynomial {
 
     /// J_0: the first J in [0, 3] where K_T = 0.
     pub fn j0(&self) -> Result<f64> {
-        first_root(|j| self.kt(j), 0.0, 3.0, 0.005).ok_or_else(|| PropellerError::NoRoot {
-            what: "the MMG K_T(J) polynomial".into(),
-            j_max: 3.0,
-        })
+        first_root(|j| self.kt(j), 0.0, 3.0, 0.005)
+            .ok_or_else(|| PropellerError::NoRoot { what: "the MMG K_T(J) polynomial".into(), j_max: 3.0 })
     }
 
     fn polynomial(&self) -> Polynomial {
@@ -90,40 +88,23 @@ impl TankerPropellerCurves {
     /// Errors if a parameter is non-finite or non-positive where it must be positive
     /// (k0, kq0), if the MMG polynomial has no zero in [0, 3], if P/D is outside the B4-70
     /// table range, or if the construction fails (see [`CompositeCurves::new`]).
-    pub fn new(
-        roddy: &RoddyTable,
-        params: TankerCurveParams,
-        options: CompositeOptions,
-    ) -> Result<Self> {
+    pub fn new(roddy: &RoddyTable, params: TankerCurveParams, options: CompositeOptions) -> Result<Self> {
         let TankerCurveParams { pd, mmg, kq0 } = params;
-        for (field, v) in [
-            ("pd", pd),
-            ("mmg.k0", mmg.k0),
-            ("mmg.k1", mmg.k1),
-            ("mmg.k2", mmg.k2),
-            ("kq0", kq0),
-        ] {
+        for (field, v) in [("pd", pd), ("mmg.k0", mmg.k0), ("mmg.k1", mmg.k1), ("mmg.k2", mmg.k2), ("kq0", kq0)] {
             if !v.is_finite() {
-                return Err(PropellerError::NonFinite {
-                    field: field.into(),
-                });
+                return Err(PropellerError::NonFinite { field: field.into() });
             }
         }
         for (field, v) in [("mmg.k0", mmg.k0), ("kq0", kq0)] {
             if v <= 0.0 {
-                return Err(PropellerError::Invalid {
-                    field: field.into(),
-                    reason: format!("must be positive, found {v}"),
-                });
+                return Err(PropellerError::Invalid { field: field.into(), reason: format!("must be positive, found {v}") });
             }
         }
         mmg.j0()?;
         let shape = roddy.b4_70_at_pd(pd)?;
         let curves = CompositeCurves::new(
             shape,
-            CurveSpec::PolynomialQ1 {
-                k_of_j: mmg.polynomial(),
-            },
+            CurveSpec::PolynomialQ1 { k_of_j: mmg.polynomial() },
             CurveSpec::ScaledShape { k_at_j0: kq0 },
             options,
         )?;
@@ -188,16 +169,8 @@ mod tests {
     const POLY: &str = include_str!("../../../assets/propellers/bseries_poly.toml");
 
     /// KVLCC2 geometry (models.md 3.6 / 8.1).
-    const KVLCC2: ScrewGeometry = ScrewGeometry {
-        blades: 4.0,
-        ear: 0.431,
-        pd: 0.721,
-    };
-    const MMG: MmgThrustPolynomial = MmgThrustPolynomial {
-        k0: 0.2931,
-        k1: -0.2753,
-        k2: -0.1385,
-    };
+    const KVLCC2: ScrewGeometry = ScrewGeometry { blades: 4.0, ear: 0.431, pd: 0.721 };
+    const MMG: MmgThrustPolynomial = MmgThrustPolynomial { k0: 0.2931, k1: -0.2753, k2: -0.1385 };
 
     fn kq0() -> f64 {
         bseries_kq0(&BSeriesPoly::from_toml_str(POLY).unwrap(), KVLCC2).unwrap()
@@ -205,11 +178,7 @@ mod tests {
 
     fn tanker() -> TankerPropellerCurves {
         let roddy = RoddyTable::from_toml_str(RODDY).unwrap();
-        let params = TankerCurveParams {
-            pd: KVLCC2.pd,
-            mmg: MMG,
-            kq0: kq0(),
-        };
+        let params = TankerCurveParams { pd: KVLCC2.pd, mmg: MMG, kq0: kq0() };
         TankerPropellerCurves::new(&roddy, params, CompositeOptions::default()).unwrap()
     }
 
@@ -255,10 +224,7 @@ mod tests {
         // Not a polynomial fit: report how far the scaled B4-70 shape is from the B4-43
         // polynomial K_Q(J) of the same screw (informative bound only).
         let t = tanker();
-        let bs = BSeriesPoly::from_toml_str(POLY)
-            .unwrap()
-            .screw(KVLCC2)
-            .unwrap();
+        let bs = BSeriesPoly::from_toml_str(POLY).unwrap().screw(KVLCC2).unwrap();
         let dev = |j: f64| t.cq_star(beta_from_j(j)) * kt_per_ct_star(j) / bs.kq(j) - 1.0;
         assert!(dev(0.0).abs() < 1e-12);
         // The open B4-70 shape falls off faster with J than the B4-43 polynomial: about
@@ -274,10 +240,7 @@ mod tests {
     #[test]
     fn continuous_around_the_circle() {
         let t = tanker();
-        for f in [
-            &(|b: f64| t.ct_star(b)) as &dyn Fn(f64) -> f64,
-            &|b: f64| t.cq_star(b),
-        ] {
+        for f in [&(|b: f64| t.ct_star(b)) as &dyn Fn(f64) -> f64, &|b: f64| t.cq_star(b)] {
             let (ratio, at) = jump_scan(f, 0.01);
             assert!(ratio < 1.05, "jump ratio {ratio} at {at} deg");
             assert!((f(TAU - 1e-10) - f(0.0)).abs() < 1e-8);
@@ -299,11 +262,7 @@ mod tests {
         assert!(l.thrust_n < 0.0 && l.torque_nm < 0.0, "{l:?}");
         // Windmilling settles where CQ* = 0: a zero exists in quadrant 1 beyond J_0.
         let z = first_root(|b| t.cq_star(b), t.beta0(), FRAC_PI_2, 1e-3).unwrap();
-        assert!(
-            z > t.beta0() && z < 45f64.to_radians(),
-            "{}",
-            z.to_degrees()
-        );
+        assert!(z > t.beta0() && z < 45f64.to_radians(), "{}", z.to_degrees());
         // Astern (n < 0) at zero speed: astern thrust; ahead at zero speed: ahead thrust.
         assert!(open_water(&t, -1.0, 0.0, 9.86, 1025.0).thrust_n < 0.0);
         assert!(open_water(&t, 1.0, 0.0, 9.86, 1025.0).thrust_n > 0.0);
@@ -314,54 +273,22 @@ mod tests {
     fn tabulated_shape_matches_the_direct_composite() {
         let roddy = RoddyTable::from_toml_str(RODDY).unwrap();
         let params = tanker().params();
-        let opts = CompositeOptions {
-            shape_table_intervals: 0,
-            ..CompositeOptions::default()
-        };
+        let opts = CompositeOptions { shape_table_intervals: 0, ..CompositeOptions::default() };
         let direct = TankerPropellerCurves::new(&roddy, params, opts).unwrap();
         let (e, peak) = max_difference(&tanker(), &direct);
-        assert!(
-            e[0] < 1e-6 * peak[0] && e[1] < 1e-6 * peak[1],
-            "{e:?} {peak:?}"
-        );
+        assert!(e[0] < 1e-6 * peak[0] && e[1] < 1e-6 * peak[1], "{e:?} {peak:?}");
     }
 
     #[test]
     fn invalid_parameters_are_errors() {
         let roddy = RoddyTable::from_toml_str(RODDY).unwrap();
-        let ok = TankerCurveParams {
-            pd: 0.721,
-            mmg: MMG,
-            kq0: 0.0312,
-        };
+        let ok = TankerCurveParams { pd: 0.721, mmg: MMG, kq0: 0.0312 };
         let cases = [
             (TankerCurveParams { pd: 0.3, ..ok }, "P/D"),
             (TankerCurveParams { kq0: -0.01, ..ok }, "kq0"),
-            (
-                TankerCurveParams {
-                    kq0: f64::NAN,
-                    ..ok
-                },
-                "kq0",
-            ),
-            (
-                TankerCurveParams {
-                    mmg: MmgThrustPolynomial { k0: 0.0, ..MMG },
-                    ..ok
-                },
-                "mmg.k0",
-            ),
-            (
-                TankerCurveParams {
-                    mmg: MmgThrustPolynomial {
-                        k1: 0.1,
-                        k2: 0.0,
-                        ..MMG
-                    },
-                    ..ok
-                },
-                "MMG",
-            ),
+            (TankerCurveParams { kq0: f64::NAN, ..ok }, "kq0"),
+            (TankerCurveParams { mmg: MmgThrustPolynomial { k0: 0.0, ..MMG }, ..ok }, "mmg.k0"),
+            (TankerCurveParams { mmg: MmgThrustPolynomial { k1: 0.1, k2: 0.0, ..MMG }, ..ok }, "MMG"),
         ];
         for (p, field) in cases {
             let e = TankerPropellerCurves::new(&roddy, p, CompositeOptions::default()).unwrap_err();

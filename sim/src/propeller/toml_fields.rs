@@ -15,28 +15,17 @@ pub fn parse_table(text: &str) -> Result<Table> {
 
 /// Joins a parent path and a key into a dotted path (`parent.key`, or `key` at the root).
 pub fn join(parent: &str, key: &str) -> String {
-    if parent.is_empty() {
-        key.to_owned()
-    } else {
-        format!("{parent}.{key}")
-    }
+    if parent.is_empty() { key.to_owned() } else { format!("{parent}.{key}") }
 }
 
 /// Returns the value at `key`, or a `MissingField` error naming `parent.key`.
 pub fn get<'a>(table: &'a Table, parent: &str, key: &str) -> Result<&'a Value> {
-    table.get(key).ok_or_else(|| PropellerError::MissingField {
-        field: join(parent, key),
-    })
+    table.get(key).ok_or_else(|| PropellerError::MissingField { field: join(parent, key) })
 }
 
 /// Returns the sub-table at `key`.
 pub fn table<'a>(table: &'a Table, parent: &str, key: &str) -> Result<&'a Table> {
-    get(table, parent, key)?
-        .as_table()
-        .ok_or_else(|| PropellerError::WrongType {
-            field: join(parent, key),
-            expected: "a table",
-        })
+    get(table, parent, key)?.as_table().ok_or_else(|| PropellerError::WrongType { field: join(parent, key), expected: "a table" })
 }
 
 /// Converts a TOML value to a finite `f64` (integers accepted).
@@ -46,19 +35,10 @@ pub fn value_as_f64(value: &Value, field: &str) -> Result<f64> {
         // Exponents and blade numbers are small integers; the conversion is exact for them.
         Value::Integer(i) => *i as f64,
         _ => {
-            return Err(PropellerError::WrongType {
-                field: field.to_owned(),
-                expected: "a number",
-            });
+            return Err(PropellerError::WrongType { field: field.to_owned(), expected: "a number" });
         }
     };
-    if x.is_finite() {
-        Ok(x)
-    } else {
-        Err(PropellerError::NonFinite {
-            field: field.to_owned(),
-        })
-    }
+    if x.is_finite() { Ok(x) } else { Err(PropellerError::NonFinite { field: field.to_owned() }) }
 }
 
 /// Reads the finite number at `key`.
@@ -79,40 +59,19 @@ pub fn numbers(table: &Table, parent: &str, key: &str) -> Result<Vec<f64>> {
     let field = join(parent, key);
     let array = get(table, parent, key)?
         .as_array()
-        .ok_or_else(|| PropellerError::WrongType {
-            field: field.clone(),
-            expected: "an array of numbers",
-        })?;
-    array
-        .iter()
-        .enumerate()
-        .map(|(i, v)| value_as_f64(v, &format!("{field}[{i}]")))
-        .collect()
+        .ok_or_else(|| PropellerError::WrongType { field: field.clone(), expected: "an array of numbers" })?;
+    array.iter().enumerate().map(|(i, v)| value_as_f64(v, &format!("{field}[{i}]"))).collect()
 }
 
 /// Reads the array at `key` and checks that it has `expected` entries.
 pub fn numbers_len(table: &Table, parent: &str, key: &str, expected: usize) -> Result<Vec<f64>> {
     let v = numbers(table, parent, key)?;
-    if v.len() == expected {
-        Ok(v)
-    } else {
-        Err(PropellerError::LengthMismatch {
-            field: join(parent, key),
-            expected,
-            found: v.len(),
-        })
-    }
+    if v.len() == expected { Ok(v) } else { Err(PropellerError::LengthMismatch { field: join(parent, key), expected, found: v.len() }) }
 }
 
 /// Reads an array of small non-negative integer exponents (stored as integers or integral
 /// floats) at `key`, checking that it has `expected` entries and that each entry is `<= max`.
-pub fn exponents(
-    table: &Table,
-    parent: &str,
-    key: &str,
-    expected: usize,
-    max: u32,
-) -> Result<Vec<u32>> {
+pub fn exponents(table: &Table, parent: &str, key: &str, expected: usize, max: u32) -> Result<Vec<u32>> {
     let field = join(parent, key);
     let raw = numbers_len(table, parent, key, expected)?;
     raw.iter()
@@ -158,14 +117,7 @@ mod tests {
         let e = number(s, "s", "b").unwrap_err();
         assert!(matches!(e, PropellerError::NonFinite { ref field } if field == "s.b"));
         let e = numbers_len(s, "s", "c", 3).unwrap_err();
-        assert!(matches!(
-            e,
-            PropellerError::LengthMismatch {
-                expected: 3,
-                found: 2,
-                ..
-            }
-        ));
+        assert!(matches!(e, PropellerError::LengthMismatch { expected: 3, found: 2, .. }));
         let e = exponents(s, "s", "d", 2, 6).unwrap_err();
         assert!(e.to_string().contains("s.d[1]"), "{e}");
         let e = number(s, "s", "missing").unwrap_err();

@@ -16,9 +16,7 @@ use crate::linalg::ZERO6;
 use crate::propeller::bseries::{BSeriesPoly, ScrewGeometry};
 use crate::propeller::composite::CompositeOptions;
 use crate::propeller::fourier::RoddyTable;
-use crate::propeller::tanker4q::{
-    MmgThrustPolynomial, TankerCurveParams, TankerPropellerCurves, bseries_kq0,
-};
+use crate::propeller::tanker4q::{MmgThrustPolynomial, TankerCurveParams, TankerPropellerCurves, bseries_kq0};
 use crate::rigid_body::MassProperties;
 use crate::roll_damping::{IkedaInput, RollDampingTable};
 use crate::units::{GRAVITY, NU_SEA_WATER};
@@ -45,11 +43,7 @@ pub fn read_tanker(root: &Table<'_>) -> Option<Tanker> {
     let nabla = p.number("displacement_m3", Check::Positive);
     let cb = p.number("block_coefficient", Check::Range(0.3, 1.0));
     let cmid = p.number("midship_coefficient", Check::Range(0.5, 1.0));
-    let rho = p.number_or(
-        "rho_kg_m3",
-        crate::units::RHO_SEA_WATER,
-        Check::Range(990.0, 1040.0),
-    );
+    let rho = p.number_or("rho_kg_m3", crate::units::RHO_SEA_WATER, Check::Range(990.0, 1040.0));
     p.allow(&["lwl_m"]);
     let _ = p.opt_number("lwl_m", Check::Positive);
     p.finish();
@@ -77,11 +71,7 @@ pub fn read_tanker(root: &Table<'_>) -> Option<Tanker> {
     let gmt = h.number("gm_t_m", Check::Positive);
     let bmt = h.number("bm_t_m", Check::Positive);
     let gml = h.number("gm_l_m", Check::Positive);
-    let roll_law = h.choice(
-        "roll_restoring",
-        &["linear", "wall_sided"],
-        Some("wall_sided"),
-    );
+    let roll_law = h.choice("roll_restoring", &["linear", "wall_sided"], Some("wall_sided"));
     h.finish();
 
     let d = root.table("damping")?;
@@ -202,22 +192,13 @@ pub fn read_tanker(root: &Table<'_>) -> Option<Tanker> {
     tp.finish();
 
     // All numbers present: assemble.
-    let (lpp, beam, depth, draught, nabla, cb, cmid) =
-        (lpp?, beam?, depth?, draught?, nabla?, cb?, cmid?);
+    let (lpp, beam, depth, draught, nabla, cb, cmid) = (lpp?, beam?, depth?, draught?, nabla?, cb?, cmid?);
     let (x_g, kg, kxx, kyy, kzz) = (x_g?, kg?, kxx?, kyy?, kzz?);
     let mass_kg = rho * nabla;
     let z_g = draught - kg;
-    let mass = MassProperties {
-        mass_kg,
-        cg_m: DVec3::new(x_g, 0.0, z_g),
-        gyradius_m: DVec3::new(kxx, kyy, kzz),
-    };
+    let mass = MassProperties { mass_kg, cg_m: DVec3::new(x_g, 0.0, z_g), gyradius_m: DVec3::new(kxx, kyy, kzz) };
     let q_mass = 0.5 * rho * lpp * lpp * draught;
-    let (m_x, m_y, j_z) = (
-        q_mass * mx_p?,
-        q_mass * my_p?,
-        0.5 * rho * lpp.powi(4) * draught * jz_p?,
-    );
+    let (m_x, m_y, j_z) = (q_mass * mx_p?, q_mass * my_p?, 0.5 * rho * lpp.powi(4) * draught * jz_p?);
     let i_xx = mass_kg * kxx * kxx;
     let i_yy = mass_kg * kyy * kyy;
     let mut m_a = ZERO6;
@@ -238,10 +219,7 @@ pub fn read_tanker(root: &Table<'_>) -> Option<Tanker> {
         gm_t_m: gmt?,
         roll: match roll_law? {
             "linear" => RollRestoring::Linear,
-            _ => RollRestoring::WallSided {
-                bm_t_m: bmt?,
-                deck_edge_rad: (freeboard / (0.5 * beam)).atan(),
-            },
+            _ => RollRestoring::WallSided { bm_t_m: bmt?, deck_edge_rad: (freeboard / (0.5 * beam)).atan() },
         },
     };
     let body = match Body6::new(mass, m_a, restoring, zeta3?, zeta5?) {
@@ -256,10 +234,7 @@ pub fn read_tanker(root: &Table<'_>) -> Option<Tanker> {
     let omega_roll = (body.restoring.g44_nm() / m_total[3][3]).sqrt();
     let amps = amps.unwrap_or_else(|| vec![5.0, 15.0]);
     if amps.len() != 2 {
-        root.report(
-            "damping.ikeda_amplitudes_deg",
-            "expected two roll amplitudes [small, large] in degrees",
-        );
+        root.report("damping.ikeda_amplitudes_deg", "expected two roll amplitudes [small, large] in degrees");
         return None;
     }
     let ikeda = IkedaInput {
@@ -280,19 +255,10 @@ pub fn read_tanker(root: &Table<'_>) -> Option<Tanker> {
     };
     let max_speed = max_speed?;
     let speeds: Vec<f64> = (0..=24).map(|i| max_speed * f64::from(i) / 24.0).collect();
-    let roll_damping = match RollDampingTable::with_amplitudes(
-        &ikeda,
-        omega_roll,
-        amps[0].to_radians(),
-        amps[1].to_radians(),
-        &speeds,
-    ) {
+    let roll_damping = match RollDampingTable::with_amplitudes(&ikeda, omega_roll, amps[0].to_radians(), amps[1].to_radians(), &speeds) {
         Ok(t) => t,
         Err(e) => {
-            root.report(
-                "damping",
-                format!("roll damping (simplified Ikeda) failed: {e}"),
-            );
+            root.report("damping", format!("roll damping (simplified Ikeda) failed: {e}"));
             return None;
         }
     };
@@ -358,20 +324,11 @@ pub fn read_tanker(root: &Table<'_>) -> Option<Tanker> {
         hull,
         rudder,
         propulsion: propulsion.clone(),
-        steering: SteeringGear {
-            limit_rad: limit?.to_radians(),
-            rate_rad_s: rate?.to_radians(),
-            time_constant_s: tc?,
-        },
+        steering: SteeringGear { limit_rad: limit?.to_radians(), rate_rad_s: rate?.to_radians(), time_constant_s: tc? },
         roll_damping,
         z_h_m: z_h?,
         rated_rps: 1.0,
-        particulars: Particulars {
-            lpp_m: lpp,
-            beam_m: beam,
-            draught_m: draught,
-            depth_m: depth,
-        },
+        particulars: Particulars { lpp_m: lpp, beam_m: beam, draught_m: draught, depth_m: depth },
         towing_points,
         rudder_cmd_rad: 0.0,
         rudder_jammed: false,
@@ -388,10 +345,7 @@ pub fn read_tanker(root: &Table<'_>) -> Option<Tanker> {
             tanker.propulsion = propulsion;
         }
         None => {
-            root.report(
-                "engine.service_speed_kn",
-                "no propeller speed balances the hull resistance at this speed",
-            );
+            root.report("engine.service_speed_kn", "no propeller speed balances the hull resistance at this speed");
             return None;
         }
     }
@@ -414,10 +368,7 @@ fn load_curves(
     let read = |f: &str, field: &str| match std::fs::read_to_string(doc.resolve(f)) {
         Ok(s) => Some(s),
         Err(e) => {
-            root.report(
-                field,
-                format!("cannot read {}: {e}", doc.resolve(f).display()),
-            );
+            root.report(field, format!("cannot read {}: {e}", doc.resolve(f).display()));
             None
         }
     };
@@ -429,11 +380,7 @@ fn load_curves(
         let kq0 = bseries_kq0(&bpoly, ScrewGeometry { blades: z, ear, pd })?;
         TankerPropellerCurves::new(
             &roddy,
-            TankerCurveParams {
-                pd,
-                mmg: MmgThrustPolynomial { k0, k1, k2 },
-                kq0,
-            },
+            TankerCurveParams { pd, mmg: MmgThrustPolynomial { k0, k1, k2 }, kq0 },
             CompositeOptions::default(),
         )
     };

@@ -98,23 +98,9 @@ impl MmgHull {
             + h.x_vr * vp * rp
             + h.x_rr * rp * rp
             + h.x_vvvv * vp.powi(4);
-        let y = h.y_v * vp
-            + h.y_r * rp
-            + h.y_vvv * vp.powi(3)
-            + h.y_vvr * vp * vp * rp
-            + h.y_vrr * vp * rp * rp
-            + h.y_rrr * rp.powi(3);
-        let n = h.n_v * vp
-            + h.n_r * rp
-            + h.n_vvv * vp.powi(3)
-            + h.n_vvr * vp * vp * rp
-            + h.n_vrr * vp * rp * rp
-            + h.n_rrr * rp.powi(3);
-        PlanarForces {
-            x_n: q * x,
-            y_n: q * y,
-            n_nm: q * l * n,
-        }
+        let y = h.y_v * vp + h.y_r * rp + h.y_vvv * vp.powi(3) + h.y_vvr * vp * vp * rp + h.y_vrr * vp * rp * rp + h.y_rrr * rp.powi(3);
+        let n = h.n_v * vp + h.n_r * rp + h.n_vvv * vp.powi(3) + h.n_vvr * vp * vp * rp + h.n_vrr * vp * rp * rp + h.n_rrr * rp.powi(3);
+        PlanarForces { x_n: q * x, y_n: q * y, n_nm: q * l * n }
     }
 
     /// Low-speed cross-flow model F_LS, dimensional.
@@ -155,16 +141,8 @@ impl MmgHull {
     /// Blended hull forces with the speed U and drift β already known.
     pub fn forces_at(&self, u: f64, v: f64, r: f64, speed: f64, drift: f64) -> PlanarForces {
         let w = self.mmg_weight(speed, drift);
-        let ls = if w < 1.0 {
-            self.low_speed_forces(u, v, r, speed)
-        } else {
-            PlanarForces::default()
-        };
-        let mmg = if w > 0.0 {
-            self.mmg_forces(u, v, r, speed.max(self.low_speed.u1_m_s))
-        } else {
-            PlanarForces::default()
-        };
+        let ls = if w < 1.0 { self.low_speed_forces(u, v, r, speed) } else { PlanarForces::default() };
+        let mmg = if w > 0.0 { self.mmg_forces(u, v, r, speed.max(self.low_speed.u1_m_s)) } else { PlanarForces::default() };
         PlanarForces {
             x_n: w * mmg.x_n + (1.0 - w) * ls.x_n,
             y_n: w * mmg.y_n + (1.0 - w) * ls.y_n,

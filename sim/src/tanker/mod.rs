@@ -124,14 +124,7 @@ impl Tanker {
         let drift = (-v).atan2(u);
         let hull = self.hull.forces_at(u, v, r, speed, drift);
         let propeller = self.propulsion.loads_at(u, speed, drift, r, n);
-        let rudder = self.rudder.forces_at(
-            speed,
-            drift,
-            r,
-            delta,
-            propeller.u_p_m_s,
-            propeller.open_water.thrust_n,
-        );
+        let rudder = self.rudder.forces_at(speed, drift, r, delta, propeller.u_p_m_s, propeller.open_water.thrust_n);
         let roll_damping_nm = self.roll_damping.at_speed(speed).moment_n_m(p);
         let total = [
             hull.x_n + rudder.x_n + propeller.x_n + tau_ext[0],
@@ -141,13 +134,7 @@ impl Tanker {
             tau_ext[4],
             hull.n_nm + rudder.n_nm + tau_ext[5],
         ];
-        TankerLoads {
-            hull,
-            rudder,
-            propeller,
-            roll_damping_nm,
-            total,
-        }
+        TankerLoads { hull, rudder, propeller, roll_damping_nm, total }
     }
 
     /// ẋ for state `x` under external forces `tau_ext`.
@@ -157,27 +144,16 @@ impl Tanker {
         let loads = self.loads(x, tau_ext);
         let (u, v, r) = (nu[0], nu[1], nu[5]);
         let coriolis_added = [-self.m_y * v * r, self.m_x * u * r, 0.0, 0.0, 0.0, 0.0];
-        let nu_dot = self
-            .body
-            .acceleration(&eta, &nu, &loads.total, &coriolis_added);
+        let nu_dot = self.body.acceleration(&eta, &nu, &loads.total, &coriolis_added);
         let ed = eta_dot(&eta, &nu);
         dx[..6].copy_from_slice(&ed);
         dx[6..12].copy_from_slice(&nu_dot);
         dx[RUDDER] = if self.rudder_jammed {
             0.0
         } else {
-            crate::actuator::rate_limited_lag(
-                self.rudder_cmd_rad - x[RUDDER],
-                self.steering.time_constant_s,
-                self.steering.rate_rad_s,
-            )
+            crate::actuator::rate_limited_lag(self.rudder_cmd_rad - x[RUDDER], self.steering.time_constant_s, self.steering.rate_rad_s)
         };
-        dx[PROPELLER] = self.propulsion.rps_rate(
-            self.shaft,
-            x[PROPELLER],
-            self.rps_cmd,
-            loads.propeller.open_water.torque_nm,
-        );
+        dx[PROPELLER] = self.propulsion.rps_rate(self.shaft, x[PROPELLER], self.rps_cmd, loads.propeller.open_water.torque_nm);
     }
 
     /// Discrete updates after a completed step: a locked shaft stops at zero instead of reversing.
@@ -191,9 +167,7 @@ impl Tanker {
 
     /// Orders a rudder angle (clamped to the steering gear's limit).
     pub fn order_rudder(&mut self, deg: f64) {
-        self.rudder_cmd_rad = deg
-            .to_radians()
-            .clamp(-self.steering.limit_rad, self.steering.limit_rad);
+        self.rudder_cmd_rad = deg.to_radians().clamp(-self.steering.limit_rad, self.steering.limit_rad);
     }
 
     /// Orders a propeller speed; ignored by the plant while propulsion is lost.
@@ -264,11 +238,7 @@ impl Tanker {
             x[RUDDER].to_degrees(),
             self.rudder_cmd_rad.to_degrees(),
             x[PROPELLER] * 60.0,
-            if matches!(self.shaft, ShaftState::Driven) {
-                self.rps_cmd * 60.0
-            } else {
-                0.0
-            },
+            if matches!(self.shaft, ShaftState::Driven) { self.rps_cmd * 60.0 } else { 0.0 },
             loads.propeller.open_water.thrust_n,
             loads.propeller.open_water.torque_nm,
             loads.hull.x_n,

@@ -111,13 +111,8 @@ impl TankerPropulsion {
     pub fn one_minus_wake_at(&self, speed: f64, beta: f64, r: f64) -> f64 {
         let speed = speed.max(self.min_speed_m_s);
         let beta_p = beta - self.x_p_prime * r * self.lpp_m / speed;
-        let c2 = if beta_p > 0.0 {
-            self.wake_c2_plus
-        } else {
-            self.wake_c2_minus
-        };
-        (1.0 - self.wake_fraction)
-            * (1.0 + (1.0 - (-self.wake_c1 * beta_p.abs()).exp()) * (c2 - 1.0))
+        let c2 = if beta_p > 0.0 { self.wake_c2_plus } else { self.wake_c2_minus };
+        (1.0 - self.wake_fraction) * (1.0 + (1.0 - (-self.wake_c1 * beta_p.abs()).exp()) * (c2 - 1.0))
     }
 
     /// Loads at body velocities (u, v, r) and propeller speed n [rev/s].
@@ -126,39 +121,18 @@ impl TankerPropulsion {
     }
 
     /// Loads with the speed U and drift β already known.
-    pub fn loads_at(
-        &self,
-        u: f64,
-        speed: f64,
-        drift: f64,
-        r: f64,
-        n_rps: f64,
-    ) -> TankerPropellerLoads {
+    pub fn loads_at(&self, u: f64, speed: f64, drift: f64, r: f64, n_rps: f64) -> TankerPropellerLoads {
         let one_minus_wake = self.one_minus_wake_at(speed, drift, r);
         let u_p = u * one_minus_wake;
         let ow = open_water(self.curves.as_ref(), n_rps, u_p, self.diameter_m, self.rho);
-        let x = if ow.thrust_n >= 0.0 {
-            (1.0 - self.thrust_deduction) * ow.thrust_n
-        } else {
-            ow.thrust_n
-        };
-        TankerPropellerLoads {
-            open_water: ow,
-            x_n: x,
-            k_nm: -self.rotation_sign * ow.torque_nm,
-            u_p_m_s: u_p,
-            one_minus_wake,
-        }
+        let x = if ow.thrust_n >= 0.0 { (1.0 - self.thrust_deduction) * ow.thrust_n } else { ow.thrust_n };
+        TankerPropellerLoads { open_water: ow, x_n: x, k_nm: -self.rotation_sign * ow.torque_nm, u_p_m_s: u_p, one_minus_wake }
     }
 
     /// ṅ [rev/s²] for the shaft state, command and hydrodynamic torque.
     pub fn rps_rate(&self, state: ShaftState, n_rps: f64, n_cmd_rps: f64, torque_nm: f64) -> f64 {
         match state {
-            ShaftState::Driven => crate::actuator::rate_limited_lag(
-                n_cmd_rps - n_rps,
-                self.rps_time_constant_s,
-                self.rps_rate_limit,
-            ),
+            ShaftState::Driven => crate::actuator::rate_limited_lag(n_cmd_rps - n_rps, self.rps_time_constant_s, self.rps_rate_limit),
             ShaftState::SpinningDown { from_rps } => {
                 if n_rps * from_rps > 0.0 {
                     -from_rps / self.spin_down_s
@@ -168,8 +142,7 @@ impl TankerPropulsion {
             }
             ShaftState::Windmilling => {
                 let omega = std::f64::consts::TAU * n_rps;
-                (-torque_nm - self.shaft_viscous_nm_s * omega)
-                    / (std::f64::consts::TAU * self.shaft_inertia_kg_m2)
+                (-torque_nm - self.shaft_viscous_nm_s * omega) / (std::f64::consts::TAU * self.shaft_inertia_kg_m2)
             }
         }
     }

@@ -76,65 +76,27 @@ pub struct RudderForces {
 
 impl MmgRudder {
     /// Forces for body velocities (u, v, r), rudder angle δ, propeller inflow u_P and thrust T.
-    pub fn forces(
-        &self,
-        u: f64,
-        v: f64,
-        r: f64,
-        delta: f64,
-        u_p: f64,
-        thrust_n: f64,
-    ) -> RudderForces {
-        self.forces_at(
-            (u * u + v * v).sqrt(),
-            (-v).atan2(u),
-            r,
-            delta,
-            u_p,
-            thrust_n,
-        )
+    pub fn forces(&self, u: f64, v: f64, r: f64, delta: f64, u_p: f64, thrust_n: f64) -> RudderForces {
+        self.forces_at((u * u + v * v).sqrt(), (-v).atan2(u), r, delta, u_p, thrust_n)
     }
 
     /// Forces with the speed U and drift β = atan2(−v, u) already known.
-    pub fn forces_at(
-        &self,
-        speed: f64,
-        drift: f64,
-        r: f64,
-        delta: f64,
-        u_p: f64,
-        thrust_n: f64,
-    ) -> RudderForces {
+    pub fn forces_at(&self, speed: f64, drift: f64, r: f64, delta: f64, u_p: f64, thrust_n: f64) -> RudderForces {
         let drift_times_speed = speed * drift - self.l_r_prime * self.lpp_m * r;
-        let gamma = if drift_times_speed > 0.0 {
-            self.gamma_plus
-        } else {
-            self.gamma_minus
-        };
+        let gamma = if drift_times_speed > 0.0 { self.gamma_plus } else { self.gamma_minus };
         let v_r = gamma * drift_times_speed;
         let u_p = u_p.max(0.0);
         let d = self.propeller_diameter_m;
-        let u_inf = (u_p * u_p + 8.0 * thrust_n / (self.rho * std::f64::consts::PI * d * d))
-            .max(0.0)
-            .sqrt();
+        let u_inf = (u_p * u_p + 8.0 * thrust_n / (self.rho * std::f64::consts::PI * d * d)).max(0.0).sqrt();
         let slip = u_p + self.kappa * (u_inf - u_p);
         let u_r = self.epsilon * (self.eta * slip * slip + (1.0 - self.eta) * u_p * u_p).sqrt();
         let inflow2 = u_r * u_r + v_r * v_r;
         let inflow = inflow2.sqrt();
         let (sd, cd) = delta.sin_cos();
         // sin α_R with α_R = δ − atan2(v_R, u_R), without the arctangent.
-        let s = if inflow > 0.0 {
-            sd * (u_r / inflow) - cd * (v_r / inflow)
-        } else {
-            0.0
-        };
+        let s = if inflow > 0.0 { sd * (u_r / inflow) - cd * (v_r / inflow) } else { 0.0 };
         let s_max = self.stall_rad.sin();
-        let cn = self.f_alpha
-            * if s.abs() <= s_max {
-                s
-            } else {
-                s_max.copysign(s)
-            };
+        let cn = self.f_alpha * if s.abs() <= s_max { s } else { s_max.copysign(s) };
         let f_n = 0.5 * self.rho * self.area_m2 * inflow2 * cn;
         RudderForces {
             x_n: -(1.0 - self.t_r) * f_n * sd,

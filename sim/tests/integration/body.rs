@@ -11,16 +11,9 @@ use tugsim_sim::rigid_body::{MassProperties, kirchhoff_coriolis};
 /// A body with every coupling removed (G at CO, centre of flotation at CO): each DOF is a
 /// single oscillator with period 2π√((M_ii + A_ii)/C_ii).
 fn decoupled_body(damped: bool) -> Body6 {
-    let mass = MassProperties {
-        mass_kg: 9.0e5,
-        cg_m: DVec3::ZERO,
-        gyradius_m: DVec3::new(4.4, 7.6, 7.6),
-    };
+    let mass = MassProperties { mass_kg: 9.0e5, cg_m: DVec3::ZERO, gyradius_m: DVec3::new(4.4, 7.6, 7.6) };
     let mut m_a = ZERO6;
-    for (i, a) in [9.0e4, 8.4e5, 1.6e6, 5.1e6, 9.6e7, 4.4e7]
-        .into_iter()
-        .enumerate()
-    {
+    for (i, a) in [9.0e4, 8.4e5, 1.6e6, 5.1e6, 9.6e7, 4.4e7].into_iter().enumerate() {
         m_a[i][i] = a;
     }
     let restoring = Restoring {
@@ -77,17 +70,10 @@ fn free_decay_periods_match_closed_forms() {
     let body = decoupled_body(false);
     let m = body.total_mass_matrix();
     let g44 = body.restoring.g44_nm();
-    for (dof, c, amp) in [
-        (2, body.restoring.g33_n_m, 0.05),
-        (3, g44, 0.01),
-        (4, body.restoring.g55_nm, 0.002),
-    ] {
+    for (dof, c, amp) in [(2, body.restoring.g33_n_m, 0.05), (3, g44, 0.01), (4, body.restoring.g55_nm, 0.002)] {
         let expected = std::f64::consts::TAU * (m[dof][dof] / c).sqrt();
         let got = measured_period(&body, dof, amp, 0.01, 10.0 * expected);
-        assert!(
-            (got / expected - 1.0).abs() < 0.01,
-            "dof {dof}: {got} s vs closed form {expected} s"
-        );
+        assert!((got / expected - 1.0).abs() < 0.01, "dof {dof}: {got} s vs closed form {expected} s");
     }
 }
 
@@ -124,9 +110,7 @@ fn zero_damping_zero_forcing_conserves_energy() {
     m_a[1][3] = -1.6e6;
     m_a[3][1] = -1.6e6;
     let body = Body6::new(body.mass.clone(), m_a, body.restoring.clone(), 0.0, 0.0).expect("spd");
-    let mut x = [
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.0, -1.0, 0.2, 0.05, -0.02, 0.08,
-    ];
+    let mut x = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.0, -1.0, 0.2, 0.05, -0.02, 0.08];
     let e0 = energy(&body, &x);
     let mut sys = FreeBody { body: &body };
     let mut rk = Rk4::new(12);
@@ -134,11 +118,7 @@ fn zero_damping_zero_forcing_conserves_energy() {
         rk.step(&mut sys, i as f64 * 0.02, 0.02, &mut x);
     }
     let e1 = energy(&body, &x);
-    assert!(
-        ((e1 - e0) / e0).abs() < 1e-8,
-        "energy drift {}",
-        (e1 - e0) / e0
-    );
+    assert!(((e1 - e0) / e0).abs() < 1e-8, "energy drift {}", (e1 - e0) / e0);
     // It moved: the test is not trivially satisfied by a body at rest.
     assert!(x[0].abs() > 100.0);
 }

@@ -6,9 +6,7 @@ use tugsim_sim::config::{Diagnostics, Document, Table};
 use tugsim_sim::tanker::{Tanker, read_tanker};
 
 pub fn asset(rel: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../assets")
-        .join(rel)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../assets").join(rel)
 }
 
 pub fn load_tanker(rel: &str) -> Tanker {

@@ -3,3 +3,4 @@
 mod body;
 mod common;
 mod tanker;
+mod tug;

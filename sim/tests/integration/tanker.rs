@@ -24,16 +24,8 @@ fn state(u: f64, v: f64, r: f64, n: f64) -> [f64; TANKER_STATES] {
 fn straight_motion_has_no_lateral_force() {
     let t = load_tanker("vessels/kvlcc2.toml");
     let l = t.loads(&state(7.0, 0.0, 0.0, 1.5), &[0.0; 6]);
-    assert!(
-        l.total[1].abs() < 1e-6 * l.total[0].abs().max(1.0),
-        "Y = {}",
-        l.total[1]
-    );
-    assert!(
-        l.total[5].abs() < 1e-6 * l.total[0].abs().max(1.0),
-        "N = {}",
-        l.total[5]
-    );
+    assert!(l.total[1].abs() < 1e-6 * l.total[0].abs().max(1.0), "Y = {}", l.total[1]);
+    assert!(l.total[5].abs() < 1e-6 * l.total[0].abs().max(1.0), "N = {}", l.total[5]);
     assert!(l.propeller.open_water.thrust_n > 0.0);
 }
 
@@ -46,14 +38,8 @@ fn wake_factor_limits() {
     // Large drift to starboard turn side (β_P > 0: v < 0) and to the other side.
     let big_pos = p.one_minus_wake(0.5, -5.0, 0.0);
     let big_neg = p.one_minus_wake(0.5, 5.0, 0.0);
-    assert!(
-        (big_pos - 0.6 * 1.6).abs() < 0.6 * 0.6 * (-2.0f64 * 1.47).exp() + 1e-9,
-        "{big_pos}"
-    );
-    assert!(
-        (big_neg - 0.6 * 1.1).abs() < 0.6 * 0.1 * (-2.0f64 * 1.47).exp() + 1e-9,
-        "{big_neg}"
-    );
+    assert!((big_pos - 0.6 * 1.6).abs() < 0.6 * 0.6 * (-2.0f64 * 1.47).exp() + 1e-9, "{big_pos}");
+    assert!((big_neg - 0.6 * 1.1).abs() < 0.6 * 0.1 * (-2.0f64 * 1.47).exp() + 1e-9, "{big_neg}");
 }
 
 /// The low-speed/large-drift blend is continuous across its thresholds.
@@ -65,25 +51,13 @@ fn hull_blend_is_continuous() {
     for &(u, v) in &[
         (0.5, 0.0),
         (1.3, 0.0),
-        (
-            2.0 * 30f64.to_radians().cos(),
-            -2.0 * 30f64.to_radians().sin(),
-        ),
-        (
-            2.0 * 60f64.to_radians().cos(),
-            2.0 * 60f64.to_radians().sin(),
-        ),
+        (2.0 * 30f64.to_radians().cos(), -2.0 * 30f64.to_radians().sin()),
+        (2.0 * 60f64.to_radians().cos(), 2.0 * 60f64.to_radians().sin()),
     ] {
         let a = h.forces(u * (1.0 - 1e-7), v * (1.0 - 1e-7), 0.001);
         let b = h.forces(u * (1.0 + 1e-7), v * (1.0 + 1e-7), 0.001);
-        assert!(
-            (a.y_n - b.y_n).abs() < 1e-4 * scale,
-            "Y jumps at ({u}, {v})"
-        );
-        assert!(
-            (a.x_n - b.x_n).abs() < 1e-4 * scale,
-            "X jumps at ({u}, {v})"
-        );
+        assert!((a.y_n - b.y_n).abs() < 1e-4 * scale, "Y jumps at ({u}, {v})");
+        assert!((a.x_n - b.x_n).abs() < 1e-4 * scale, "X jumps at ({u}, {v})");
     }
 }
 
@@ -91,16 +65,7 @@ fn tanker_world(t: Tanker, u: f64, n: f64, dt: f64) -> World {
     let mut t = t;
     t.rps_cmd = n;
     let x = state(u, 0.0, 0.0, n).to_vec();
-    World::new(
-        dt,
-        vec![(
-            Vessel {
-                name: "tanker".into(),
-                model: VesselModel::Tanker(Box::new(t)),
-            },
-            x,
-        )],
-    )
+    World::new(dt, vec![(Vessel { name: "tanker".into(), model: VesselModel::Tanker(Box::new(t)) }, x)])
 }
 
 /// The self-propulsion rps holds the speed: a straight run stays at the approach speed.
@@ -109,15 +74,8 @@ fn self_propulsion_point_holds_the_speed() {
     let t = load_tanker("vessels/kvlcc2.toml");
     let u0 = kn_to_m_s(15.5);
     let n = t.self_propulsion_rps(u0, 0.0).expect("balance");
-    assert!(
-        t.straight_run_surge_force(u0, n).abs() < 1.0,
-        "residual surge force"
-    );
-    let t_q = -t
-        .loads(&state(u0, 0.0, 0.0, n), &[0.0; 6])
-        .propeller
-        .open_water
-        .torque_nm;
+    assert!(t.straight_run_surge_force(u0, n).abs() < 1.0, "residual surge force");
+    let t_q = -t.loads(&state(u0, 0.0, 0.0, n), &[0.0; 6]).propeller.open_water.torque_nm;
     let g44 = t.body.restoring.g44_nm();
     let mut w = tanker_world(t, u0, n, 0.05);
     // 1500 s: long enough for the lightly damped roll transient to die out.
@@ -130,17 +88,8 @@ fn self_propulsion_point_holds_the_speed() {
     // coupling of M_RB this gives a trace of sway, which the course-unstable KVLCC2 (rudder fixed
     // at 0°) amplifies only slowly.
     let heel_expected = t_q / g44;
-    assert!(
-        (x[3] - heel_expected).abs() < 0.05 * heel_expected.abs(),
-        "heel {} vs Q/G44 {heel_expected}",
-        x[3]
-    );
-    assert!(
-        x[7].abs() < 1e-3 * u0 && x[11].abs() < 1e-5,
-        "lateral motion v = {}, r = {}",
-        x[7],
-        x[11]
-    );
+    assert!((x[3] - heel_expected).abs() < 0.05 * heel_expected.abs(), "heel {} vs Q/G44 {heel_expected}", x[3]);
+    assert!(x[7].abs() < 1e-3 * u0 && x[11].abs() < 1e-5, "lateral motion v = {}, r = {}", x[7], x[11]);
 }
 
 /// Starting slower with a fixed rps, the ship accelerates to the speed where the surge forces
@@ -164,10 +113,7 @@ fn steady_speed_equals_the_surge_force_balance() {
         w.step().expect("step");
     }
     let u = w.vessel_state(0)[6];
-    assert!(
-        (u / u_balance - 1.0).abs() < 1e-4,
-        "steady {u} vs balance {u_balance}"
-    );
+    assert!((u / u_balance - 1.0).abs() < 1e-4, "steady {u} vs balance {u_balance}");
 }
 
 fn turn(rudder_deg: f64, symmetric: bool) -> (f64, f64, Vec<[f64; 2]>) {
@@ -184,13 +130,7 @@ fn turn(rudder_deg: f64, symmetric: bool) -> (f64, f64, Vec<[f64; 2]>) {
     let u0 = 1.179;
     let n = t.self_propulsion_rps(u0, 0.0).expect("balance");
     let mut w = tanker_world(t, u0, n, 0.005);
-    w.submit(
-        0,
-        tugsim_sim::command::Command::SetRudder {
-            vessel: "tanker".into(),
-            deg: rudder_deg,
-        },
-    );
+    w.submit(0, tugsim_sim::command::Command::SetRudder { vessel: "tanker".into(), deg: rudder_deg });
     let mut track = Vec::new();
     for i in 0..16_000 {
         w.step().expect("step");
@@ -209,16 +149,10 @@ fn turn(rudder_deg: f64, symmetric: bool) -> (f64, f64, Vec<[f64; 2]>) {
 fn symmetric_model_turns_mirror_exactly() {
     let (psi_s, d_s, track_s) = turn(35.0, true);
     let (psi_p, d_p, track_p) = turn(-35.0, true);
-    assert!(
-        (psi_s + psi_p).abs() < 1e-9 * psi_s.abs(),
-        "heading {psi_s} vs {psi_p}"
-    );
+    assert!((psi_s + psi_p).abs() < 1e-9 * psi_s.abs(), "heading {psi_s} vs {psi_p}");
     assert!((d_s + d_p).abs() < 1e-12);
     for (a, b) in track_s.iter().zip(&track_p) {
-        assert!(
-            (a[0] - b[0]).abs() < 1e-7 && (a[1] + b[1]).abs() < 1e-7,
-            "{a:?} vs {b:?}"
-        );
+        assert!((a[0] - b[0]).abs() < 1e-7 && (a[1] + b[1]).abs() < 1e-7, "{a:?} vs {b:?}");
     }
 }
 
@@ -228,14 +162,8 @@ fn symmetric_model_turns_mirror_exactly() {
 fn port_and_starboard_turns_agree_within_the_model_asymmetry() {
     let (psi_s, _, track_s) = turn(35.0, false);
     let (psi_p, _, track_p) = turn(-35.0, false);
-    assert!(
-        (psi_s + psi_p).abs() > 1e-6,
-        "the full model should not be exactly symmetric"
-    );
-    assert!(
-        (psi_s + psi_p).abs() < 0.05 * psi_s.abs(),
-        "heading {psi_s} vs {psi_p}"
-    );
+    assert!((psi_s + psi_p).abs() > 1e-6, "the full model should not be exactly symmetric");
+    assert!((psi_s + psi_p).abs() < 0.05 * psi_s.abs(), "heading {psi_s} vs {psi_p}");
     let reach = |t: &[[f64; 2]]| t.iter().map(|p| p[1].abs()).fold(0.0, f64::max);
     let (a, b) = (reach(&track_s), reach(&track_p));
     assert!((a / b - 1.0).abs() < 0.03, "transfer extent {a} vs {b}");
@@ -272,8 +200,7 @@ fn roll_decay_period_matches_the_closed_form() {
     }
     // Solve a·y = b (3×3, Cramer).
     let det3 = |a: &[[f64; 3]; 3]| {
-        a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1])
-            - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
+        a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
             + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0])
     };
     let d = det3(&a);
@@ -288,10 +215,7 @@ fn roll_decay_period_matches_the_closed_form() {
     let m_eff = m[3][3] - (0..3).map(|i| b[i] * y[i]).sum::<f64>();
     let tn = std::f64::consts::TAU * (m_eff / t.body.restoring.g44_nm()).sqrt();
     let expected = tn / (1.0 - zeta * zeta).sqrt();
-    assert!(
-        (period / expected - 1.0).abs() < 0.01,
-        "roll period {period} s vs closed form {expected} s (ζ = {zeta})"
-    );
+    assert!((period / expected - 1.0).abs() < 0.01, "roll period {period} s vs closed form {expected} s (ζ = {zeta})");
     assert!(zeta > 0.002 && zeta < 0.1, "Ikeda damping ratio {zeta}");
 }
 
