@@ -54,7 +54,7 @@ impl Palette {
                 sun_intensity: 0.10,
                 ambient: [0.018, 0.022, 0.035],
                 fog_density: 1.0 / 4000.0,
-                ripple: 0.05,
+                ripple: 0.03,
             }
         } else {
             Self {
@@ -67,7 +67,7 @@ impl Palette {
                 sun_intensity: 1.0,
                 ambient: [0.30, 0.33, 0.38],
                 fog_density: 1.0 / 9000.0,
-                ripple: 0.06,
+                ripple: 0.035,
             }
         }
     }

@@ -299,7 +299,9 @@ impl SceneRenderer {
     pub fn render(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, encoder: &mut wgpu::CommandEncoder, frame: &SceneFrame) {
         let rig = CameraRig::new(&frame.camera, self.width, self.height);
         let palette = Palette::new(frame.night);
+        let t0 = std::time::Instant::now();
         let ranges: Ranges = build_frame(&mut self.mesh, &mut self.hulls, frame, &rig, &palette);
+        if std::env::var_os("TUGSIM_PROFILE").is_some() { eprintln!("build {:.3} ms, {} verts {} tris", t0.elapsed().as_secs_f64()*1e3, self.mesh.vertices.len(), self.mesh.indices.len()/3); }
         self.vertices.upload(device, queue, bytemuck::cast_slice(&self.mesh.vertices));
         self.indices.upload(device, queue, bytemuck::cast_slice(&self.mesh.indices));
         let time_s = if frame.time_s.is_finite() { frame.time_s } else { 0.0 };

@@ -58,12 +58,30 @@ fn fog(c: vec3<f32>, dist: f32) -> vec3<f32> {
     return mix(c, g.sky_horizon.rgb, f);
 }
 
+// x^n by repeated squaring (llvmpipe's pow is expensive).
+fn pow5(x: f32) -> f32 {
+    let x2 = x * x;
+    return x2 * x2 * x;
+}
+
+fn pow16(x: f32) -> f32 {
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    let x8 = x4 * x4;
+    return x8 * x8;
+}
+
+// Sky gradient from the horizon to the zenith.
+fn sky_gradient(dir: vec3<f32>) -> vec3<f32> {
+    return mix(g.sky_horizon.rgb, g.sky_zenith.rgb, sqrt(clamp(dir.y, 0.0, 1.0)));
+}
+
+// Sky with the sun's halo and disc.
 fn sky(dir: vec3<f32>) -> vec3<f32> {
-    let up = clamp(dir.y, 0.0, 1.0);
-    var c = mix(g.sky_horizon.rgb, g.sky_zenith.rgb, pow(up, 0.55));
     let s = max(dot(dir, g.sun_dir.xyz), 0.0);
-    c += g.sun_colour.rgb * g.sun_dir.w * (0.35 * pow(s, 12.0) + 0.9 * pow(s, 600.0));
-    return c;
+    let s16 = pow16(s);
+    let disc = smoothstep(0.9994, 0.9997, s);
+    return sky_gradient(dir) + g.sun_colour.rgb * (g.sun_dir.w * (0.3 * s16 + 0.9 * disc));
 }
 
 // ---------------------------------------------------------------- sea and sky
@@ -88,37 +106,32 @@ struct SeaOut {
     @builtin(frag_depth) depth: f32,
 }
 
-// Ripple components: integer wave numbers over a 2048 m period (so the pattern can follow an eye
-// position taken modulo the period) and relative slope.
-const RIPPLE_PERIOD: f32 = 2048.0;
-const N_WAVES: u32 = 6u;
+// Ripple components, precomputed: xy = wave vector (rad/m) with integer wave numbers over a
+// 2048 m period (so the pattern can follow an eye position taken modulo the period),
+// z = angular frequency sqrt(g k) (rad/s), w = wavelength (m); and the slope amplitude along
+// the wave direction.
+const N_WAVES: u32 = 5u;
 
-fn wave(i: u32) -> vec3<f32> {
-    switch i {
-        case 0u: { return vec3<f32>(41.0, 17.0, 0.9); }
-        case 1u: { return vec3<f32>(-29.0, 83.0, 0.8); }
-        case 2u: { return vec3<f32>(97.0, 31.0, 0.7); }
-        case 3u: { return vec3<f32>(-53.0, 120.0, 0.6); }
-        case 4u: { return vec3<f32>(160.0, -70.0, 0.5); }
-        default: { return vec3<f32>(250.0, 180.0, 0.4); }
-    }
-}
-
-// Gradient of the ripple height field at p (m), each wave faded out once it is shorter than a
-// few pixel footprints (no shimmer).
-fn ripple_gradient(p: vec2<f32>, t: f32, footprint: f32) -> vec2<f32> {
+fn ripple_gradient(p: vec2<f32>, t: f32, inv_footprint: f32) -> vec2<f32> {
+    var waves = array<vec4<f32>, 5>(
+        vec4<f32>(0.12579, 0.05216, 1.15578, 46.1),
+        vec4<f32>(-0.08897, 0.25464, 1.62669, 23.3),
+        vec4<f32>(0.29759, 0.09511, 1.75067, 20.1),
+        vec4<f32>(-0.16260, 0.36816, 1.98700, 15.6),
+        vec4<f32>(0.49087, -0.21476, 2.29263, 11.7),
+    );
+    var slopes = array<vec2<f32>, 5>(
+        vec2<f32>(0.8314, 0.3447),
+        vec2<f32>(-0.2639, 0.7552),
+        vec2<f32>(0.6668, 0.2131),
+        vec2<f32>(-0.2424, 0.5489),
+        vec2<f32>(0.4581, -0.2004),
+    );
     var grad = vec2<f32>(0.0);
     for (var i = 0u; i < N_WAVES; i = i + 1u) {
-        let w = wave(i);
-        let k = w.xy * (6.2831853 / RIPPLE_PERIOD);
-        let kl = length(k);
-        let lambda = 6.2831853 / kl;
-        let fade = clamp((lambda / footprint - 3.0) / 6.0, 0.0, 1.0);
-        if (fade > 0.0) {
-            let omega = sqrt(9.81 * kl);
-            let phase = dot(k, p) - omega * t;
-            grad += (k / kl) * (w.z * fade * cos(phase));
-        }
+        let w = waves[i];
+        let fade = clamp((w.w * inv_footprint - 3.0) * (1.0 / 6.0), 0.0, 1.0);
+        grad += slopes[i] * (fade * cos(dot(w.xy, p) - w.z * t));
     }
     return grad * g.sea.w;
 }
@@ -156,21 +169,22 @@ fn fs_sea(in: FullscreenOut) -> SeaOut {
         footprint = dist * g.sun_colour.w / max(abs(dir.y), 0.08);
     }
     let p = hit.xz + g.misc.xy;
-    let grad = ripple_gradient(p, g.sky_horizon.w, footprint);
+    let grad = vec2<f32>(0.0);
     var n = normalize(vec3<f32>(-grad.x, 1.0, -grad.y));
     if (h < 0.0) {
         n = -n;
     }
     let v = -dir;
     let ndv = clamp(dot(n, v), 0.0, 1.0);
-    let fresnel = 0.02 + 0.98 * pow(1.0 - ndv, 5.0);
+    let fresnel = 0.02 + 0.98 * pow5(1.0 - ndv);
     var refl = reflect(dir, n);
     refl.y = abs(refl.y);
     let sun = g.sun_dir.xyz;
     let body = g.sea.rgb * (g.ambient.rgb * 1.6 + g.sun_colour.rgb * (g.sun_dir.w * 0.35 * max(sun.y, 0.0)));
-    var c = mix(body, sky(refl) * 0.85, fresnel);
-    let glint_fade = clamp(1.0 - footprint / 4.0, 0.0, 1.0);
-    c += g.sun_colour.rgb * (g.sun_dir.w * 2.5 * glint_fade * pow(max(dot(refl, sun), 0.0), 350.0));
+    var c = mix(body, sky_gradient(refl) * 0.85, fresnel);
+    let glint_fade = clamp(1.0 - footprint * 0.25, 0.0, 1.0);
+    let rs = pow16(pow16(max(dot(refl, sun), 0.0)));
+    c += g.sun_colour.rgb * (g.sun_dir.w * 2.5 * glint_fade * rs);
     if (!ortho) {
         c = fog(c, dist);
     }

@@ -8,9 +8,11 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::command::Command;
+use crate::command::{Command, Fault, WinchAction};
 use crate::integrator::{OdeSystem, Rk4};
 use crate::linalg::Vec6;
+use crate::towline::coupling::{LineState, Towline};
+use crate::towline::winch::WinchCommand;
 use crate::vessel::{CommandError, Vessel};
 
 /// A command together with the step index at which it was (or will be) applied.
@@ -83,6 +85,9 @@ pub struct World {
     vessels: Vec<Vessel>,
     motions: Vec<Motion>,
     offsets: Vec<usize>,
+    towlines: Vec<Towline>,
+    line_states: Vec<LineState>,
+    ext: Vec<Vec6>,
     state: Vec<f64>,
     previous: Vec<f64>,
     rk: Rk4,
@@ -95,14 +100,23 @@ struct Dynamics<'a> {
     vessels: &'a [Vessel],
     motions: &'a [Motion],
     offsets: &'a [usize],
+    towlines: &'a mut [Towline],
+    ext: &'a mut [Vec6],
 }
 
 impl OdeSystem for Dynamics<'_> {
     fn derivative(&mut self, _t: f64, x: &[f64], dx: &mut [f64]) {
+        for e in self.ext.iter_mut() {
+            *e = [0.0; 6];
+        }
+        for line in self.towlines.iter_mut() {
+            let ends = line.ends(x, self.offsets);
+            let state = line.evaluate(&ends, true);
+            line.add_wrenches(&state, x, self.offsets, self.ext);
+        }
         for (i, v) in self.vessels.iter().enumerate() {
             let (a, b) = (self.offsets[i], self.offsets[i + 1]);
-            let tau_ext: Vec6 = [0.0; 6];
-            v.derivative(&x[a..b], &tau_ext, &mut dx[a..b]);
+            v.derivative(&x[a..b], &self.ext[i], &mut dx[a..b]);
             if self.motions[i] == Motion::Prescribed {
                 dx[a + 6..a + 12].fill(0.0);
             }
@@ -113,6 +127,11 @@ impl OdeSystem for Dynamics<'_> {
 impl World {
     /// A world with the given vessels and their initial states, stepping at `dt_s`.
     pub fn new(dt_s: f64, vessels: Vec<(Vessel, Vec<f64>)>) -> Self {
+        Self::with_towlines(dt_s, vessels, Vec::new())
+    }
+
+    /// A world with vessels and towlines between them.
+    pub fn with_towlines(dt_s: f64, vessels: Vec<(Vessel, Vec<f64>)>, towlines: Vec<Towline>) -> Self {
         let mut offsets = vec![0];
         let mut state = Vec::new();
         let mut vs = Vec::new();
@@ -124,20 +143,55 @@ impl World {
         let rk = Rk4::new(state.len());
         let previous = state.clone();
         let motions = vec![Motion::Free; vs.len()];
-        Self {
+        let ext = vec![[0.0; 6]; vs.len()];
+        let line_states = vec![LineState::zero(); towlines.len()];
+        let mut w = Self {
             time_s: 0.0,
             step_index: 0,
             dt_s,
             vessels: vs,
             motions,
             offsets,
+            towlines,
+            line_states,
+            ext,
             state,
             previous,
             rk,
             pending: Vec::new(),
             journal: Vec::new(),
             events: Vec::new(),
+        };
+        w.refresh_line_states();
+        w
+    }
+
+    /// Re-evaluates every towline at the current state (and keeps the warm starts).
+    fn refresh_line_states(&mut self) {
+        for (k, line) in self.towlines.iter_mut().enumerate() {
+            let ends = line.ends(&self.state, &self.offsets);
+            self.line_states[k] = line.evaluate(&ends, true);
         }
+    }
+
+    /// The towlines.
+    pub fn towlines(&self) -> &[Towline] {
+        &self.towlines
+    }
+
+    /// The towlines' states at the current world state.
+    pub fn line_states(&self) -> &[LineState] {
+        &self.line_states
+    }
+
+    /// Index of a towline by name.
+    pub fn towline_index(&self, name: &str) -> Option<usize> {
+        self.towlines.iter().position(|l| l.name == name)
+    }
+
+    /// The whole world state vector and the offsets of each vessel's slice in it.
+    pub fn state_and_offsets(&self) -> (&[f64], &[usize]) {
+        (&self.state, &self.offsets)
     }
 
     /// Simulated time [s].
@@ -182,8 +236,12 @@ impl World {
     }
 
     /// External forces on vessel `i` (towlines) about CO in its body frame, at the current state.
-    pub fn external_forces(&self, _i: usize) -> Vec6 {
-        [0.0; 6]
+    pub fn external_forces(&self, i: usize) -> Vec6 {
+        let mut ext = vec![[0.0; 6]; self.vessels.len()];
+        for (line, state) in self.towlines.iter().zip(&self.line_states) {
+            line.add_wrenches(state, &self.state, &self.offsets, &mut ext);
+        }
+        ext[i]
     }
 
     /// Commands applied so far, with their steps.
@@ -224,18 +282,44 @@ impl World {
                 crate::command::Fault::TankerPropulsion { vessel, .. }
                 | crate::command::Fault::TankerSteering { vessel }
                 | crate::command::Fault::TugEngine { vessel, .. } => Some(vessel.as_str()),
-                crate::command::Fault::WinchBrake { line } | crate::command::Fault::TowlineBreak { line } => {
-                    return Err(CommandError::UnknownTarget { what: "towline", name: line.clone() });
-                }
+                Fault::WinchBrake { line } | Fault::TowlineBreak { line } => return self.apply_to_line(line, command),
             },
-            Command::Winch { line, .. } => {
-                return Err(CommandError::UnknownTarget { what: "towline", name: line.clone() });
-            }
+            Command::Winch { line, .. } => return self.apply_to_line(line, command),
         };
         let name = vessel_name.unwrap_or_default();
         let i = self.vessel_index(name).ok_or_else(|| CommandError::UnknownTarget { what: "vessel", name: name.to_string() })?;
         let (a, b) = (self.offsets[i], self.offsets[i + 1]);
         self.vessels[i].apply(command, &mut self.state[a..b])
+    }
+
+    fn apply_to_line(&mut self, name: &str, command: &Command) -> Result<(), CommandError> {
+        let k = self.towline_index(name).ok_or_else(|| CommandError::UnknownTarget { what: "towline", name: name.to_string() })?;
+        let line = &mut self.towlines[k];
+        match command {
+            Command::Winch { action, .. } => {
+                let w = line.winch.as_mut().ok_or_else(|| CommandError::BadValue(format!("towline {name} has no winch")))?;
+                let t = crate::units::TONNE_FORCE;
+                w.command(match action {
+                    WinchAction::PayOut { speed_m_s } => WinchCommand::PayOut { speed_m_s: *speed_m_s },
+                    WinchAction::HeaveIn { speed_m_s } => WinchCommand::HeaveIn { speed_m_s: *speed_m_s },
+                    WinchAction::Hold => WinchCommand::Hold,
+                    WinchAction::Render { set_tension_t, dead_band_t } => {
+                        WinchCommand::Render { set_tension_n: set_tension_t * t, dead_band_n: dead_band_t * t }
+                    }
+                    WinchAction::EmergencyRelease => WinchCommand::EmergencyRelease,
+                });
+            }
+            Command::Fail { fault: Fault::WinchBrake { .. } } => {
+                line.winch.as_mut().ok_or_else(|| CommandError::BadValue(format!("towline {name} has no winch")))?.fail_brake();
+            }
+            Command::Restore { fault: Fault::WinchBrake { .. } } => {
+                line.winch.as_mut().ok_or_else(|| CommandError::BadValue(format!("towline {name} has no winch")))?.restore_brake();
+            }
+            Command::Fail { fault: Fault::TowlineBreak { .. } } => line.part(),
+            Command::Restore { fault: Fault::TowlineBreak { .. } } => line.reconnect(),
+            _ => return Err(CommandError::BadValue(format!("{} does not apply to a towline", command.describe()))),
+        }
+        Ok(())
     }
 
     /// Advances the world by one step: applies the commands due, integrates, applies discrete
@@ -248,7 +332,20 @@ impl World {
             }
         }
         self.previous.copy_from_slice(&self.state);
-        let mut dynamics = Dynamics { vessels: &self.vessels, motions: &self.motions, offsets: &self.offsets };
+        for line in self.towlines.iter_mut() {
+            let ends = line.ends(&self.state, &self.offsets);
+            if let Err(e) = line.advance_dynamic_line(self.dt_s, &ends) {
+                self.events.push(WorldEvent { time_s: self.time_s, message: format!("{}: lumped line failed ({e}); the line is treated as parted", line.name) });
+                line.part();
+            }
+        }
+        let mut dynamics = Dynamics {
+            vessels: &self.vessels,
+            motions: &self.motions,
+            offsets: &self.offsets,
+            towlines: &mut self.towlines,
+            ext: &mut self.ext,
+        };
         self.rk.step(&mut dynamics, self.time_s, self.dt_s, &mut self.state);
         for (i, v) in self.vessels.iter_mut().enumerate() {
             let (a, b) = (self.offsets[i], self.offsets[i + 1]);
@@ -278,6 +375,15 @@ impl World {
         }
         self.step_index += 1;
         self.time_s = self.step_index as f64 * self.dt_s;
+        self.refresh_line_states();
+        for (k, line) in self.towlines.iter_mut().enumerate() {
+            for m in line.after_step(self.dt_s, &self.line_states[k]) {
+                self.events.push(WorldEvent { time_s: self.time_s, message: format!("{}: {m}", line.name) });
+            }
+            if line.broken && self.line_states[k].max_tension_n() > 0.0 {
+                self.line_states[k] = LineState::zero();
+            }
+        }
         Ok(())
     }
 

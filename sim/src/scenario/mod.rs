@@ -30,14 +30,20 @@
 //! ```
 //! Reading collects every problem with file, line, field and what was expected.
 
+mod build;
+mod commands;
+
+pub use build::BuildError;
+pub use commands::read_command;
+use commands::check_target;
+
 use std::path::Path;
 
-use crate::command::{Command, Fault, WinchAction};
+use crate::command::Command;
 use crate::config::{Check, Diagnostics, Document, Problems, Table};
 use crate::manoeuvre::ManoeuvreSpec;
-use crate::tanker::{PROPELLER, RUDDER, ShaftFailureMode, TANKER_STATES, read_tanker};
+use crate::tanker::read_tanker;
 use crate::vessel::{Vessel, VesselModel};
-use crate::world::World;
 
 /// Initial conditions of one vessel.
 #[derive(Clone, Debug, PartialEq)]
@@ -182,26 +188,6 @@ fn read(root: &Table<'_>) -> Option<Scenario> {
     Some(Scenario { name: name?.to_string(), duration_s: duration?, dt_s: dt?, output_interval_s: out_dt, vessels, events, manoeuvre })
 }
 
-fn check_target(t: &Table<'_>, c: &Command, vessels: &[VesselSpec]) {
-    let name = match c {
-        Command::SetRudder { vessel, .. }
-        | Command::SetPropellerRpm { vessel, .. }
-        | Command::SetEngineOrder { vessel, .. }
-        | Command::SetAzimuth { vessel, .. }
-        | Command::SetThrottle { vessel, .. }
-        | Command::SetClutch { vessel, .. }
-        | Command::SetEscortController { vessel, .. } => vessel,
-        Command::Fail { fault } | Command::Restore { fault } => match fault {
-            Fault::TankerPropulsion { vessel, .. } | Fault::TankerSteering { vessel } | Fault::TugEngine { vessel, .. } => vessel,
-            Fault::WinchBrake { .. } | Fault::TowlineBreak { .. } => return,
-        },
-        Command::Winch { .. } => return,
-    };
-    if !vessels.iter().any(|v| &v.vessel.name == name) {
-        t.report("vessel", format!("no vessel named \"{name}\" in this scenario"));
-    }
-}
-
 fn read_vessel(vt: &Table<'_>) -> Option<VesselSpec> {
     let name = vt.string("name");
     let file = vt.string("file");
@@ -281,139 +267,3 @@ fn read_initial(t: &Table<'_>) -> Option<InitialState> {
     })
 }
 
-/// Reads a command written as a flat table: `type = "set_rudder"`, `vessel = "tanker"`, `deg = 10`.
-/// Faults: `type = "fail"` (or `"restore"`), `fault = "tanker_propulsion"`, `vessel = ...`.
-pub fn read_command(t: &Table<'_>) -> Option<Command> {
-    const TYPES: &[&str] = &[
-        "set_rudder",
-        "set_propeller_rpm",
-        "set_engine_order",
-        "set_azimuth",
-        "set_throttle",
-        "set_clutch",
-        "winch",
-        "set_escort_controller",
-        "fail",
-        "restore",
-    ];
-    let kind = t.choice("type", TYPES, None)?;
-    let vessel = |t: &Table<'_>| t.string("vessel").map(str::to_string);
-    let unit = |t: &Table<'_>| t.number("unit", Check::Range(0.0, 7.0)).map(|u| u as usize);
-    Some(match kind {
-        "set_rudder" => Command::SetRudder { vessel: vessel(t)?, deg: t.number("deg", Check::Range(-90.0, 90.0))? },
-        "set_propeller_rpm" => Command::SetPropellerRpm { vessel: vessel(t)?, rpm: t.number("rpm", Check::Range(-3000.0, 3000.0))? },
-        "set_engine_order" => Command::SetEngineOrder { vessel: vessel(t)?, order: t.number("order", Check::Range(-1.0, 1.0))? },
-        "set_azimuth" => Command::SetAzimuth { vessel: vessel(t)?, unit: unit(t)?, deg: t.number("deg", Check::Range(-720.0, 720.0))? },
-        "set_throttle" => Command::SetThrottle { vessel: vessel(t)?, unit: unit(t)?, frac: t.number("frac", Check::Range(0.0, 1.0))? },
-        "set_clutch" => Command::SetClutch { vessel: vessel(t)?, unit: unit(t)?, engaged: t.bool_or("engaged", true) },
-        "set_escort_controller" => Command::SetEscortController { vessel: vessel(t)?, enabled: t.bool_or("enabled", true) },
-        "winch" => {
-            let line = t.string("line").map(str::to_string);
-            let mode = t.choice("mode", &["pay_out", "heave_in", "hold", "render", "emergency_release"], None)?;
-            let action = match mode {
-                "pay_out" => WinchAction::PayOut { speed_m_s: t.number("speed_m_s", Check::NonNegative)? },
-                "heave_in" => WinchAction::HeaveIn { speed_m_s: t.number("speed_m_s", Check::NonNegative)? },
-                "hold" => WinchAction::Hold,
-                "render" => WinchAction::Render {
-                    set_tension_t: t.number("set_tension_t", Check::Positive)?,
-                    dead_band_t: t.number_or("dead_band_t", 0.0, Check::NonNegative),
-                },
-                _ => WinchAction::EmergencyRelease,
-            };
-            Command::Winch { line: line?, action }
-        }
-        "fail" | "restore" => {
-            let f = t.choice("fault", &["tanker_propulsion", "tanker_steering", "tug_engine", "winch_brake", "towline_break"], None)?;
-            let fault = match f {
-                "tanker_propulsion" => Fault::TankerPropulsion {
-                    vessel: vessel(t)?,
-                    mode: match t.choice("mode", &["locked", "windmilling"], Some("locked"))? {
-                        "windmilling" => ShaftFailureMode::Windmilling,
-                        _ => ShaftFailureMode::Locked,
-                    },
-                },
-                "tanker_steering" => Fault::TankerSteering { vessel: vessel(t)? },
-                "tug_engine" => Fault::TugEngine { vessel: vessel(t)?, unit: unit(t)? },
-                "winch_brake" => Fault::WinchBrake { line: t.string("line")?.to_string() },
-                _ => Fault::TowlineBreak { line: t.string("line")?.to_string() },
-            };
-            if kind == "fail" { Command::Fail { fault } } else { Command::Restore { fault } }
-        }
-        _ => return None,
-    })
-}
-
-/// Why a scenario could not be turned into a world.
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
-pub enum BuildError {
-    /// The self-propulsion search found no rpm.
-    #[error("vessel {vessel}: no propeller speed balances surge at {speed_m_s:.3} m/s")]
-    NoSelfPropulsionPoint {
-        /// Vessel name.
-        vessel: String,
-        /// Speed.
-        speed_m_s: f64,
-    },
-}
-
-impl Scenario {
-    /// Builds the world at t = 0 with the scripted events scheduled.
-    pub fn build_world(&self) -> Result<World, BuildError> {
-        let mut list = Vec::new();
-        for spec in &self.vessels {
-            let mut vessel = spec.vessel.clone();
-            let i = &spec.initial;
-            let mut x = vec![0.0; vessel.state_len()];
-            x[0] = i.position_m[0];
-            x[1] = i.position_m[1];
-            x[2] = i.sinkage_m;
-            x[3] = i.heel_rad;
-            x[4] = i.trim_rad;
-            x[5] = i.heading_rad;
-            x[6] = i.speed_m_s;
-            match &mut vessel.model {
-                VesselModel::Tanker(t) => {
-                    debug_assert_eq!(x.len(), TANKER_STATES);
-                    x[RUDDER] = i.rudder_rad;
-                    t.rudder_cmd_rad = i.rudder_rad;
-                    let rps = match i.propeller {
-                        PropellerStart::Rpm(rpm) => rpm / 60.0,
-                        PropellerStart::SelfPropulsion => t
-                            .self_propulsion_rps(i.speed_m_s, 0.0)
-                            .ok_or_else(|| BuildError::NoSelfPropulsionPoint { vessel: vessel.name.clone(), speed_m_s: i.speed_m_s })?,
-                    };
-                    x[PROPELLER] = rps;
-                    t.rps_cmd = rps;
-                }
-                VesselModel::Tug(t) => {
-                    let ok = match i.propeller {
-                        PropellerStart::SelfPropulsion => t.initial_state(&mut x, i.speed_m_s, 0.0),
-                        PropellerStart::Rpm(rpm) => {
-                            t.set_shaft_speed(&mut x, rpm / 60.0 * std::f64::consts::TAU, i.speed_m_s);
-                            true
-                        }
-                    };
-                    if !ok {
-                        return Err(BuildError::NoSelfPropulsionPoint { vessel: vessel.name.clone(), speed_m_s: i.speed_m_s });
-                    }
-                }
-            }
-            list.push((vessel, x));
-        }
-        let mut world = World::new(self.dt_s, list);
-        for e in &self.events {
-            world.submit(self.step_of(e.t_s), e.command.clone());
-        }
-        Ok(world)
-    }
-
-    /// Step index of a time (rounded to the nearest step).
-    pub fn step_of(&self, t_s: f64) -> u64 {
-        (t_s / self.dt_s).round().max(0.0) as u64
-    }
-
-    /// Total number of steps.
-    pub fn total_steps(&self) -> u64 {
-        self.step_of(self.duration_s)
-    }
-}

@@ -1,0 +1,92 @@
+//! Scripted commands in scenario files: a flat table per `[[event]]` (`type = "set_rudder"`,
+//! `vessel = "tanker"`, `deg = 10`), read with diagnostics, and checked against the scenario's
+//! vessels and towlines.
+
+use super::VesselSpec;
+use crate::command::{Command, Fault, WinchAction};
+use crate::config::{Check, Table};
+use crate::tanker::ShaftFailureMode;
+
+/// Reads a command written as a flat table: `type = "set_rudder"`, `vessel = "tanker"`, `deg = 10`.
+/// Faults: `type = "fail"` (or `"restore"`), `fault = "tanker_propulsion"`, `vessel = ...`.
+pub fn read_command(t: &Table<'_>) -> Option<Command> {
+    const TYPES: &[&str] = &[
+        "set_rudder",
+        "set_propeller_rpm",
+        "set_engine_order",
+        "set_azimuth",
+        "set_throttle",
+        "set_clutch",
+        "winch",
+        "set_escort_controller",
+        "fail",
+        "restore",
+    ];
+    let kind = t.choice("type", TYPES, None)?;
+    let vessel = |t: &Table<'_>| t.string("vessel").map(str::to_string);
+    let unit = |t: &Table<'_>| t.number("unit", Check::Range(0.0, 7.0)).map(|u| u as usize);
+    Some(match kind {
+        "set_rudder" => Command::SetRudder { vessel: vessel(t)?, deg: t.number("deg", Check::Range(-90.0, 90.0))? },
+        "set_propeller_rpm" => Command::SetPropellerRpm { vessel: vessel(t)?, rpm: t.number("rpm", Check::Range(-3000.0, 3000.0))? },
+        "set_engine_order" => Command::SetEngineOrder { vessel: vessel(t)?, order: t.number("order", Check::Range(-1.0, 1.0))? },
+        "set_azimuth" => Command::SetAzimuth { vessel: vessel(t)?, unit: unit(t)?, deg: t.number("deg", Check::Range(-720.0, 720.0))? },
+        "set_throttle" => Command::SetThrottle { vessel: vessel(t)?, unit: unit(t)?, frac: t.number("frac", Check::Range(0.0, 1.0))? },
+        "set_clutch" => Command::SetClutch { vessel: vessel(t)?, unit: unit(t)?, engaged: t.bool_or("engaged", true) },
+        "set_escort_controller" => Command::SetEscortController { vessel: vessel(t)?, enabled: t.bool_or("enabled", true) },
+        "winch" => {
+            let line = t.string("line").map(str::to_string);
+            let mode = t.choice("mode", &["pay_out", "heave_in", "hold", "render", "emergency_release"], None)?;
+            let action = match mode {
+                "pay_out" => WinchAction::PayOut { speed_m_s: t.number("speed_m_s", Check::NonNegative)? },
+                "heave_in" => WinchAction::HeaveIn { speed_m_s: t.number("speed_m_s", Check::NonNegative)? },
+                "hold" => WinchAction::Hold,
+                "render" => WinchAction::Render {
+                    set_tension_t: t.number("set_tension_t", Check::Positive)?,
+                    dead_band_t: t.number_or("dead_band_t", 0.0, Check::NonNegative),
+                },
+                _ => WinchAction::EmergencyRelease,
+            };
+            Command::Winch { line: line?, action }
+        }
+        "fail" | "restore" => {
+            let f = t.choice("fault", &["tanker_propulsion", "tanker_steering", "tug_engine", "winch_brake", "towline_break"], None)?;
+            let fault = match f {
+                "tanker_propulsion" => Fault::TankerPropulsion {
+                    vessel: vessel(t)?,
+                    mode: match t.choice("mode", &["locked", "windmilling"], Some("locked"))? {
+                        "windmilling" => ShaftFailureMode::Windmilling,
+                        _ => ShaftFailureMode::Locked,
+                    },
+                },
+                "tanker_steering" => Fault::TankerSteering { vessel: vessel(t)? },
+                "tug_engine" => Fault::TugEngine { vessel: vessel(t)?, unit: unit(t)? },
+                "winch_brake" => Fault::WinchBrake { line: t.string("line")?.to_string() },
+                _ => Fault::TowlineBreak { line: t.string("line")?.to_string() },
+            };
+            if kind == "fail" { Command::Fail { fault } } else { Command::Restore { fault } }
+        }
+        _ => return None,
+    })
+}
+
+
+pub(super) fn check_target(t: &Table<'_>, c: &Command, vessels: &[VesselSpec]) {
+    let name = match c {
+        Command::SetRudder { vessel, .. }
+        | Command::SetPropellerRpm { vessel, .. }
+        | Command::SetEngineOrder { vessel, .. }
+        | Command::SetAzimuth { vessel, .. }
+        | Command::SetThrottle { vessel, .. }
+        | Command::SetClutch { vessel, .. }
+        | Command::SetEscortController { vessel, .. } => vessel,
+        Command::Fail { fault } | Command::Restore { fault } => match fault {
+            Fault::TankerPropulsion { vessel, .. } | Fault::TankerSteering { vessel } | Fault::TugEngine { vessel, .. } => vessel,
+            Fault::WinchBrake { .. } | Fault::TowlineBreak { .. } => return,
+        },
+        Command::Winch { .. } => return,
+    };
+    if !vessels.iter().any(|v| &v.vessel.name == name) {
+        t.report("vessel", format!("no vessel named \"{name}\" in this scenario"));
+    }
+}
+
