@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use anyhow::{Result, bail};
 use clap::{Parser, Subcommand};
 
-use crate::{assets, headless, trial};
+use crate::{assets, headless, towline_cli, trial};
 
 /// Real-time escort-tug handling trainer and fast-time escort simulator.
 #[derive(Parser, Debug)]
@@ -42,6 +42,11 @@ enum Command {
         #[command(subcommand)]
         trial: Trial,
     },
+    /// Towline tools.
+    Towline {
+        #[command(subcommand)]
+        tool: TowlineTool,
+    },
     /// Replays a recorded run folder headless, with the same commands at the same steps.
     Replay {
         /// A run folder written by `tugsim run` (contains run.json).
@@ -49,6 +54,37 @@ enum Command {
         /// Output folder (default: <run_dir>/replay).
         #[arg(long)]
         out: Option<PathBuf>,
+    },
+}
+
+#[derive(Subcommand, Debug)]
+enum TowlineTool {
+    /// Solves the elastic catenary: one case from the options, or a CSV of cases.
+    Solve {
+        /// Horizontal distance from A to B, l ≥ 0 [m].
+        #[arg(long, allow_hyphen_values = true)]
+        span: Option<f64>,
+        /// Height of B above A, h = z_B − z_A (up positive) [m].
+        #[arg(long, allow_hyphen_values = true)]
+        height: Option<f64>,
+        /// Unstretched length L [m].
+        #[arg(long)]
+        length: Option<f64>,
+        /// Weight per unit length W [N/m] (> 0 sinks, < 0 buoyant).
+        #[arg(long, allow_hyphen_values = true)]
+        weight: Option<f64>,
+        /// Axial stiffness EA [N].
+        #[arg(long)]
+        ea: Option<f64>,
+        /// A CSV with columns l_m,h_m,L_m,W_N_per_m,EA_N (any order; other columns passed through).
+        #[arg(long, conflicts_with_all = ["span", "height", "length", "weight", "ea"])]
+        cases: Option<PathBuf>,
+        /// Output CSV for --cases (default: stdout).
+        #[arg(long, requires = "cases")]
+        out: Option<PathBuf>,
+        /// One JSON object on stdout (single case).
+        #[arg(long)]
+        json: bool,
     },
 }
 
@@ -151,6 +187,15 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
             }
         },
         Some(Command::Replay { run_dir, out }) => headless::replay(&run_dir, out.as_deref()),
+        Some(Command::Towline { tool: TowlineTool::Solve { span, height, length, weight, ea, cases, out, json } }) => match cases {
+            Some(c) => towline_cli::solve_cases(&c, out.as_deref()),
+            None => {
+                let (Some(span), Some(height), Some(length), Some(weight), Some(ea)) = (span, height, length, weight, ea) else {
+                    bail!("give --span, --height, --length, --weight and --ea (or --cases FILE)");
+                };
+                towline_cli::solve_one(tugsim_sim::towline::catenary::CatenaryInput { span, height, length, weight, ea }, json)
+            }
+        },
         Some(Command::Trial { trial }) => {
             match trial {
                 Trial::Bollard { tug, json } => trial::bollard(&tug, json)?,

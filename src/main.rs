@@ -9,6 +9,7 @@ mod cli;
 mod headless;
 mod output;
 mod plot;
+mod towline_cli;
 mod trial;
 
 use std::process::ExitCode;

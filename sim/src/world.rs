@@ -335,7 +335,10 @@ impl World {
         for line in self.towlines.iter_mut() {
             let ends = line.ends(&self.state, &self.offsets);
             if let Err(e) = line.advance_dynamic_line(self.dt_s, &ends) {
-                self.events.push(WorldEvent { time_s: self.time_s, message: format!("{}: lumped line failed ({e}); the line is treated as parted", line.name) });
+                self.events.push(WorldEvent {
+                    time_s: self.time_s,
+                    message: format!("{}: lumped line failed ({e}); the line is treated as parted", line.name),
+                });
                 line.part();
             }
         }
@@ -387,7 +390,7 @@ impl World {
         Ok(())
     }
 
-    /// Column names of all output channels, prefixed by vessel name (`tanker_u_m_s`).
+    /// Column names of all output channels, prefixed by vessel or towline name (`tanker_u_m_s`).
     pub fn channel_names(&self) -> Vec<String> {
         let mut names = vec!["t_s".to_string()];
         for v in &self.vessels {
@@ -395,7 +398,25 @@ impl World {
                 names.push(format!("{}_{c}", v.name));
             }
         }
+        for l in &self.towlines {
+            for c in LINE_CHANNELS {
+                names.push(format!("{}_{c}", l.name));
+            }
+        }
         names
+    }
+
+    /// Steering and braking force of line `k` on the vessel at its end A, in that vessel's axes:
+    /// (F_y, −F_x) [N] (models.md §7.1: F_steer = F_A,y, F_brake = −F_A,x).
+    pub fn steering_braking_n(&self, k: usize) -> (f64, f64) {
+        let line = &self.towlines[k];
+        match &line.a {
+            crate::towline::coupling::LineEnd::Vessel { index, point_in_body } => {
+                let w = crate::towline::coupling::body_wrench(self.vessel_state(*index), *point_in_body, self.line_states[k].force_a_ned);
+                (w[1], -w[0])
+            }
+            crate::towline::coupling::LineEnd::Fixed { .. } => (0.0, 0.0),
+        }
     }
 
     /// Values of all output channels at the current state, in `channel_names` order.
@@ -406,5 +427,55 @@ impl World {
             let tau = self.external_forces(i);
             v.channel_values(self.vessel_state(i), &tau, out);
         }
+        for (k, l) in self.towlines.iter().enumerate() {
+            let st = &self.line_states[k];
+            let (steer, brake) = self.steering_braking_n(k);
+            let heading_a = match &l.a {
+                crate::towline::coupling::LineEnd::Vessel { index, .. } => self.vessel_state(*index)[5],
+                crate::towline::coupling::LineEnd::Fixed { .. } => 0.0,
+            };
+            out.extend_from_slice(&[
+                st.tension_a_n,
+                st.tension_b_n,
+                crate::units::n_to_tonnes(st.max_tension_n()),
+                100.0 * st.max_tension_n() / l.props.mbl_n,
+                st.h_n,
+                st.v_b_n,
+                st.v_a_n,
+                l.length_m(),
+                st.span_m,
+                st.height_m,
+                crate::units::wrap_to_pi(st.alpha_h_rad - heading_a).to_degrees(),
+                st.alpha_v_a_rad().to_degrees(),
+                st.alpha_v_b_rad().to_degrees(),
+                steer,
+                brake,
+                l.winch.as_ref().map_or(0.0, crate::towline::winch::Winch::speed),
+                if l.broken { 1.0 } else { 0.0 },
+                f64::from(st.iterations),
+            ]);
+        }
     }
 }
+
+/// Output channels of a towline (after its name).
+pub const LINE_CHANNELS: &[&str] = &[
+    "tension_A_N",
+    "tension_B_N",
+    "tension_max_t",
+    "tension_pct_mbl",
+    "H_N",
+    "V_B_N",
+    "V_A_N",
+    "length_m",
+    "span_m",
+    "height_m",
+    "bearing_from_A_deg",
+    "alpha_v_A_deg",
+    "alpha_v_B_deg",
+    "steering_N",
+    "braking_N",
+    "winch_speed_m_s",
+    "broken",
+    "iterations",
+];

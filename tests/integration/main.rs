@@ -2,4 +2,5 @@
 //! streaming outputs and memory.
 
 mod cli_core;
+mod cli_tug_towline;
 mod support;

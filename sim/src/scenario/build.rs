@@ -1,8 +1,17 @@
-//! Turning a scenario into a world at t = 0: initial states, propeller speeds from the
-//! self-propulsion search (including the stand-by towline force), events scheduled.
+//! Turning a scenario into a world at t = 0: initial states, vessels placed astern on their
+//! towline, towlines built, propeller speeds from the self-propulsion search including the
+//! stand-by towline force (models.md §7.2: "its propeller rps comes from the surge balance
+//! including the stand-by towline force"), events scheduled.
 
-use super::{PropellerStart, Scenario};
-use crate::tanker::{PROPELLER, RUDDER, TANKER_STATES};
+use glam::DVec3;
+
+use super::towline::{EndSpec, LineModelSpec, TowlineSpec};
+use super::{PropellerStart, Scenario, VesselSpec};
+use crate::kinematics::{point_in_world, world_from_body};
+use crate::tanker::{PROPELLER, RUDDER};
+use crate::towline::coupling::{LineEnd, LineModel, Towline, body_wrench};
+use crate::towline::lumped::LumpedLine;
+use crate::towline::winch::{Winch, WinchParams};
 use crate::vessel::VesselModel;
 use crate::world::World;
 
@@ -17,53 +26,181 @@ pub enum BuildError {
         /// Speed.
         speed_m_s: f64,
     },
+    /// A towline could not be set up.
+    #[error("towline {line}: {reason}")]
+    Towline {
+        /// Line name.
+        line: String,
+        /// What went wrong.
+        reason: String,
+    },
+}
+
+/// Shortest unstretched length the winch can leave out [m] ([A]).
+const WINCH_MIN_LENGTH_M: f64 = 5.0;
+
+fn line_error(line: &TowlineSpec, reason: impl Into<String>) -> BuildError {
+    BuildError::Towline { line: line.name.clone(), reason: reason.into() }
 }
 
 impl Scenario {
+    fn vessel_index(&self, name: &str) -> Option<usize> {
+        self.vessels.iter().position(|v| v.vessel.name == name)
+    }
+
+    fn line_end(&self, e: &EndSpec) -> LineEnd {
+        match e {
+            EndSpec::Fixed { point_ned_m } => LineEnd::Fixed { point_ned: *point_ned_m },
+            EndSpec::Vessel { vessel, point_in_body, .. } => {
+                LineEnd::Vessel { index: self.vessel_index(vessel).unwrap_or(0), point_in_body: *point_in_body }
+            }
+        }
+    }
+
+    /// Rigid-body part of the initial state (η, ν) of every vessel, before placement.
+    fn rigid_states(&self) -> Vec<Vec<f64>> {
+        self.vessels
+            .iter()
+            .map(|spec| {
+                let i = &spec.initial;
+                let mut x = vec![0.0; spec.vessel.state_len()];
+                x[0] = i.position_m[0];
+                x[1] = i.position_m[1];
+                x[2] = i.sinkage_m;
+                x[3] = i.heel_rad;
+                x[4] = i.trim_rad;
+                x[5] = i.heading_rad;
+                x[6] = i.speed_m_s;
+                x
+            })
+            .collect()
+    }
+
+    /// Places vessel `k` at end B of its line, in line astern of end A on A's heading, so that
+    /// the distance between the towing points is `chord_over_length`·L.
+    fn place_astern(&self, k: usize, states: &mut [Vec<f64>]) -> Result<(), BuildError> {
+        let spec: &VesselSpec = &self.vessels[k];
+        let Some(p) = &spec.initial.astern_of else { return Ok(()) };
+        let Some(line) = self.towlines.iter().find(|l| l.name == p.line) else { return Ok(()) };
+        let a = match &line.from {
+            EndSpec::Fixed { point_ned_m } => (*point_ned_m, 0.0),
+            EndSpec::Vessel { vessel, point_in_body, .. } => {
+                let ia = self.vessel_index(vessel).unwrap_or(0);
+                let x = &states[ia];
+                let eta = [x[0], x[1], x[2], x[3], x[4], x[5]];
+                (point_in_world(&eta, *point_in_body), x[5])
+            }
+        };
+        let EndSpec::Vessel { point_in_body: tp, .. } = &line.to else { return Ok(()) };
+        let (pa, heading) = a;
+        let x = &mut states[k];
+        x[5] = heading;
+        let r = world_from_body(x[3], x[4], heading);
+        let tp_world = r * *tp;
+        let z_b = x[2] + tp_world.z;
+        let chord = p.chord_over_length * line.length_m;
+        let dz = z_b - pa.z;
+        if chord <= dz.abs() {
+            return Err(line_error(
+                line,
+                format!("chord {chord:.1} m is shorter than the height difference {:.1} m of the towing points", dz.abs()),
+            ));
+        }
+        let l = (chord * chord - dz * dz).sqrt();
+        let dir = DVec3::new(heading.cos(), heading.sin(), 0.0);
+        let pb = pa - dir * l;
+        x[0] = pb.x - tp_world.x;
+        x[1] = pb.y - tp_world.y;
+        Ok(())
+    }
+
+    fn build_towline(&self, spec: &TowlineSpec, states: &[Vec<f64>]) -> Result<Towline, BuildError> {
+        let a = self.line_end(&spec.from);
+        let b = self.line_end(&spec.to);
+        let ends_at = |e: &LineEnd| match e {
+            LineEnd::Fixed { point_ned } => *point_ned,
+            LineEnd::Vessel { index, point_in_body } => {
+                let x = &states[*index];
+                point_in_world(&[x[0], x[1], x[2], x[3], x[4], x[5]], *point_in_body)
+            }
+        };
+        let (pa, pb) = (ends_at(&a), ends_at(&b));
+        let model = match spec.model {
+            LineModelSpec::Catenary => LineModel::Catenary,
+            LineModelSpec::Lumped { segments } => LineModel::Lumped(Box::new(
+                LumpedLine::new(spec.props.lumped_params(segments), spec.length_m, pa, pb).map_err(|e| line_error(spec, e.to_string()))?,
+            )),
+        };
+        let winch = if spec.winch {
+            let params = WinchParams::from_mbl(spec.props.mbl_n, WINCH_MIN_LENGTH_M.min(spec.length_m), spec.drum_capacity_m);
+            Some(Winch::new(params, spec.length_m).map_err(|e| line_error(spec, e.to_string()))?)
+        } else {
+            None
+        };
+        Ok(Towline::new(spec.name.clone(), spec.props.clone(), a, b, spec.props.weight(spec.weight), spec.length_m, model, winch))
+    }
+
     /// Builds the world at t = 0 with the scripted events scheduled.
     pub fn build_world(&self) -> Result<World, BuildError> {
+        let mut states = self.rigid_states();
+        for k in 0..self.vessels.len() {
+            self.place_astern(k, &mut states)?;
+        }
+        let mut lines = Vec::new();
+        for spec in &self.towlines {
+            lines.push(self.build_towline(spec, &states)?);
+        }
+        // Steady line forces at the initial geometry, as body-frame surge forces on each vessel.
+        let mut offsets = vec![0];
+        let mut flat = Vec::new();
+        for x in &states {
+            flat.extend_from_slice(x);
+            offsets.push(flat.len());
+        }
+        let mut surge_from_lines = vec![0.0; self.vessels.len()];
+        for line in &mut lines {
+            let ends = line.ends(&flat, &offsets);
+            let st = line.evaluate(&ends, true);
+            for (end, f) in [(&line.a, st.force_a_ned), (&line.b, st.force_b_ned)] {
+                if let LineEnd::Vessel { index, point_in_body } = end {
+                    surge_from_lines[*index] += body_wrench(&states[*index], *point_in_body, f)[0];
+                }
+            }
+        }
         let mut list = Vec::new();
-        for spec in &self.vessels {
+        for (k, spec) in self.vessels.iter().enumerate() {
             let mut vessel = spec.vessel.clone();
             let i = &spec.initial;
-            let mut x = vec![0.0; vessel.state_len()];
-            x[0] = i.position_m[0];
-            x[1] = i.position_m[1];
-            x[2] = i.sinkage_m;
-            x[3] = i.heel_rad;
-            x[4] = i.trim_rad;
-            x[5] = i.heading_rad;
-            x[6] = i.speed_m_s;
+            let mut x = states[k].clone();
+            let extra = surge_from_lines[k];
+            let no_balance = || BuildError::NoSelfPropulsionPoint { vessel: spec.vessel.name.clone(), speed_m_s: i.speed_m_s };
             match &mut vessel.model {
                 VesselModel::Tanker(t) => {
-                    debug_assert_eq!(x.len(), TANKER_STATES);
                     x[RUDDER] = i.rudder_rad;
                     t.rudder_cmd_rad = i.rudder_rad;
                     let rps = match i.propeller {
                         PropellerStart::Rpm(rpm) => rpm / 60.0,
-                        PropellerStart::SelfPropulsion => t
-                            .self_propulsion_rps(i.speed_m_s, 0.0)
-                            .ok_or_else(|| BuildError::NoSelfPropulsionPoint { vessel: vessel.name.clone(), speed_m_s: i.speed_m_s })?,
+                        PropellerStart::SelfPropulsion => t.self_propulsion_rps(i.speed_m_s, extra).ok_or_else(no_balance)?,
                     };
                     x[PROPELLER] = rps;
                     t.rps_cmd = rps;
                 }
                 VesselModel::Tug(t) => {
                     let ok = match i.propeller {
-                        PropellerStart::SelfPropulsion => t.initial_state(&mut x, i.speed_m_s, 0.0),
+                        PropellerStart::SelfPropulsion => t.initial_state(&mut x, i.speed_m_s, extra),
                         PropellerStart::Rpm(rpm) => {
                             t.set_shaft_speed(&mut x, rpm / 60.0 * std::f64::consts::TAU, i.speed_m_s);
                             true
                         }
                     };
                     if !ok {
-                        return Err(BuildError::NoSelfPropulsionPoint { vessel: vessel.name.clone(), speed_m_s: i.speed_m_s });
+                        return Err(no_balance());
                     }
                 }
             }
             list.push((vessel, x));
         }
-        let mut world = World::new(self.dt_s, list);
+        let mut world = World::with_towlines(self.dt_s, list, lines);
         for e in &self.events {
             world.submit(self.step_of(e.t_s), e.command.clone());
         }

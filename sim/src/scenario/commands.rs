@@ -69,8 +69,7 @@ pub fn read_command(t: &Table<'_>) -> Option<Command> {
     })
 }
 
-
-pub(super) fn check_target(t: &Table<'_>, c: &Command, vessels: &[VesselSpec]) {
+pub(super) fn check_target(t: &Table<'_>, c: &Command, vessels: &[VesselSpec], lines: &[super::towline::TowlineSpec]) {
     let name = match c {
         Command::SetRudder { vessel, .. }
         | Command::SetPropellerRpm { vessel, .. }
@@ -81,12 +80,17 @@ pub(super) fn check_target(t: &Table<'_>, c: &Command, vessels: &[VesselSpec]) {
         | Command::SetEscortController { vessel, .. } => vessel,
         Command::Fail { fault } | Command::Restore { fault } => match fault {
             Fault::TankerPropulsion { vessel, .. } | Fault::TankerSteering { vessel } | Fault::TugEngine { vessel, .. } => vessel,
-            Fault::WinchBrake { .. } | Fault::TowlineBreak { .. } => return,
+            Fault::WinchBrake { line } | Fault::TowlineBreak { line } => return check_line(t, line, lines),
         },
-        Command::Winch { .. } => return,
+        Command::Winch { line, .. } => return check_line(t, line, lines),
     };
     if !vessels.iter().any(|v| &v.vessel.name == name) {
         t.report("vessel", format!("no vessel named \"{name}\" in this scenario"));
     }
 }
 
+fn check_line(t: &Table<'_>, name: &str, lines: &[super::towline::TowlineSpec]) {
+    if !lines.iter().any(|l| l.name == name) {
+        t.report("line", format!("no towline named \"{name}\" in this scenario"));
+    }
+}

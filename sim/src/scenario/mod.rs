@@ -32,10 +32,11 @@
 
 mod build;
 mod commands;
+pub mod towline;
 
 pub use build::BuildError;
-pub use commands::read_command;
 use commands::check_target;
+pub use commands::read_command;
 
 use std::path::Path;
 
@@ -64,6 +65,17 @@ pub struct InitialState {
     pub rudder_rad: f64,
     /// Propeller: a fixed rpm, or the self-propulsion point at the initial speed.
     pub propeller: PropellerStart,
+    /// Placement astern of another vessel on a towline (instead of `position_m`).
+    pub astern_of: Option<Placement>,
+}
+
+/// Placement of a vessel at the end B of a towline, in line astern of the vessel at end A.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Placement {
+    /// Towline name.
+    pub line: String,
+    /// Distance between the towing points over the unstretched length (e.g. 0.99: stand-by).
+    pub chord_over_length: f64,
 }
 
 /// How the initial propeller speed is set.
@@ -110,6 +122,8 @@ pub struct Scenario {
     pub events: Vec<TimedCommand>,
     /// The standard manoeuvre to drive and analyse, if any.
     pub manoeuvre: Option<ManoeuvreSpec>,
+    /// Towlines.
+    pub towlines: Vec<towline::TowlineSpec>,
 }
 
 /// Reads and checks a scenario file, and every vessel file it names.
@@ -162,12 +176,39 @@ fn read(root: &Table<'_>) -> Option<Scenario> {
         vt.finish();
     }
 
+    let mut towlines: Vec<towline::TowlineSpec> = Vec::new();
+    for tt in root.tables("towline") {
+        if let Some(l) = towline::read_towline(&tt, &vessels) {
+            if towlines.iter().any(|o| o.name == l.name) {
+                tt.report("name", format!("two towlines are named \"{}\"", l.name));
+            }
+            towlines.push(l);
+        }
+        tt.finish();
+    }
+    for v in &vessels {
+        if let Some(p) = &v.initial.astern_of {
+            match towlines.iter().find(|l| l.name == p.line) {
+                None => root.report("vessel", format!("{}: astern_of names no towline \"{}\"", v.vessel.name, p.line)),
+                Some(l) => {
+                    let at_b = matches!(&l.to, towline::EndSpec::Vessel { vessel, .. } if *vessel == v.vessel.name);
+                    if !at_b {
+                        root.report(
+                            "vessel",
+                            format!("{}: astern_of needs the vessel at the `to` end of towline {}", v.vessel.name, p.line),
+                        );
+                    }
+                }
+            }
+        }
+    }
+
     let mut events = Vec::new();
     for et in root.tables("event") {
         let t = et.number("t_s", Check::NonNegative);
         let c = read_command(&et);
         if let (Some(t_s), Some(command)) = (t, c) {
-            check_target(&et, &command, &vessels);
+            check_target(&et, &command, &vessels, &towlines);
             events.push(TimedCommand { t_s, command });
         }
         et.finish();
@@ -185,7 +226,16 @@ fn read(root: &Table<'_>) -> Option<Scenario> {
         spec
     });
 
-    Some(Scenario { name: name?.to_string(), duration_s: duration?, dt_s: dt?, output_interval_s: out_dt, vessels, events, manoeuvre })
+    Some(Scenario {
+        name: name?.to_string(),
+        duration_s: duration?,
+        dt_s: dt?,
+        output_interval_s: out_dt,
+        vessels,
+        events,
+        manoeuvre,
+        towlines,
+    })
 }
 
 fn read_vessel(vt: &Table<'_>) -> Option<VesselSpec> {
@@ -233,6 +283,15 @@ pub fn read_vessel_file(path: &Path) -> Result<VesselModel, Problems> {
 }
 
 fn read_initial(t: &Table<'_>) -> Option<InitialState> {
+    let astern_of = t.opt_table("astern_of").and_then(|a| {
+        let line = a.string("line").map(str::to_string);
+        let ratio = a.number_or("chord_over_length", 0.99, Check::Range(0.1, 1.05));
+        a.finish();
+        Some(Placement { line: line?, chord_over_length: ratio })
+    });
+    if astern_of.is_some() && t.contains("position_m") {
+        t.report("position_m", "give either position_m or astern_of, not both");
+    }
     let position = t.opt_numbers("position_m", Check::Any).unwrap_or_else(|| vec![0.0, 0.0]);
     if position.len() != 2 {
         t.report("position_m", "expected [north, east] in metres");
@@ -264,6 +323,6 @@ fn read_initial(t: &Table<'_>) -> Option<InitialState> {
         sinkage_m: t.number_or("sinkage_m", 0.0, Check::Range(-5.0, 5.0)),
         rudder_rad: t.number_or("rudder_deg", 0.0, Check::Range(-90.0, 90.0)).to_radians(),
         propeller: propeller?,
+        astern_of,
     })
 }
-

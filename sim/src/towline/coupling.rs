@@ -180,7 +180,16 @@ pub fn body_wrench(x: &[f64], point_in_body: DVec3, force_ned: DVec3) -> Vec6 {
 
 impl Towline {
     /// A new, intact line.
-    pub fn new(name: String, props: LineProperties, a: LineEnd, b: LineEnd, weight_n_m: f64, length_m: f64, model: LineModel, winch: Option<Winch>) -> Self {
+    pub fn new(
+        name: String,
+        props: LineProperties,
+        a: LineEnd,
+        b: LineEnd,
+        weight_n_m: f64,
+        length_m: f64,
+        model: LineModel,
+        winch: Option<Winch>,
+    ) -> Self {
         Self {
             name,
             props,
@@ -356,7 +365,11 @@ impl Towline {
         self.over_warning = over_warning;
         let over_swl = t_max >= self.props.swl_n;
         if over_swl && !self.over_swl {
-            events.push(format!("towline above SWL ({:.1} t ≥ {:.1} t)", crate::units::n_to_tonnes(t_max), crate::units::n_to_tonnes(self.props.swl_n)));
+            events.push(format!(
+                "towline above SWL ({:.1} t ≥ {:.1} t)",
+                crate::units::n_to_tonnes(t_max),
+                crate::units::n_to_tonnes(self.props.swl_n)
+            ));
         }
         self.over_swl = over_swl;
         if let Some(w) = &mut self.winch {

@@ -3,4 +3,5 @@
 mod body;
 mod common;
 mod tanker;
+mod towline;
 mod tug;
