@@ -2,23 +2,15 @@
 //!
 //! With no arguments it opens the trainer on the default escort scenario (or, with no display,
 //! says so and runs it headless). Subcommands run scenarios headless, check files, and run the
-//! engineering tools (trials, towline calculator, escort polars, benchmarks).
-
-mod assets;
-mod cli;
-mod headless;
-mod output;
-mod plot;
-mod towline_cli;
-mod trial;
+//! engineering tools (trials, towline calculator, escort polars, benchmarks). See `tugsim --help`.
 
 use std::process::ExitCode;
 
 use clap::Parser as _;
 
 fn main() -> ExitCode {
-    let cli = cli::Cli::parse();
-    match cli::dispatch(cli) {
+    let cli = tugsim::cli::Cli::parse();
+    match tugsim::cli::dispatch(cli) {
         Ok(code) => code,
         Err(e) => {
             eprintln!("error: {e:#}");

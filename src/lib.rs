@@ -1,0 +1,14 @@
+//! # tugsim — the application
+//!
+//! The program around the physics crate: the command line, the headless runner and its
+//! outputs, the engineering tools (tug trials, towline calculator, escort polars, benchmarks),
+//! plots, telemetry, and the trainer (physics thread, 3D view, instruments). It is a library so
+//! that tests construct its parts; `src/main.rs` only parses the command line.
+
+pub mod assets;
+pub mod cli;
+pub mod headless;
+pub mod output;
+pub mod plot;
+pub mod towline_cli;
+pub mod trial;

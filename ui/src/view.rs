@@ -1,0 +1,300 @@
+//! What the instruments show: plain data in sailor's units, filled by the trainer from the latest
+//! physics snapshot once per frame.
+//!
+//! Nothing here knows about the model: the trainer converts SI to the units named in the field
+//! names (kn, t = tonnes-force, m, °, rpm, °/min) and fills these structs; the instruments only
+//! read them. Angles follow the model's conventions: azimuth 0° = thrust ahead, +90° = thrust to
+//! starboard; heel, drift, rudder and rate of turn positive to starboard; headings true, 0…360°.
+//! Plan positions are `[north, east]` in metres in the earth frame.
+
+use crate::input::PadMode;
+
+/// One azimuth stern drive with its engine (index 0 = port, 1 = starboard).
+#[derive(Clone, Debug, PartialEq)]
+pub struct DriveView {
+    /// Short name shown on the dial, e.g. "PORT" or "STBD".
+    pub name: String,
+    /// Actual azimuth [°], direction of the thrust on the hull, −180…180, 0 = ahead, +90 = to starboard.
+    pub azimuth_deg: f64,
+    /// Commanded azimuth [°], same convention.
+    pub azimuth_cmd_deg: f64,
+    /// Actual propeller speed [rpm] (≥ 0).
+    pub prop_rpm: f64,
+    /// Propeller speed the engine order leads to [rpm].
+    pub prop_rpm_cmd: f64,
+    /// Propeller speed at rated engine speed [rpm]: the full scale of the thrust bar.
+    pub prop_rpm_max: f64,
+    /// Actual engine speed [rpm].
+    pub engine_rpm: f64,
+    /// Engine speed set-point from the throttle lever [rpm].
+    pub engine_rpm_cmd: f64,
+    /// Rated engine speed [rpm]: the full scale of the engine gauge.
+    pub engine_rpm_rated: f64,
+    /// Engine load [% of rated power].
+    pub engine_load_pct: f64,
+    /// Throttle lever set-point in the model, 0…1 (idle … rated); used to start the levers from.
+    pub throttle_cmd: f64,
+    /// Clutch engaged.
+    pub clutched: bool,
+    /// Engine running (false after an engine loss).
+    pub engine_running: bool,
+}
+
+/// The towing winch.
+#[derive(Clone, Debug, PartialEq)]
+pub struct WinchView {
+    /// Deployed line length [m].
+    pub line_out_m: f64,
+    /// Mode in words, upper case: "BRAKE", "PAY OUT", "HEAVE IN", "RENDER", "RELEASED".
+    pub mode: String,
+    /// Brake applied.
+    pub brake_on: bool,
+    /// Brake failure active (the brake slips).
+    pub brake_failed: bool,
+    /// Line speed [m/s], positive paying out.
+    pub line_speed_m_s: f64,
+    /// Full scale of the line-speed indicator [m/s].
+    pub line_speed_max_m_s: f64,
+}
+
+/// The towline's load against its limits.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TowlineView {
+    /// Tension at the tug's winch [t].
+    pub tension_t: f64,
+    /// Safe working load [t].
+    pub swl_t: f64,
+    /// Minimum breaking load [t].
+    pub mbl_t: f64,
+    /// Tension as a percentage of MBL [%].
+    pub pct_mbl: f64,
+    /// The line has parted.
+    pub broken: bool,
+}
+
+/// The escorted ship.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ShipView {
+    /// Speed through the water [kn].
+    pub speed_kn: f64,
+    /// Heading [°], 0…360.
+    pub heading_deg: f64,
+    /// Rate of turn [°/min], positive to starboard.
+    pub rate_of_turn_deg_min: f64,
+    /// Actual rudder angle [°], positive to starboard.
+    pub rudder_deg: f64,
+    /// Ordered rudder angle [°].
+    pub rudder_cmd_deg: f64,
+    /// Rudder angle at hard over [°]: the full scale of the rudder indicator.
+    pub rudder_max_deg: f64,
+    /// Propulsion state in words: "RUNNING 85 rpm", "LOST", "WINDMILLING 12 rpm".
+    pub propulsion: String,
+    /// Propulsion available (false after a propulsion failure).
+    pub propulsion_ok: bool,
+    /// Steering available (false after a steering failure: the rudder is jammed).
+    pub steering_ok: bool,
+}
+
+/// The tug's attitude.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TugAttitudeView {
+    /// Drift angle [°]: angle of the velocity through the water to the tug's centreline, positive
+    /// when the water comes from starboard (the tug moves to port of its heading).
+    pub drift_deg: f64,
+    /// Heel [°], positive to starboard.
+    pub heel_deg: f64,
+    /// Heel at which the deck edge immerses [°].
+    pub deck_edge_deg: f64,
+    /// Operating heel limit for escort work, girting risk beyond [°].
+    pub heel_limit_deg: f64,
+    /// Speed through the water [kn].
+    pub speed_kn: f64,
+    /// Heading [°], 0…360.
+    pub heading_deg: f64,
+}
+
+/// The forces of the line on the ship, in ship axes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ShipForcesView {
+    /// Transverse force on the ship at the tow point [t], positive to starboard.
+    pub steering_t: f64,
+    /// Longitudinal force on the ship [t], positive astern (opposing headway).
+    pub braking_t: f64,
+    /// Magnitude of the line's pull on the ship [t].
+    pub bollard_pull_t: f64,
+}
+
+/// A pose in the plan view: position `[north, east]` [m] and heading [°].
+pub type Pose = ([f64; 2], f64);
+
+/// Plan view for the mini-map.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MapView {
+    /// Recent ship positions `[north, east]` [m], oldest first.
+    pub ship_track: Vec<[f64; 2]>,
+    /// Recent tug positions `[north, east]` [m], oldest first.
+    pub tug_track: Vec<[f64; 2]>,
+    /// Ship midship position and heading.
+    pub ship_pose: Pose,
+    /// Tug midship position and heading.
+    pub tug_pose: Pose,
+    /// Ship length [m].
+    pub ship_length_m: f64,
+    /// Ship beam [m].
+    pub ship_beam_m: f64,
+    /// Tug length [m].
+    pub tug_length_m: f64,
+    /// Tug beam [m].
+    pub tug_beam_m: f64,
+    /// Towline end points `[north, east]` [m] (ship end, tug end); `None` when no line is fast.
+    pub line: Option<([f64; 2], [f64; 2])>,
+    /// Default orientation: north up (true) or ship's head up (false). The console's own
+    /// [`crate::UiState::map_north_up`] takes precedence there.
+    pub north_up: bool,
+}
+
+/// Recent history as `[sim time s, value]` pairs, oldest first, for the trend graphs.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Trends {
+    /// Towline tension [t].
+    pub tension_t: Vec<[f64; 2]>,
+    /// Steering force on the ship [t].
+    pub steering_t: Vec<[f64; 2]>,
+    /// Braking force on the ship [t].
+    pub braking_t: Vec<[f64; 2]>,
+    /// Engine speed per unit [rpm].
+    pub engine_rpm: [Vec<[f64; 2]>; 2],
+    /// Engine load per unit [%].
+    pub engine_load_pct: [Vec<[f64; 2]>; 2],
+}
+
+/// One sample of every trended signal, for [`Trends::push`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct TrendSample {
+    /// Sim time [s].
+    pub t_s: f64,
+    /// Towline tension [t].
+    pub tension_t: f64,
+    /// Steering force [t].
+    pub steering_t: f64,
+    /// Braking force [t].
+    pub braking_t: f64,
+    /// Engine speed per unit [rpm].
+    pub engine_rpm: [f64; 2],
+    /// Engine load per unit [%].
+    pub engine_load_pct: [f64; 2],
+}
+
+/// Default length of the trend history [s].
+pub const TREND_WINDOW_S: f64 = 180.0;
+
+impl Trends {
+    /// Appends a sample and drops points older than `window_s` before it. A sample that goes back
+    /// in time (a reset) clears the history first.
+    pub fn push(&mut self, s: TrendSample, window_s: f64) {
+        if self.tension_t.last().is_some_and(|p| p[0] > s.t_s) {
+            *self = Self::default();
+        }
+        let cut = s.t_s - window_s;
+        let mut series: Vec<(&mut Vec<[f64; 2]>, f64)> = vec![
+            (&mut self.tension_t, s.tension_t),
+            (&mut self.steering_t, s.steering_t),
+            (&mut self.braking_t, s.braking_t),
+        ];
+        let [rpm0, rpm1] = &mut self.engine_rpm;
+        let [load0, load1] = &mut self.engine_load_pct;
+        series.push((rpm0, s.engine_rpm[0]));
+        series.push((rpm1, s.engine_rpm[1]));
+        series.push((load0, s.engine_load_pct[0]));
+        series.push((load1, s.engine_load_pct[1]));
+        for (v, value) in series {
+            v.push([s.t_s, value]);
+            let old = v.iter().take_while(|p| p[0] < cut).count();
+            // Drop in chunks so that a long history is not shifted on every frame.
+            if old > 0 && (old >= 64 || old * 8 >= v.len()) {
+                v.drain(..old);
+            }
+        }
+    }
+}
+
+/// The gamepad as the console shows it.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PadStatus {
+    /// A pad is connected now.
+    pub connected: bool,
+    /// A pad has been connected at some time in this session (a disconnect then raises an alert).
+    pub seen: bool,
+    /// Current pad mode.
+    pub mode: PadMode,
+    /// Pad name, empty when unknown.
+    pub name: String,
+}
+
+/// Alert level, in increasing order of urgency (OpenBridge: caution, warning, alarm).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum AlertLevel {
+    /// Needs awareness: a limit is being approached.
+    Caution,
+    /// Needs attention soon: a limit is exceeded or a system is degraded.
+    Warning,
+    /// Needs action now: danger to vessel, line or crew.
+    Alarm,
+}
+
+/// One alert, in words.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Alert {
+    /// Urgency.
+    pub level: AlertLevel,
+    /// What is wrong, upper case, with its number and unit, e.g. "TOWLINE 92 % MBL".
+    pub text: String,
+}
+
+impl Alert {
+    /// A new alert.
+    pub fn new(level: AlertLevel, text: impl Into<String>) -> Self {
+        Self { level, text: text.into() }
+    }
+}
+
+/// Everything the console shows in one frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConsoleView {
+    /// Sim time [s].
+    pub sim_time_s: f64,
+    /// Requested time scale (1 = real time).
+    pub time_scale: f64,
+    /// The simulation is paused.
+    pub paused: bool,
+    /// Achieved speed ratio when the physics cannot keep up with the requested time scale.
+    pub running_slow: Option<f32>,
+    /// Name of the escorted ship in the scenario (for instructor commands).
+    pub tanker_name: String,
+    /// Name of the tug in the scenario (for lever and instructor commands).
+    pub tug_name: String,
+    /// Name of the towline in the scenario (for winch and instructor commands).
+    pub line_name: String,
+    /// Drives: port, starboard.
+    pub units: [DriveView; 2],
+    /// The winch.
+    pub winch: WinchView,
+    /// The towline.
+    pub towline: TowlineView,
+    /// The escorted ship.
+    pub ship: ShipView,
+    /// The tug's attitude.
+    pub tug: TugAttitudeView,
+    /// Line forces on the ship.
+    pub forces: ShipForcesView,
+    /// Mini-map data.
+    pub map: MapView,
+    /// Active alerts (usually [`crate::alerts::derive_alerts`] plus the trainer's own).
+    pub alerts: Vec<Alert>,
+    /// Trend histories.
+    pub trends: Trends,
+    /// Gamepad status.
+    pub pad: PadStatus,
+    /// Event log: (sim time [s], text), oldest first.
+    pub events: Vec<(f64, String)>,
+}
