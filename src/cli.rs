@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use anyhow::{Result, bail};
 use clap::{Parser, Subcommand};
 
-use crate::{assets, headless, towline_cli, trial};
+use crate::{assets, escort_cli, headless, towline_cli, trial};
 
 /// Real-time escort-tug handling trainer and fast-time escort simulator.
 #[derive(Parser, Debug)]
@@ -47,6 +47,11 @@ enum Command {
         #[command(subcommand)]
         tool: TowlineTool,
     },
+    /// Escort analyses.
+    Escort {
+        #[command(subcommand)]
+        analysis: EscortAnalysis,
+    },
     /// Replays a recorded run folder headless, with the same commands at the same steps.
     Replay {
         /// A run folder written by `tugsim run` (contains run.json).
@@ -54,6 +59,43 @@ enum Command {
         /// Output folder (default: <run_dir>/replay).
         #[arg(long)]
         out: Option<PathBuf>,
+    },
+}
+
+#[derive(Subcommand, Debug)]
+enum EscortAnalysis {
+    /// The escort mimic over azimuth and rpm: polar.csv, polar.png, summary.json.
+    Polar {
+        /// Tug file.
+        #[arg(long)]
+        tug: PathBuf,
+        /// Escort speed [kn].
+        #[arg(long)]
+        speed_kn: f64,
+        /// Ship file (default assets/vessels/kvlcc2.toml).
+        #[arg(long)]
+        ship: Option<PathBuf>,
+        /// Towline file (default assets/towlines/hmpe_80mm.toml).
+        #[arg(long)]
+        line: Option<PathBuf>,
+        /// Line length [m] (default: the line file's).
+        #[arg(long)]
+        line_length_m: Option<f64>,
+        /// Azimuths [deg], comma separated (default 0,5,…,180).
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true, num_args = 0..)]
+        azimuths: Option<Vec<f64>>,
+        /// Propeller speeds [rpm], comma separated (default 8 levels from idle to rated).
+        #[arg(long, value_delimiter = ',', num_args = 0..)]
+        rpm: Option<Vec<f64>>,
+        /// More speeds [kn] for the envelope-against-speed table, comma separated.
+        #[arg(long, value_delimiter = ',')]
+        speeds: Option<Vec<f64>>,
+        /// Output folder (default runs/polar_<tug>_<speed>kn).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// No progress bar.
+        #[arg(long)]
+        quiet: bool,
     },
 }
 
@@ -196,6 +238,25 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
                 towline_cli::solve_one(tugsim_sim::towline::catenary::CatenaryInput { span, height, length, weight, ea }, json)
             }
         },
+        Some(Command::Escort {
+            analysis: EscortAnalysis::Polar { tug, speed_kn, ship, line, line_length_m, azimuths, rpm, speeds, out, quiet },
+        }) => {
+            let asset = |rel: &str| assets::assets_dir().unwrap_or_else(|| PathBuf::from("assets")).join(rel);
+            let out = out.unwrap_or_else(|| escort_cli::default_out(&tug, speed_kn));
+            escort_cli::polar(escort_cli::PolarArgs {
+                ship: ship.unwrap_or_else(|| asset("vessels/kvlcc2.toml")),
+                line: line.unwrap_or_else(|| asset("towlines/hmpe_80mm.toml")),
+                tug,
+                line_length_m,
+                speed_kn,
+                speeds_kn: speeds.unwrap_or_default(),
+                azimuths_deg: azimuths,
+                rpms: rpm,
+                out,
+                progress: !quiet,
+            })?;
+            Ok(ExitCode::SUCCESS)
+        }
         Some(Command::Trial { trial }) => {
             match trial {
                 Trial::Bollard { tug, json } => trial::bollard(&tug, json)?,

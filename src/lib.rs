@@ -7,8 +7,10 @@
 
 pub mod assets;
 pub mod cli;
+pub mod escort_cli;
 pub mod headless;
 pub mod output;
 pub mod plot;
+pub mod telemetry;
 pub mod towline_cli;
 pub mod trial;

@@ -18,6 +18,8 @@ pub const NU_SEA_WATER: f64 = 1.19e-6;
 pub const KNOT: f64 = 1852.0 / 3600.0;
 /// One tonne-force in newtons (9.80665 kN).
 pub const TONNE_FORCE: f64 = 1000.0 * STANDARD_GRAVITY;
+/// One full turn [rad].
+pub const TAU: f64 = std::f64::consts::TAU;
 
 /// Knots to metres per second.
 pub fn kn_to_m_s(kn: f64) -> f64 {

@@ -4,3 +4,4 @@
 mod cli_core;
 mod cli_tug_towline;
 mod support;
+mod telemetry;

@@ -1,0 +1,154 @@
+//! The escort polar: equilibria of the mimic over a sweep of azimuth (both units together) and
+//! propeller speed, by the direct solver with continuation along the sweep, and the envelope of
+//! steering and braking force the paper's Fig. 6 shows (models.md §7.1).
+
+use super::equilibrium::{NewtonOptions, solve_equilibrium};
+use super::point::{EscortPoint, Method};
+use super::rig::{EscortRig, MimicCommand};
+use super::stability::stability;
+use crate::units::TONNE_FORCE;
+
+/// The sweep: every azimuth at every propeller speed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PolarSpec {
+    /// Azimuths of both units [deg] (direction of thrust: 0 ahead, + to starboard).
+    pub azimuths_deg: Vec<f64>,
+    /// Propeller-speed set-points [rpm].
+    pub propeller_rpms: Vec<f64>,
+}
+
+/// The envelope of a polar (over the points of the escort capability).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PolarSummary {
+    /// Model bollard pull [t].
+    pub bollard_pull_t: f64,
+    /// Largest |steering force| [t].
+    pub max_steering_force_t: f64,
+    /// Azimuth at that point [deg].
+    pub azimuth_at_max_steering_deg: f64,
+    /// Propeller speed at that point [rpm].
+    pub rpm_at_max_steering: f64,
+    /// Largest braking force [t].
+    pub max_braking_force_t: f64,
+    /// Azimuth at that point [deg].
+    pub azimuth_at_max_braking_deg: f64,
+    /// Propeller speed at that point [rpm].
+    pub rpm_at_max_braking: f64,
+    /// Points evaluated.
+    pub points: usize,
+    /// Points with an equilibrium.
+    pub converged: usize,
+    /// Points in the escort capability.
+    pub capability: usize,
+    /// Equilibria that are dynamically unstable.
+    pub unstable: usize,
+    /// Equilibria beyond deck-edge immersion.
+    pub beyond_deck_edge: usize,
+}
+
+/// Guesses around the stand-by position and on the quarters, used when continuation fails.
+fn fallback_guesses(rig: &EscortRig) -> Vec<[f64; 6]> {
+    let a = rig.ship_point_ned();
+    let r = 0.99 * rig.line_length_m;
+    let tp = rig.tug_towing_point;
+    let mut g = Vec::new();
+    for bearing_deg in [0.0, 20.0, -20.0, 40.0, -40.0, 60.0, -60.0, 75.0, -75.0] {
+        for heading_deg in [0.0, 30.0, -30.0, 60.0, -60.0] {
+            let b: f64 = f64::to_radians(180.0 + bearing_deg);
+            let h: f64 = f64::to_radians(heading_deg);
+            let pb = (a.x + r * b.cos(), a.y + r * b.sin());
+            let (c, s) = (h.cos(), h.sin());
+            g.push([pb.0 - (c * tp.x - s * tp.y), pb.1 - (s * tp.x + c * tp.y), 0.0, 0.0, 0.0, h]);
+        }
+    }
+    g
+}
+
+/// Solves one point from a guess, else from the fallback guesses; returns the point and the pose.
+pub fn direct_point(rig: &EscortRig, cmd: &MimicCommand, guesses: &[[f64; 6]]) -> (EscortPoint, Option<[f64; 6]>) {
+    let full = NewtonOptions::default();
+    // Cold starts get a short budget: a guess that is not in the basin shows it within a few steps.
+    let short = NewtonOptions { max_iterations: 15, ..full };
+    let mut tried: Vec<([f64; 6], NewtonOptions)> = guesses.iter().map(|g| (*g, full)).collect();
+    // Multi-start only where continuation has nothing to offer: a point whose neighbours in the
+    // sweep have no equilibrium is taken to have none either (the sweep's continuation finds the
+    // branch again where it exists).
+    if guesses.is_empty() {
+        tried.extend(fallback_guesses(rig).into_iter().map(|g| (g, short)));
+    }
+    for (g, opts) in tried {
+        if let Ok(eq) = solve_equilibrium(rig, cmd, g, &opts) {
+            let nu = rig.steady_velocity(&eq.eta);
+            let stab = stability(rig, cmd, &eq.eta);
+            let p = EscortPoint::describe(rig, cmd, &eq.eta, &nu, &eq.line, stab.as_ref(), Method::Direct);
+            // Continuation must stay on the physically meaningful branch: line taut, tug abaft.
+            if p.line_taut && p.abaft {
+                return (p, Some(eq.eta));
+            }
+        }
+    }
+    (EscortPoint::none(cmd, Method::Direct), None)
+}
+
+/// The whole polar by the direct solver. `progress(done, total)` is called after each row.
+///
+/// Continuation in two directions: each rpm row is swept up in azimuth from the previous rpm's
+/// solution at the same azimuth and from the previous azimuth, then down again to fill the points
+/// the upward sweep missed (folds of the equilibrium branch are approached from both sides).
+pub fn direct_polar(rig: &EscortRig, spec: &PolarSpec, progress: &mut dyn FnMut(usize, usize)) -> Vec<EscortPoint> {
+    let n_az = spec.azimuths_deg.len();
+    let total = n_az * spec.propeller_rpms.len();
+    let mut out: Vec<EscortPoint> = Vec::with_capacity(total);
+    let mut previous_row: Vec<Option<[f64; 6]>> = vec![None; n_az];
+    for &rpm in &spec.propeller_rpms {
+        let cmd = |k: usize| MimicCommand { azimuth_rad: spec.azimuths_deg[k].to_radians(), propeller_rpm: rpm };
+        let mut row: Vec<Option<[f64; 6]>> = vec![None; n_az];
+        let mut points: Vec<EscortPoint> = (0..n_az).map(|k| EscortPoint::none(&cmd(k), Method::Direct)).collect();
+        let solve_at = |k: usize, neighbour: Option<[f64; 6]>, row: &mut Vec<Option<[f64; 6]>>, points: &mut Vec<EscortPoint>| {
+            if row[k].is_some() {
+                return;
+            }
+            let guesses: Vec<[f64; 6]> = [previous_row[k], neighbour].into_iter().flatten().collect();
+            let (p, eta) = direct_point(rig, &cmd(k), &guesses);
+            if eta.is_some() {
+                row[k] = eta;
+                points[k] = p;
+            }
+        };
+        for k in 0..n_az {
+            let neighbour = if k > 0 { row[k - 1] } else { None };
+            solve_at(k, neighbour, &mut row, &mut points);
+        }
+        for k in (0..n_az.saturating_sub(1)).rev() {
+            let neighbour = row[k + 1];
+            if neighbour.is_some() {
+                solve_at(k, neighbour, &mut row, &mut points);
+            }
+        }
+        out.extend(points);
+        progress(out.len(), total);
+        previous_row = row;
+    }
+    out
+}
+
+/// The envelope over the points of the escort capability.
+pub fn summarize(rig: &EscortRig, points: &[EscortPoint]) -> PolarSummary {
+    let cap: Vec<&EscortPoint> = points.iter().filter(|p| p.in_capability()).collect();
+    let steer = cap.iter().max_by(|a, b| a.steering_t.abs().total_cmp(&b.steering_t.abs()));
+    let brake = cap.iter().max_by(|a, b| a.braking_t.total_cmp(&b.braking_t));
+    PolarSummary {
+        bollard_pull_t: rig.bollard_pull_n / TONNE_FORCE,
+        max_steering_force_t: steer.map_or(f64::NAN, |p| p.steering_t.abs()),
+        azimuth_at_max_steering_deg: steer.map_or(f64::NAN, |p| p.azimuth_deg),
+        rpm_at_max_steering: steer.map_or(f64::NAN, |p| p.propeller_rpm_cmd),
+        max_braking_force_t: brake.map_or(f64::NAN, |p| p.braking_t),
+        azimuth_at_max_braking_deg: brake.map_or(f64::NAN, |p| p.azimuth_deg),
+        rpm_at_max_braking: brake.map_or(f64::NAN, |p| p.propeller_rpm_cmd),
+        points: points.len(),
+        converged: points.iter().filter(|p| p.converged).count(),
+        capability: cap.len(),
+        unstable: points.iter().filter(|p| p.converged && !p.dynamically_stable).count(),
+        beyond_deck_edge: points.iter().filter(|p| p.converged && p.beyond_deck_edge).count(),
+    }
+}

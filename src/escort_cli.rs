@@ -1,0 +1,262 @@
+//! `tugsim escort polar`: the escort mimic swept over azimuth and propeller speed (models.md
+//! §7.1): `polar.csv` (one row per equilibrium), `polar.png` (the envelope of steering against
+//! braking force, and the tug's relative positions in ship axes, like the seed paper's Fig. 6),
+//! `summary.json`; with `--speeds` the envelope against speed (`speeds.csv`).
+
+use std::fmt::Write as _;
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, bail};
+use serde_json::json;
+use tugsim_sim::escort::point::EscortPoint;
+use tugsim_sim::escort::polar::{PolarSpec, PolarSummary, direct_polar, summarize};
+use tugsim_sim::escort::{EscortRig, rig_from_files};
+
+use crate::plot::{Figure, Marker, Panel, Series, Style, save_png};
+
+/// Options of `escort polar`.
+pub struct PolarArgs {
+    /// Tug file.
+    pub tug: PathBuf,
+    /// Ship file.
+    pub ship: PathBuf,
+    /// Line file.
+    pub line: PathBuf,
+    /// Line length [m] (default: the line file's).
+    pub line_length_m: Option<f64>,
+    /// Escort speed [kn].
+    pub speed_kn: f64,
+    /// Extra speeds for the envelope table [kn].
+    pub speeds_kn: Vec<f64>,
+    /// Azimuths [deg] (default 0..180 by 5).
+    pub azimuths_deg: Option<Vec<f64>>,
+    /// Propeller rpms (default 8 levels from the idle to the rated speed).
+    pub rpms: Option<Vec<f64>>,
+    /// Output folder.
+    pub out: PathBuf,
+    /// Show a progress bar on stderr.
+    pub progress: bool,
+}
+
+/// The default sweep of a rig: azimuths 0–180° by 5° (37 values) and 8 rpm levels.
+pub fn default_spec(rig: &EscortRig, azimuths: Option<Vec<f64>>, rpms: Option<Vec<f64>>) -> Result<PolarSpec> {
+    let azimuths_deg = azimuths.unwrap_or_else(|| (0..=36).map(|i| f64::from(i) * 5.0).collect());
+    if azimuths_deg.is_empty() {
+        bail!("--azimuths is empty: give at least one azimuth in degrees");
+    }
+    if let Some(a) = azimuths_deg.iter().find(|a| !a.is_finite() || a.abs() > 360.0) {
+        bail!("azimuth {a} is not an angle in [-360, 360] degrees");
+    }
+    let (lo, hi) = (rig.idle_propeller_rpm(), rig.max_propeller_rpm());
+    let propeller_rpms = rpms.unwrap_or_else(|| (0..8).map(|i| lo + (hi - lo) * f64::from(i) / 7.0).collect());
+    if propeller_rpms.is_empty() {
+        bail!("--rpm is empty: give at least one propeller speed in rpm");
+    }
+    if let Some(r) = propeller_rpms.iter().find(|r| !r.is_finite() || **r < 0.0 || **r > 1.05 * hi) {
+        bail!("propeller speed {r} rpm is outside the tug's range (idle {lo:.0} to rated {hi:.0} rpm)");
+    }
+    Ok(PolarSpec { azimuths_deg, propeller_rpms })
+}
+
+fn progress_bar(label: String) -> impl FnMut(usize, usize) {
+    let label = label.to_string();
+    let start = std::time::Instant::now();
+    move |done, total| {
+        let width = 30;
+        let filled = (done * width).checked_div(total).unwrap_or(width);
+        let mut err = std::io::stderr();
+        let _ = write!(
+            err,
+            "\r{label} [{}{}] {done}/{total} {:.1} s",
+            "#".repeat(filled),
+            ".".repeat(width - filled),
+            start.elapsed().as_secs_f64()
+        );
+        if done == total {
+            let _ = writeln!(err);
+        }
+        let _ = err.flush();
+    }
+}
+
+/// CSV of a polar.
+pub fn polar_csv(points: &[EscortPoint]) -> String {
+    let mut s = String::from(
+        "azimuth_deg,propeller_rpm_cmd,converged,in_capability,x_rel_m,y_rel_m,heading_rel_deg,drift_deg,heel_deg,trim_deg,tension_t,line_angle_deg,line_vertical_ship_deg,line_vertical_tug_deg,steering_t,braking_t,steering_over_bollard,braking_over_bollard,propeller_rpm,engine_power_kw,quadrant,beta_4q_deg,statically_stable,dynamically_stable,max_growth_rate_1_s,critical_mode_period_s,beyond_deck_edge\n",
+    );
+    for p in points {
+        let _ = writeln!(
+            s,
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            p.azimuth_deg,
+            p.propeller_rpm_cmd,
+            p.converged,
+            p.in_capability(),
+            p.x_rel_m,
+            p.y_rel_m,
+            p.heading_rel_deg,
+            p.drift_deg,
+            p.heel_deg,
+            p.trim_deg,
+            p.tension_t,
+            p.line_angle_deg,
+            p.line_vertical_ship_deg,
+            p.line_vertical_tug_deg,
+            p.steering_t,
+            p.braking_t,
+            p.steering_over_bollard,
+            p.braking_over_bollard,
+            p.propeller_rpm,
+            p.engine_power_kw,
+            p.quadrant,
+            p.beta_4q_deg,
+            p.statically_stable,
+            p.dynamically_stable,
+            p.max_growth_rate_1_s,
+            p.critical_mode_period_s,
+            p.beyond_deck_edge
+        );
+    }
+    s
+}
+
+fn polar_figure(title: &str, rig: &EscortRig, points: &[EscortPoint], summary: &PolarSummary, speed_kn: f64) -> Figure {
+    let mut env = Panel::new(
+        format!("Escort envelope at {speed_kn} kn (bollard pull {:.0} t)", summary.bollard_pull_t),
+        "braking force on the ship [t]",
+        "steering force on the ship [t]",
+    );
+    let mut pos = Panel::new("Tug position in ship axes (ship's stern at the top)", "y, starboard [m]", "x, ahead [m]");
+    pos.equal_aspect = true;
+    let mut rpms: Vec<f64> = points.iter().map(|p| p.propeller_rpm_cmd).collect();
+    rpms.dedup();
+    for rpm in &rpms {
+        let pts: Vec<&EscortPoint> = points.iter().filter(|p| p.propeller_rpm_cmd == *rpm && p.in_capability()).collect();
+        env.series.push(Series::new(
+            format!("{rpm:.0} rpm"),
+            pts.iter().map(|p| (p.braking_t, p.steering_t)).collect(),
+            Style::LineAndPoints,
+        ));
+        pos.series.push(Series::new(format!("{rpm:.0} rpm"), pts.iter().map(|p| (p.y_rel_m, p.x_rel_m)).collect(), Style::LineAndPoints));
+    }
+    let unstable: Vec<(f64, f64)> =
+        points.iter().filter(|p| p.in_capability() && !p.dynamically_stable).map(|p| (p.braking_t, p.steering_t)).collect();
+    if !unstable.is_empty() {
+        env.series.push(Series::new("dynamically unstable", unstable, Style::Points).with_color((0, 0, 0)));
+    }
+    if summary.max_steering_force_t.is_finite() {
+        if let Some(p) = points.iter().find(|p| {
+            p.in_capability() && p.azimuth_deg == summary.azimuth_at_max_steering_deg && p.propeller_rpm_cmd == summary.rpm_at_max_steering
+        }) {
+            env.markers.push(Marker::new(
+                (p.braking_t, p.steering_t),
+                format!("max steering {:.0} t at {:.0}°", summary.max_steering_force_t, p.azimuth_deg),
+            ));
+        }
+    }
+    if summary.max_braking_force_t.is_finite() {
+        if let Some(p) = points.iter().find(|p| {
+            p.in_capability() && p.azimuth_deg == summary.azimuth_at_max_braking_deg && p.propeller_rpm_cmd == summary.rpm_at_max_braking
+        }) {
+            env.markers.push(Marker::new(
+                (p.braking_t, p.steering_t),
+                format!("max braking {:.0} t at {:.0}°", summary.max_braking_force_t, p.azimuth_deg),
+            ));
+        }
+    }
+    let a = rig.ship_point_ned();
+    pos.series.push(Series::new("ship's towing point", vec![(a.y, a.x)], Style::Points).with_color((0, 0, 0)));
+    Figure::new(title, vec![env, pos])
+}
+
+fn summary_json(s: &PolarSummary, speed_kn: f64) -> serde_json::Value {
+    let n = |x: f64| if x.is_finite() { json!(x) } else { serde_json::Value::Null };
+    json!({
+        "speed_kn": speed_kn,
+        "bollard_pull_t": n(s.bollard_pull_t),
+        "max_steering_force_t": n(s.max_steering_force_t),
+        "azimuth_at_max_steering_deg": n(s.azimuth_at_max_steering_deg),
+        "rpm_at_max_steering": n(s.rpm_at_max_steering),
+        "max_steering_over_bollard": n(s.max_steering_force_t / s.bollard_pull_t),
+        "max_braking_force_t": n(s.max_braking_force_t),
+        "azimuth_at_max_braking_deg": n(s.azimuth_at_max_braking_deg),
+        "rpm_at_max_braking": n(s.rpm_at_max_braking),
+        "max_braking_over_bollard": n(s.max_braking_force_t / s.bollard_pull_t),
+        "points": s.points,
+        "equilibria": s.converged,
+        "capability_points": s.capability,
+        "unstable_equilibria": s.unstable,
+        "beyond_deck_edge": s.beyond_deck_edge,
+    })
+}
+
+/// Runs `escort polar`.
+pub fn polar(args: PolarArgs) -> Result<()> {
+    std::fs::create_dir_all(&args.out).with_context(|| format!("cannot create {}", args.out.display()))?;
+    let mut speeds = vec![args.speed_kn];
+    for s in &args.speeds_kn {
+        if !speeds.contains(s) {
+            speeds.push(*s);
+        }
+    }
+    let mut table = String::from(
+        "speed_kn,bollard_pull_t,max_steering_force_t,azimuth_at_max_steering_deg,max_braking_force_t,azimuth_at_max_braking_deg,capability_points,unstable_equilibria\n",
+    );
+    let mut main_summary = None;
+    for (k, &v) in speeds.iter().enumerate() {
+        let rig = rig_from_files(&args.ship, &args.tug, &args.line, v, args.line_length_m).map_err(|e| anyhow::anyhow!("{e}"))?;
+        let spec = default_spec(&rig, args.azimuths_deg.clone(), args.rpms.clone())?;
+        let mut bar = progress_bar(format!("escort polar {v} kn"));
+        let mut quiet = |_: usize, _: usize| {};
+        let progress: &mut dyn FnMut(usize, usize) = if args.progress { &mut bar } else { &mut quiet };
+        let points = direct_polar(&rig, &spec, progress);
+        let summary = summarize(&rig, &points);
+        let _ = writeln!(
+            table,
+            "{v},{},{},{},{},{},{},{}",
+            summary.bollard_pull_t,
+            summary.max_steering_force_t,
+            summary.azimuth_at_max_steering_deg,
+            summary.max_braking_force_t,
+            summary.azimuth_at_max_braking_deg,
+            summary.capability,
+            summary.unstable
+        );
+        if k == 0 {
+            std::fs::write(args.out.join("polar.csv"), polar_csv(&points)).context("cannot write polar.csv")?;
+            let title = format!("{}: escort mimic at {v} kn", rig.tug.type_name);
+            save_png(&polar_figure(&title, &rig, &points, &summary, v), &args.out.join("polar.png"))?;
+            main_summary = Some((summary, v));
+        }
+    }
+    let Some((summary, v)) = main_summary else { bail!("no speed to compute") };
+    let mut j = summary_json(&summary, v);
+    if speeds.len() > 1 {
+        std::fs::write(args.out.join("speeds.csv"), &table).context("cannot write speeds.csv")?;
+        j["speeds_table"] = json!(args.out.join("speeds.csv").display().to_string());
+    }
+    std::fs::write(args.out.join("summary.json"), serde_json::to_string_pretty(&j)? + "\n").context("cannot write summary.json")?;
+    println!(
+        "escort polar at {v} kn: max steering {:.1} t ({:.2} BP) at {:.0}°, max braking {:.1} t ({:.2} BP) at {:.0}°; {} equilibria in the capability, {} unstable; outputs in {}",
+        summary.max_steering_force_t,
+        summary.max_steering_force_t / summary.bollard_pull_t,
+        summary.azimuth_at_max_steering_deg,
+        summary.max_braking_force_t,
+        summary.max_braking_force_t / summary.bollard_pull_t,
+        summary.azimuth_at_max_braking_deg,
+        summary.capability,
+        summary.unstable,
+        args.out.display()
+    );
+    if speeds.len() > 1 {
+        print!("{table}");
+    }
+    Ok(())
+}
+
+/// Default output folder.
+pub fn default_out(tug: &Path, speed_kn: f64) -> PathBuf {
+    PathBuf::from("runs")
+        .join(format!("polar_{}_{speed_kn}kn", tug.file_stem().map_or_else(|| "tug".into(), |s| s.to_string_lossy().to_string())))
+}
