@@ -11,6 +11,10 @@
 //!   below the target.
 //! * **Roll decay**: from an initial heel; roll period from successive zero up-crossings and the
 //!   damping ratio from the logarithmic decrement of successive peaks.
+//! * **Escort after propulsion failure** (models.md §7.2): at `start_s` the ship loses propulsion
+//!   (shaft locked) and steering (rudder frozen where it is) and the tug's escort controller takes
+//!   over; time until the ship falls below 1 kn and 0.5 kn, heading change, the largest line
+//!   tension, tug heel, steering and braking forces, and whether the line parted.
 //!
 //! Crossings are located by linear interpolation between steps.
 
@@ -89,6 +93,17 @@ pub enum ManoeuvreSpec {
         /// Vessel name.
         vessel: String,
     },
+    /// Escort after a total loss of the ship's propulsion (models.md §7.2).
+    EscortFailure {
+        /// The ship.
+        vessel: String,
+        /// The tug.
+        tug: String,
+        /// The towline.
+        line: String,
+        /// Time of the failure [s].
+        start_s: f64,
+    },
 }
 
 impl ManoeuvreSpec {
@@ -98,14 +113,15 @@ impl ManoeuvreSpec {
             ManoeuvreSpec::Turning { vessel, .. }
             | ManoeuvreSpec::ZigZag { vessel, .. }
             | ManoeuvreSpec::Coastdown { vessel, .. }
-            | ManoeuvreSpec::RollDecay { vessel } => vessel,
+            | ManoeuvreSpec::RollDecay { vessel }
+            | ManoeuvreSpec::EscortFailure { vessel, .. } => vessel,
         }
     }
 }
 
 /// Reads the `[manoeuvre]` table.
 pub fn read_manoeuvre(t: &Table<'_>) -> Option<ManoeuvreSpec> {
-    let kind = t.choice("kind", &["turning", "zigzag", "coastdown", "roll_decay"], None)?;
+    let kind = t.choice("kind", &["turning", "zigzag", "coastdown", "roll_decay", "escort_failure"], None)?;
     let vessel = t.string("vessel")?.to_string();
     Some(match kind {
         "turning" => ManoeuvreSpec::Turning {
@@ -127,6 +143,12 @@ pub fn read_manoeuvre(t: &Table<'_>) -> Option<ManoeuvreSpec> {
                 "windmilling" => ShaftFailureMode::Windmilling,
                 _ => ShaftFailureMode::Locked,
             },
+        },
+        "escort_failure" => ManoeuvreSpec::EscortFailure {
+            vessel,
+            tug: t.string("tug")?.to_string(),
+            line: t.string("line")?.to_string(),
+            start_s: t.number("start_s", Check::NonNegative)?,
         },
         _ => ManoeuvreSpec::RollDecay { vessel },
     })
@@ -181,6 +203,26 @@ pub struct Manoeuvre {
     up_crossings: Vec<f64>,
     peaks: Vec<f64>,
     last_dphi: f64,
+    // escort
+    escort: EscortTrack,
+}
+
+/// Running extremes of the escort manoeuvre.
+#[derive(Clone, Debug, Default)]
+struct EscortTrack {
+    tug: usize,
+    line: usize,
+    time_to_1kn: Option<f64>,
+    time_to_half_kn: Option<f64>,
+    max_tension_n: f64,
+    max_heel_rad: f64,
+    max_steering_n: f64,
+    max_braking_n: f64,
+    broken_at: Option<f64>,
+    heading_change_at_1kn: Option<f64>,
+    last_speed: f64,
+    last_heading_change: f64,
+    track_m: f64,
 }
 
 impl Manoeuvre {
@@ -193,6 +235,7 @@ impl Manoeuvre {
                 *start_s
             }
             ManoeuvreSpec::RollDecay { .. } => 0.0,
+            ManoeuvreSpec::EscortFailure { start_s, .. } => *start_s,
         };
         let start_step = (start_s / world.dt_s()).round() as u64;
         let name = spec.vessel().to_string();
@@ -204,7 +247,19 @@ impl Manoeuvre {
                 world.submit(start_step, Command::Fail { fault: Fault::TankerPropulsion { vessel: name, mode: *mode } });
             }
             ManoeuvreSpec::RollDecay { .. } => {}
+            ManoeuvreSpec::EscortFailure { tug, .. } => {
+                // Total loss of propulsion and control means: the shaft locks, the rudder freezes.
+                world.submit(start_step, Command::Fail { fault: Fault::TankerPropulsion { vessel: name.clone(), mode: ShaftFailureMode::Locked } });
+                world.submit(start_step, Command::Fail { fault: Fault::TankerSteering { vessel: name.clone() } });
+                world.submit(start_step, Command::SetEscortController { vessel: tug.clone(), enabled: true });
+            }
         }
+        let escort = match &spec {
+            ManoeuvreSpec::EscortFailure { tug, line, .. } => {
+                EscortTrack { tug: world.vessel_index(tug)?, line: world.towline_index(line)?, ..EscortTrack::default() }
+            }
+            _ => EscortTrack::default(),
+        };
         let mut m = Self {
             spec,
             vessel,
@@ -233,6 +288,7 @@ impl Manoeuvre {
             up_crossings: Vec::new(),
             peaks: Vec::new(),
             last_dphi: 0.0,
+            escort,
         };
         m.observe(world);
         Some(m)
@@ -259,6 +315,7 @@ impl Manoeuvre {
                     }
                     ManoeuvreSpec::Coastdown { target_speed_kn, .. } => self.observe_coastdown(r, p, s, target_speed_kn),
                     ManoeuvreSpec::RollDecay { .. } => self.observe_roll(p, s),
+                    ManoeuvreSpec::EscortFailure { .. } => self.observe_escort(world, r, p, s),
                 }
             }
         }
@@ -334,6 +391,33 @@ impl Manoeuvre {
         self.track_m += ds;
     }
 
+    fn observe_escort(&mut self, world: &World, r: Sample, p: Sample, s: Sample) {
+        let e = &mut self.escort;
+        let line = &world.line_states()[e.line];
+        let tug = world.vessel_state(e.tug);
+        e.max_tension_n = e.max_tension_n.max(line.max_tension_n());
+        e.max_heel_rad = e.max_heel_rad.max(tug[3].abs());
+        let (steer, brake) = world.steering_braking_n(e.line);
+        e.max_steering_n = e.max_steering_n.max(steer.abs());
+        e.max_braking_n = e.max_braking_n.max(brake);
+        if e.broken_at.is_none() && world.towlines()[e.line].broken {
+            e.broken_at = Some(s.t - r.t);
+        }
+        let cross = |target: f64| if p.speed >= target && s.speed < target { Some(lerp(p.t, s.t, (p.speed - target) / (p.speed - s.speed)) - r.t) } else { None };
+        if e.time_to_1kn.is_none() {
+            if let Some(t) = cross(crate::units::kn_to_m_s(1.0)) {
+                e.time_to_1kn = Some(t);
+                e.heading_change_at_1kn = Some((s.psi - r.psi).to_degrees());
+            }
+        }
+        if e.time_to_half_kn.is_none() {
+            e.time_to_half_kn = cross(crate::units::kn_to_m_s(0.5));
+        }
+        e.last_speed = s.speed;
+        e.last_heading_change = (s.psi - r.psi).to_degrees();
+        e.track_m += (s.x - p.x).hypot(s.y - p.y);
+    }
+
     fn observe_roll(&mut self, p: Sample, s: Sample) {
         if p.phi < 0.0 && s.phi >= 0.0 {
             let f = -p.phi / (s.phi - p.phi);
@@ -393,6 +477,24 @@ impl Manoeuvre {
                 put(&format!("time_to_{tag}kn_s"), self.time_to_target.into());
                 put(&format!("distance_to_{tag}kn_m"), self.distance_to_target.into());
                 put(&format!("head_reach_to_{tag}kn_m"), self.reach_to_target.into());
+                put("lpp_m", self.lpp_m.into());
+            }
+            ManoeuvreSpec::EscortFailure { .. } => {
+                let e = &self.escort;
+                let t = crate::units::n_to_tonnes;
+                put("manoeuvre", SummaryValue::Text("escort_failure".into()));
+                put("time_to_1kn_s", e.time_to_1kn.into());
+                put("time_to_0_5kn_s", e.time_to_half_kn.into());
+                put("heading_change_deg", e.heading_change_at_1kn.unwrap_or(e.last_heading_change).into());
+                put("final_heading_change_deg", e.last_heading_change.into());
+                put("final_speed_kn", crate::units::m_s_to_kn(e.last_speed).into());
+                put("max_tension_t", t(e.max_tension_n).into());
+                put("max_tug_heel_deg", e.max_heel_rad.to_degrees().into());
+                put("max_steering_force_t", t(e.max_steering_n).into());
+                put("max_braking_force_t", t(e.max_braking_n).into());
+                put("line_broken", SummaryValue::Bool(e.broken_at.is_some()));
+                put("line_broken_at_s", e.broken_at.into());
+                put("ship_track_m", e.track_m.into());
                 put("lpp_m", self.lpp_m.into());
             }
             ManoeuvreSpec::RollDecay { .. } => {

@@ -36,6 +36,19 @@ pub enum Motion {
     Prescribed,
 }
 
+/// An escort controller driving a tug, with the indices of what it watches.
+#[derive(Clone, Debug)]
+pub struct ControllerSlot {
+    /// The tug it drives.
+    pub tug: usize,
+    /// The ship it escorts.
+    pub ship: usize,
+    /// The line between them.
+    pub line: usize,
+    /// The controller.
+    pub controller: crate::escort::controller::EscortController,
+}
+
 /// Something that happened during a step and deserves a line in the event log.
 #[derive(Clone, Debug, PartialEq)]
 pub struct WorldEvent {
@@ -87,6 +100,7 @@ pub struct World {
     offsets: Vec<usize>,
     towlines: Vec<Towline>,
     line_states: Vec<LineState>,
+    controllers: Vec<ControllerSlot>,
     ext: Vec<Vec6>,
     state: Vec<f64>,
     previous: Vec<f64>,
@@ -154,6 +168,7 @@ impl World {
             offsets,
             towlines,
             line_states,
+            controllers: Vec::new(),
             ext,
             state,
             previous,
@@ -171,6 +186,57 @@ impl World {
         for (k, line) in self.towlines.iter_mut().enumerate() {
             let ends = line.ends(&self.state, &self.offsets);
             self.line_states[k] = line.evaluate(&ends, true);
+        }
+    }
+
+    /// Adds an escort controller (off until enabled by a command, unless `enabled`).
+    pub fn add_controller(&mut self, slot: ControllerSlot) {
+        self.controllers.push(slot);
+    }
+
+    /// The escort controllers.
+    pub fn controllers(&self) -> &[ControllerSlot] {
+        &self.controllers
+    }
+
+    fn run_controllers(&mut self) {
+        use crate::vessel::VesselModel;
+        for c in self.controllers.iter_mut().filter(|c| c.controller.enabled) {
+            let ship = &self.state[self.offsets[c.ship]..self.offsets[c.ship + 1]];
+            let tug = &self.state[self.offsets[c.tug]..self.offsets[c.tug + 1]];
+            let line = &self.line_states[c.line];
+            let (heel_limit, design) = match &self.vessels[c.tug].model {
+                VesselModel::Tug(t) => (t.particulars.heel_limit_rad, self.towlines[c.line].props.design_force_n),
+                VesselModel::Tanker(_) => continue,
+            };
+            let ship_ned = crate::kinematics::world_from_body(ship[3], ship[4], ship[5]) * glam::DVec3::new(ship[6], ship[7], ship[8]);
+            let inputs = crate::escort::controller::EscortInputs {
+                ship_speed_m_s: ship_ned.x.hypot(ship_ned.y),
+                ship_heading_rad: ship[5],
+                ship_yaw_rate_rad_s: ship[11],
+                tug_heading_rad: tug[5],
+                tug_yaw_rate_rad_s: tug[11],
+                tug_heel_rad: tug[3],
+                line_azimuth_rad: line.alpha_h_rad,
+                tension_n: line.max_tension_n(),
+                design_force_n: design,
+                heel_limit_rad: heel_limit,
+            };
+            let out = c.controller.update(&inputs, self.dt_s);
+            if let (Some(req), Some(w)) = (out.winch, self.towlines[c.line].winch.as_mut()) {
+                use crate::escort::controller::WinchRequest;
+                w.command(match req {
+                    WinchRequest::Hold => WinchCommand::Hold,
+                    WinchRequest::Render { set_n, band_n } => WinchCommand::Render { set_tension_n: set_n, dead_band_n: band_n },
+                });
+                self.events.push(WorldEvent { time_s: self.time_s, message: format!("{}: escort controller sets the winch to {req:?}", self.vessels[c.tug].name) });
+            }
+            if let VesselModel::Tug(t) = &mut self.vessels[c.tug].model {
+                for u in &mut t.controls {
+                    u.azimuth_cmd_rad = out.azimuth_rad;
+                    u.throttle = out.lever;
+                }
+            }
         }
     }
 
@@ -276,8 +342,22 @@ impl World {
             | Command::SetEngineOrder { vessel, .. }
             | Command::SetAzimuth { vessel, .. }
             | Command::SetThrottle { vessel, .. }
-            | Command::SetClutch { vessel, .. }
-            | Command::SetEscortController { vessel, .. } => Some(vessel.as_str()),
+            | Command::SetClutch { vessel, .. } => Some(vessel.as_str()),
+            Command::SetEscortController { vessel, enabled } => {
+                let i = self.vessel_index(vessel).ok_or_else(|| CommandError::UnknownTarget { what: "vessel", name: vessel.clone() })?;
+                let slot = self.controllers.iter_mut().find(|c| c.tug == i).ok_or_else(|| {
+                    CommandError::BadValue(format!("{vessel} has no escort controller (add an [[escort_controller]] to the scenario)"))
+                })?;
+                if *enabled && !slot.controller.enabled {
+                    // Take over from the current lever positions.
+                    if let crate::vessel::VesselModel::Tug(t) = &self.vessels[i].model {
+                        let lever = t.controls.first().map_or(0.0, |c| c.throttle);
+                        slot.controller.take_over(lever);
+                    }
+                }
+                slot.controller.enabled = *enabled;
+                return Ok(());
+            }
             Command::Fail { fault } | Command::Restore { fault } => match fault {
                 crate::command::Fault::TankerPropulsion { vessel, .. }
                 | crate::command::Fault::TankerSteering { vessel }
@@ -331,6 +411,7 @@ impl World {
                 self.events.push(WorldEvent { time_s: self.time_s, message: format!("command ignored: {} ({e})", c.command.describe()) });
             }
         }
+        self.run_controllers();
         self.previous.copy_from_slice(&self.state);
         for line in self.towlines.iter_mut() {
             let ends = line.ends(&self.state, &self.offsets);

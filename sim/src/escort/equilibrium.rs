@@ -78,30 +78,44 @@ pub fn solve_equilibrium(rig: &EscortRig, cmd: &MimicCommand, guess: [f64; 6], o
     let mut line = line0;
     let mut mu = 1e-4;
     let limit = [10.0, 10.0, 1.0, 0.3, 0.3, 0.3];
+    let mut jac = Matrix6::<f64>::zeros();
+    let mut fresh = false;
+    let mut since_fd = usize::MAX;
+    let start_norm = f.amax();
     for it in 0..opts.max_iterations {
         let norm = f.amax();
         if norm < opts.tolerance {
             return Ok(Equilibrium { eta, line, iterations: it, residual: norm });
         }
-        let mut jac = Matrix6::<f64>::zeros();
-        for j in 0..6 {
-            let mut a = eta;
-            let mut b = eta;
-            a[j] += STEPS[j];
-            b[j] -= STEPS[j];
-            let (Some((ra, _)), Some((rb, _))) = (rig.residual(&tug, &a, warm.as_ref()), rig.residual(&tug, &b, warm.as_ref())) else {
-                return Err(fail(eta, it, norm));
-            };
-            let col = (scaled(&ra, &s) - scaled(&rb, &s)) / (2.0 * STEPS[j]);
-            jac.set_column(j, &col);
+        // Stalling far from a root: this guess is not in a basin of attraction.
+        if it == 20 && norm > 1e-2 * start_norm.max(opts.tolerance) {
+            return Err(fail(eta, it, norm));
+        }
+        // A finite-difference Jacobian at the start and every few iterations (or after a rejected
+        // Broyden step); rank-one Broyden updates in between (one residual per iteration).
+        if since_fd >= 6 {
+            for j in 0..6 {
+                let mut a = eta;
+                let mut b = eta;
+                a[j] += STEPS[j];
+                b[j] -= STEPS[j];
+                let (Some((ra, _)), Some((rb, _))) = (rig.residual(&tug, &a, warm.as_ref()), rig.residual(&tug, &b, warm.as_ref())) else {
+                    return Err(fail(eta, it, norm));
+                };
+                let col = (scaled(&ra, &s) - scaled(&rb, &s)) / (2.0 * STEPS[j]);
+                jac.set_column(j, &col);
+            }
+            fresh = true;
+            since_fd = 0;
         }
         let jt = jac.transpose();
+        let _ = &jt;
         let a = jt * jac;
         let g = jt * f;
         let d_max = (0..6).map(|i| a[(i, i)]).fold(0.0_f64, f64::max).max(1e-300);
         let sq = f.norm_squared();
         let mut accepted = false;
-        for _ in 0..25 {
+        for _ in 0..10 {
             let mut damped = a;
             for i in 0..6 {
                 damped[(i, i)] += mu * a[(i, i)].max(1e-12 * d_max);
@@ -124,6 +138,14 @@ pub fn solve_equilibrium(rig: &EscortRig, cmd: &MimicCommand, guess: [f64; 6], o
             if let Some((rt, lt)) = rig.residual(&tug, &trial, warm.as_ref()) {
                 let ft = scaled(&rt, &s);
                 if ft.norm_squared() < sq {
+                    // Broyden update of the Jacobian with the step just taken.
+                    let df = ft - f;
+                    let sn = step.norm_squared();
+                    if sn > 0.0 {
+                        jac += (df - jac * step) * step.transpose() / sn;
+                    }
+                    since_fd += 1;
+                    fresh = false;
                     eta = trial;
                     f = ft;
                     line = lt;
@@ -136,7 +158,11 @@ pub fn solve_equilibrium(rig: &EscortRig, cmd: &MimicCommand, guess: [f64; 6], o
             mu *= 4.0;
         }
         if !accepted {
-            return Err(fail(eta, it, norm));
+            if fresh {
+                return Err(fail(eta, it, norm));
+            }
+            // The updated Jacobian misled the step: recompute it before giving up.
+            since_fd = usize::MAX;
         }
     }
     let norm = f.amax();

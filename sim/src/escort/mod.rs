@@ -3,7 +3,9 @@
 //! linear stability and by time-domain marching), the escort polar over azimuth and rpm, and the
 //! tug's escort controller for the full-DOF manoeuvre.
 
+pub mod controller;
 pub mod equilibrium;
+pub mod marching;
 pub mod point;
 pub mod polar;
 pub mod rig;
@@ -67,16 +69,18 @@ pub fn rig_from_files(ship: &Path, tug: &Path, line: &Path, speed_kn: f64, line_
             "a line of {length} m is shorter than the height between the towing points ({min_chord:.1} m) plus a metre"
         )));
     }
+    let ship_lpp_m = ship.particulars.lpp_m;
     let bp = crate::trials::bollard_pull(&tug).map_err(|e| RigError::Setup(e.to_string()))?.pull_n;
     Ok(EscortRig {
+        ship,
         ship_towing_point: stp,
-        ship_lpp_m: ship.particulars.lpp_m,
         tug_towing_point: ttp,
         speed_m_s: speed,
         line_weight_n_m: props.weight_air_n_m,
         line: props,
         line_length_m: length,
         bollard_pull_n: bp,
+        ship_lpp_m,
         tug,
     })
 }

@@ -25,6 +25,8 @@ pub struct EscortPoint {
     pub azimuth_deg: f64,
     /// Commanded propeller speed [rpm].
     pub propeller_rpm_cmd: f64,
+    /// Azimuth actually applied [deg] (the command plus the trim loop's correction, marching only).
+    pub azimuth_applied_deg: f64,
     /// How it was found.
     pub method: Method,
     /// True if an equilibrium was found.
@@ -88,6 +90,7 @@ impl EscortPoint {
         Self {
             azimuth_deg: cmd.azimuth_rad.to_degrees(),
             propeller_rpm_cmd: cmd.propeller_rpm,
+            azimuth_applied_deg: cmd.azimuth_rad.to_degrees(),
             method,
             converged: false,
             x_rel_m: f64::NAN,

@@ -68,7 +68,7 @@ fn fallback_guesses(rig: &EscortRig) -> Vec<[f64; 6]> {
 pub fn direct_point(rig: &EscortRig, cmd: &MimicCommand, guesses: &[[f64; 6]]) -> (EscortPoint, Option<[f64; 6]>) {
     let full = NewtonOptions::default();
     // Cold starts get a short budget: a guess that is not in the basin shows it within a few steps.
-    let short = NewtonOptions { max_iterations: 15, ..full };
+    let short = NewtonOptions { max_iterations: 30, ..full };
     let mut tried: Vec<([f64; 6], NewtonOptions)> = guesses.iter().map(|g| (*g, full)).collect();
     // Multi-start only where continuation has nothing to offer: a point whose neighbours in the
     // sweep have no equilibrium is taken to have none either (the sweep's continuation finds the
@@ -100,15 +100,20 @@ pub fn direct_polar(rig: &EscortRig, spec: &PolarSpec, progress: &mut dyn FnMut(
     let total = n_az * spec.propeller_rpms.len();
     let mut out: Vec<EscortPoint> = Vec::with_capacity(total);
     let mut previous_row: Vec<Option<[f64; 6]>> = vec![None; n_az];
+    let extrapolate = |a: Option<[f64; 6]>, b: Option<[f64; 6]>| -> Option<[f64; 6]> {
+        let (a, b) = (a?, b?);
+        Some(std::array::from_fn(|i| 2.0 * a[i] - b[i]))
+    };
     for &rpm in &spec.propeller_rpms {
         let cmd = |k: usize| MimicCommand { azimuth_rad: spec.azimuths_deg[k].to_radians(), propeller_rpm: rpm };
         let mut row: Vec<Option<[f64; 6]>> = vec![None; n_az];
         let mut points: Vec<EscortPoint> = (0..n_az).map(|k| EscortPoint::none(&cmd(k), Method::Direct)).collect();
-        let solve_at = |k: usize, neighbour: Option<[f64; 6]>, row: &mut Vec<Option<[f64; 6]>>, points: &mut Vec<EscortPoint>| {
+        // `neighbour` and `second` are the solutions one and two sweep steps away (secant predictor).
+        let solve_at = |k: usize, neighbour: Option<[f64; 6]>, second: Option<[f64; 6]>, row: &mut Vec<Option<[f64; 6]>>, points: &mut Vec<EscortPoint>| {
             if row[k].is_some() {
                 return;
             }
-            let guesses: Vec<[f64; 6]> = [previous_row[k], neighbour].into_iter().flatten().collect();
+            let guesses: Vec<[f64; 6]> = [extrapolate(neighbour, second), neighbour, previous_row[k]].into_iter().flatten().collect();
             let (p, eta) = direct_point(rig, &cmd(k), &guesses);
             if eta.is_some() {
                 row[k] = eta;
@@ -117,12 +122,13 @@ pub fn direct_polar(rig: &EscortRig, spec: &PolarSpec, progress: &mut dyn FnMut(
         };
         for k in 0..n_az {
             let neighbour = if k > 0 { row[k - 1] } else { None };
-            solve_at(k, neighbour, &mut row, &mut points);
+            let second = if k > 1 { row[k - 2] } else { None };
+            solve_at(k, neighbour, second, &mut row, &mut points);
         }
         for k in (0..n_az.saturating_sub(1)).rev() {
             let neighbour = row[k + 1];
             if neighbour.is_some() {
-                solve_at(k, neighbour, &mut row, &mut points);
+                solve_at(k, neighbour, row.get(k + 2).copied().flatten(), &mut row, &mut points);
             }
         }
         out.extend(points);

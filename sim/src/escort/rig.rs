@@ -21,6 +21,8 @@ use crate::units::TAU;
 pub struct EscortRig {
     /// The tug model.
     pub tug: Tug,
+    /// The ship (restrained: only its geometry and towing point matter).
+    pub ship: crate::tanker::Tanker,
     /// The ship's towing point in its body frame [m].
     pub ship_towing_point: DVec3,
     /// The ship's length between perpendiculars [m].
@@ -199,8 +201,9 @@ impl EscortRig {
         let x = self.tug_state(tug, eta, &nu);
         let line = self.line(eta, warm)?;
         let tau = body_wrench(&x, self.tug_towing_point, line.force_on_tug_ned);
-        let mut dx = vec![0.0; x.len()];
-        tug.derivative(&x, &tau, &mut dx);
+        let mut buffer = [0.0; 12 + crate::tug::asd::UNIT_STATES * crate::tug::MAX_UNITS];
+        let dx = &mut buffer[..x.len()];
+        tug.derivative(&x, &tau, dx);
         let m = tug.body.total_mass_matrix();
         let mut r = [0.0; 6];
         for (i, ri) in r.iter_mut().enumerate() {

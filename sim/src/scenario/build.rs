@@ -201,6 +201,16 @@ impl Scenario {
             list.push((vessel, x));
         }
         let mut world = World::with_towlines(self.dt_s, list, lines);
+        for c in &self.controllers {
+            let (Some(tug), Some(ship), Some(line)) =
+                (self.vessel_index(&c.tug), self.vessel_index(&c.ship), self.towlines.iter().position(|l| l.name == c.line))
+            else {
+                continue;
+            };
+            let mut controller = crate::escort::controller::EscortController::new(c.params.clone());
+            controller.enabled = c.enabled;
+            world.add_controller(crate::world::ControllerSlot { tug, ship, line, controller });
+        }
         for e in &self.events {
             world.submit(self.step_of(e.t_s), e.command.clone());
         }

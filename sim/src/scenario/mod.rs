@@ -32,6 +32,7 @@
 
 mod build;
 mod commands;
+pub mod controller;
 pub mod towline;
 
 pub use build::BuildError;
@@ -124,6 +125,8 @@ pub struct Scenario {
     pub manoeuvre: Option<ManoeuvreSpec>,
     /// Towlines.
     pub towlines: Vec<towline::TowlineSpec>,
+    /// Escort controllers.
+    pub controllers: Vec<controller::ControllerSpec>,
 }
 
 /// Reads and checks a scenario file, and every vessel file it names.
@@ -203,6 +206,36 @@ fn read(root: &Table<'_>) -> Option<Scenario> {
         }
     }
 
+    let mut controllers = Vec::new();
+    for ct in root.tables("escort_controller") {
+        if let Some(c) = controller::read_controller(&ct, &vessels, &towlines) {
+            controllers.push(c);
+        }
+        ct.finish();
+    }
+
+    let manoeuvre = root.opt_table("manoeuvre").and_then(|m| {
+        let spec = crate::manoeuvre::read_manoeuvre(&m);
+        if let Some(spec) = &spec {
+            if !vessels.iter().any(|v| v.vessel.name == spec.vessel()) {
+                m.report("vessel", format!("no vessel named \"{}\" in this scenario", spec.vessel()));
+            }
+            if let ManoeuvreSpec::EscortFailure { tug, line, .. } = spec {
+                if !vessels.iter().any(|v| &v.vessel.name == tug) {
+                    m.report("tug", format!("no vessel named \"{tug}\" in this scenario"));
+                }
+                if !towlines.iter().any(|l| &l.name == line) {
+                    m.report("line", format!("no towline named \"{line}\" in this scenario"));
+                }
+                if !controllers.iter().any(|c| &c.tug == tug) {
+                    m.report("tug", format!("{tug} needs an [[escort_controller]] for this manoeuvre"));
+                }
+            }
+        }
+        m.finish();
+        spec
+    });
+
     let mut events = Vec::new();
     for et in root.tables("event") {
         let t = et.number("t_s", Check::NonNegative);
@@ -215,17 +248,6 @@ fn read(root: &Table<'_>) -> Option<Scenario> {
     }
     events.sort_by(|a, b| a.t_s.total_cmp(&b.t_s));
 
-    let manoeuvre = root.opt_table("manoeuvre").and_then(|m| {
-        let spec = crate::manoeuvre::read_manoeuvre(&m);
-        if let Some(spec) = &spec {
-            if !vessels.iter().any(|v| v.vessel.name == spec.vessel()) {
-                m.report("vessel", format!("no vessel named \"{}\" in this scenario", spec.vessel()));
-            }
-        }
-        m.finish();
-        spec
-    });
-
     Some(Scenario {
         name: name?.to_string(),
         duration_s: duration?,
@@ -235,6 +257,7 @@ fn read(root: &Table<'_>) -> Option<Scenario> {
         events,
         manoeuvre,
         towlines,
+        controllers,
     })
 }
 

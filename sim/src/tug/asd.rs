@@ -228,6 +228,26 @@ pub struct UnitLoads {
     pub fuel_index: f64,
 }
 
+impl UnitLoads {
+    /// All zero (an idle unit in still water).
+    pub fn zero() -> Self {
+        Self {
+            open_water: OpenWaterLoads { thrust_n: 0.0, torque_nm: 0.0, beta_4q_rad: 0.0, quadrant: 1, j: None },
+            force_n: DVec3::ZERO,
+            moment_nm: DVec3::ZERO,
+            va_m_s: 0.0,
+            vt_m_s: 0.0,
+            beta_loc_rad: 0.0,
+            blend: 0.0,
+            demanded_torque_nm: 0.0,
+            nozzle_force_n: 0.0,
+            nozzle_capped: false,
+            engine_torque_nm: 0.0,
+            fuel_index: 0.0,
+        }
+    }
+}
+
 impl AsdUnit {
     fn blended(c0: f64, s: f64) -> f64 {
         c0 + (1.0 - c0) * s

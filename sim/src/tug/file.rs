@@ -192,6 +192,9 @@ pub fn read_tug(root: &Table<'_>) -> Option<Tug> {
         unit_specs.push((name, pos, rot));
         ut.finish();
     }
+    if unit_specs.len() > super::MAX_UNITS {
+        pr.report("unit", format!("at most {} propulsion units are supported", super::MAX_UNITS));
+    }
     if no_units {
         pr.report("unit", "a tug needs at least one [[propulsion.unit]]");
     }

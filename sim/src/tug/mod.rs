@@ -66,13 +66,31 @@ pub struct Tug {
     pub towing_points: Vec<(String, glam::DVec3)>,
 }
 
+/// Most propulsion units a tug model carries.
+pub const MAX_UNITS: usize = 4;
+
+/// The loads of a tug's units, held inline (no allocation in the time loop); dereferences to a
+/// slice, port first.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct UnitLoadSet {
+    len: usize,
+    items: [UnitLoads; MAX_UNITS],
+}
+
+impl std::ops::Deref for UnitLoadSet {
+    type Target = [UnitLoads];
+    fn deref(&self) -> &[UnitLoads] {
+        &self.items[..self.len]
+    }
+}
+
 /// All loads of one evaluation.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TugLoads {
     /// Hull.
     pub hull: TugHullForces,
     /// Units.
-    pub units: Vec<UnitLoads>,
+    pub units: UnitLoadSet,
     /// Roll damping moment [N·m].
     pub roll_damping_nm: f64,
     /// Total applied τ (hydrodynamic + propulsion + external).
@@ -95,11 +113,13 @@ impl Tug {
         let nu = &x[6..12];
         let (u, v, p, r) = (nu[0], nu[1], nu[3], nu[5]);
         let hull = self.hull.forces(u, v, r, x[3]);
-        let units: Vec<UnitLoads> =
-            self.units.iter().enumerate().map(|(k, un)| un.loads(nu, &x[Self::unit_range(k)], &self.controls[k])).collect();
+        let mut units = UnitLoadSet { len: self.units.len().min(MAX_UNITS), items: [UnitLoads::zero(); MAX_UNITS] };
+        for (k, un) in self.units.iter().take(MAX_UNITS).enumerate() {
+            units.items[k] = un.loads(nu, &x[Self::unit_range(k)], &self.controls[k]);
+        }
         let roll_damping_nm = self.roll_damping.at_speed((u * u + v * v).sqrt()).moment_n_m(p);
         let mut total = hull.total;
-        for l in &units {
+        for l in units.iter() {
             total[0] += l.force_n.x;
             total[1] += l.force_n.y;
             total[2] += l.force_n.z;
