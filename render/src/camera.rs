@@ -57,6 +57,9 @@ pub(crate) struct CameraRig {
     pub forward: DVec3,
     /// Orthographic projection (top-down view).
     pub ortho: bool,
+    /// The eye may be inside a vessel (wheelhouse view): that vessel's superstructure is not
+    /// drawn.
+    pub interior: bool,
     /// Perspective: tangent of the half field of view horizontally; orthographic: half width (m).
     pub half_x: f64,
     /// Perspective: tangent of the half field of view vertically; orthographic: half height (m).
@@ -90,6 +93,7 @@ impl CameraRig {
             up: DVec3::Y,
             forward: DVec3::NEG_Z,
             ortho: false,
+            interior: false,
             half_x: half_y * w / h,
             half_y,
             pixel_scale: 2.0 * half_y / h,
@@ -161,6 +165,7 @@ impl CameraRig {
             up,
             forward,
             ortho: ortho.is_some(),
+            interior: matches!(camera, Camera::Wheelhouse { .. }),
             half_x,
             half_y,
             pixel_scale: 2.0 * half_y / h,
@@ -183,7 +188,7 @@ impl CameraRig {
     /// point, or `None` if it lies behind the eye.
     pub fn project(&self, p_ned: DVec3) -> Option<DVec2> {
         let clip = self.view_proj * self.rel(p_ned).extend(1.0);
-        if !(clip.w > 1e-9) {
+        if !crate::mesh::above(clip.w, 1e-9) {
             return None;
         }
         let ndc = clip.truncate() / clip.w;
@@ -242,6 +247,26 @@ mod tests {
         // starboard of the heading appears on the right
         let stbd = DVec3::new(5000.0, -3000.0, 0.0) + ned_heading(0.7 + std::f64::consts::FRAC_PI_2) * 10.0;
         assert!(project_to_pixel(&cam, 640, 480, stbd.to_array()).unwrap()[0] > 320.0);
+    }
+
+    #[test]
+    fn depth_is_reversed_one_at_near_zero_at_infinity() {
+        let cam = Camera::Wheelhouse { eye_ned_m: [0.0, 0.0, -10.0], look_at_ned_m: [100.0, 0.0, -10.0] };
+        let rig = CameraRig::new(&cam, 100, 100);
+        let depth = |ahead: f64| {
+            let c = rig.view_proj * rig.rel(DVec3::new(ahead, 0.0, -10.0)).extend(1.0);
+            c.z / c.w
+        };
+        assert!((depth(NEAR_PLANE_M) - 1.0).abs() < 1e-12);
+        assert!(depth(10.0) > depth(100.0) && depth(100.0) > depth(10_000.0) && depth(1e9) < 1e-9);
+        let top = Camera::TopDown { centre_ned_m: [0.0; 3], span_m: 100.0, heading_up: None };
+        let rig = CameraRig::new(&top, 100, 100);
+        let d = |z: f64| {
+            let c = rig.view_proj * rig.rel(DVec3::new(0.0, 0.0, z)).extend(1.0);
+            c.z / c.w
+        };
+        // a mast top (above water) is nearer than the sea surface, which lies inside the range
+        assert!(d(-50.0) > d(0.0) && d(0.0) > 0.0 && d(0.0) < 1.0);
     }
 
     #[test]

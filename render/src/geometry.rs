@@ -87,6 +87,12 @@ fn add_vessel(mesh: &mut FrameMesh, hulls: &mut HullCache, vessel: &VesselInstan
     let body = hulls.get(&vessel.shape);
     let rot = ned_from_body(vessel.euler_rad);
     let offset = DVec3::from_array(vessel.position_ned_m) - rig.eye_ned;
+    // seen from its own wheelhouse, a vessel is drawn without its superstructure
+    let own = rig.interior && {
+        let eye = rot.transpose() * -offset;
+        let s = &vessel.shape;
+        eye.x.abs() < 0.5 * s.length_m && eye.y.abs() < 0.5 * s.beam_m && eye.z > -(s.depth_m - s.draught_m) - 0.25 * s.length_m - 10.0
+    };
     let base = u32::try_from(mesh.vertices.len()).unwrap_or(u32::MAX);
     let mut last_role = None;
     for ((p, n), role) in body.positions.iter().zip(&body.normals).zip(&body.roles) {
@@ -97,12 +103,17 @@ fn add_vessel(mesh: &mut FrameMesh, hulls: &mut HullCache, vessel: &VesselInstan
         let rel = render_from_ned(offset + rot * *p);
         mesh.vertex(rel, render_from_ned(rot * *n));
     }
-    mesh.indices.extend(body.indices.iter().map(|i| base + i));
-    if palette.night {
+    for tri in body.indices.chunks_exact(3) {
+        if own && body.roles.get(tri[0] as usize).is_some_and(|r| r.is_superstructure()) {
+            continue;
+        }
+        mesh.indices.extend(tri.iter().map(|i| base + i));
+    }
+    if palette.night && !own {
         for (p, kind) in &body.lights {
             let rel = render_from_ned(offset + rot * *p);
             mesh.colour = palette.light_colour(*kind);
-            add_octahedron(mesh, rel, (2.2 * rig.footprint_m(rel)).max(0.25));
+            add_octahedron(mesh, rel, (3.0 * rig.footprint_m(rel)).max(0.25));
         }
     }
 }
@@ -150,7 +161,7 @@ fn add_arrow(mesh: &mut FrameMesh, arrow: &Arrow, rig: &CameraRig, palette: &Pal
     let origin = rig.rel(DVec3::from_array(arrow.origin_ned_m));
     let v = render_from_ned(DVec3::from_array(arrow.vector_ned_m));
     let len = v.length();
-    if !(len > 1e-6) {
+    if !crate::mesh::above(len, 1e-6) {
         return;
     }
     let dir = v / len;

@@ -29,16 +29,22 @@ pub(crate) enum Role {
     Topside,
     /// Hull below the waterline.
     Antifouling,
-    /// Weather deck.
+    /// Weather deck of a tanker.
     Deck,
+    /// Working deck of a tug.
+    WorkDeck,
     /// Inside of bulwarks, rails.
     Bulwark,
     /// Accommodation, deckhouse, wheelhouse.
     Superstructure,
     /// Window bands (lit at night).
     Windows,
-    /// Funnel and exhaust casings: the vessel's own colour.
+    /// Exhaust casings: the vessel's own colour.
     Funnel,
+    /// Funnel body of a merchant ship.
+    FunnelBody,
+    /// Company band on a funnel.
+    FunnelBand,
     /// Funnel top band.
     FunnelTop,
     /// Rubber fender.
@@ -49,6 +55,16 @@ pub(crate) enum Role {
     Staple,
     /// Masts.
     Mast,
+}
+
+impl Role {
+    /// Parts above the deck that hide the view from inside a wheelhouse.
+    pub fn is_superstructure(self) -> bool {
+        matches!(
+            self,
+            Role::Superstructure | Role::Windows | Role::Funnel | Role::FunnelBody | Role::FunnelBand | Role::FunnelTop | Role::Mast
+        )
+    }
 }
 
 /// A navigation light (drawn at night).
@@ -141,7 +157,11 @@ impl Form {
 
     /// Deck height above the waterline at station `s` (m).
     fn freeboard(&self, s: f64) -> f64 {
-        self.fb + self.raise * smoothstep(self.raise_s.0, self.raise_s.1, s)
+        let sheer = match self.kind {
+            HullKind::Tanker => 0.0,
+            HullKind::Tug => 0.5 * self.l / 32.0 * smoothstep(0.7, 1.0, s),
+        };
+        self.fb + self.raise * smoothstep(self.raise_s.0, self.raise_s.1, s) + sheer
     }
 
     /// Height above the keel as a fraction of the depth, clamped to 0..=1.
@@ -183,7 +203,7 @@ impl Form {
     fn plan(&self, s: f64, zeta: f64) -> f64 {
         let (aft_len, transom, fore_start, n_deck, n_keel, m_deck, m_keel) = match self.kind {
             HullKind::Tanker => {
-                (lerp(0.22, 0.10, zeta), lerp(0.12, 0.80, smoothstep(0.35, 0.95, zeta)), lerp(0.84, 0.80, zeta), 2.0, 1.5, 0.62, 0.85)
+                (lerp(0.22, 0.10, zeta), lerp(0.12, 0.80, smoothstep(0.35, 0.95, zeta)), lerp(0.84, 0.80, zeta), 2.2, 1.6, 0.9, 1.1)
             }
             HullKind::Tug => {
                 (lerp(0.30, 0.12, zeta), lerp(0.45, 0.90, smoothstep(0.2, 0.9, zeta)), lerp(0.45, 0.50, zeta), 2.0, 1.4, 0.55, 0.9)
@@ -299,7 +319,7 @@ fn levels(form: &Form, shape: &HullShape) -> (Vec<Level>, Vec<Role>, usize, f64)
                 Role::Fender,
                 Role::Topside,
             ];
-            (lv, roles, 8, 0.2 * k)
+            (lv, roles, 8, 0.3 * k)
         }
     }
 }
@@ -334,8 +354,8 @@ fn add_hull(mesh: &mut BodyMesh, form: &Form, shape: &HullShape) {
     let st = stations(
         form,
         match shape.kind {
-            HullKind::Tanker => 48,
-            HullKind::Tug => 36,
+            HullKind::Tanker => 36,
+            HullKind::Tug => 30,
         },
     );
     let (ns, nl) = (st.len(), lv.len());
@@ -391,7 +411,10 @@ fn add_hull(mesh: &mut BodyMesh, form: &Form, shape: &HullShape) {
         let t = at(i, top);
         DVec3::new(t.x, (t.y - bulwark_thickness).max(0.0), p.z)
     };
-    mesh.set(Role::Deck);
+    mesh.set(match shape.kind {
+        HullKind::Tanker => Role::Deck,
+        HullKind::Tug => Role::WorkDeck,
+    });
     let base = u32::try_from(mesh.positions.len()).unwrap_or(u32::MAX);
     for i in 0..ns {
         let (a, b) = (inner(i.saturating_sub(1)), inner((i + 1).min(ns - 1)));
@@ -408,15 +431,14 @@ fn add_hull(mesh: &mut BodyMesh, form: &Form, shape: &HullShape) {
     }
 
     if top != deck_level {
-        // bulwark: top capping and inner face
-        mesh.set(Role::Bulwark);
+        // bulwark: top capping in the hull colour (the outline seen from above), inner face
         for side in [DVec3::ONE, mirror] {
             for i in 0..ns - 1 {
                 let (t0, t1) = (at(i, top), at(i + 1, top));
                 let (i0, i1) = (inner(i), inner(i + 1));
                 let (c0, c1) = (DVec3::new(t0.x, i0.y, t0.z), DVec3::new(t1.x, i1.y, t1.z));
-                mesh.quad(t0 * side, t1 * side, c1 * side, c0 * side, DVec3::NEG_Z);
-                mesh.quad(c0 * side, c1 * side, i1 * side, i0 * side, DVec3::NEG_Y * side);
+                mesh.set(Role::Topside).quad(t0 * side, t1 * side, c1 * side, c0 * side, DVec3::NEG_Z);
+                mesh.set(Role::Bulwark).quad(c0 * side, c1 * side, i1 * side, i0 * side, DVec3::NEG_Y * side);
             }
         }
     }
@@ -439,7 +461,7 @@ fn add_tanker_top(mesh: &mut BodyMesh, form: &Form) {
     add_block(mesh, Role::Superstructure, (x0, x1), 0.36 * b, deck, (0.0, block_h));
     for t in 0..5 {
         let z0 = f64::from(t) * tier + 1.2 * k;
-        add_block(mesh, Role::Windows, (x0 + 0.5 * k, x1 + 0.08 * k), 0.36 * b + 0.08 * k, deck, (z0, z0 + 1.1 * k));
+        add_block(mesh, Role::Windows, (x0 - 0.08 * k, x1 + 0.08 * k), 0.36 * b + 0.08 * k, deck, (z0, z0 + 1.1 * k));
     }
     // bridge deck across the full beam (bridge wings) with its window band
     let bridge = (x1 - 8.0 * k, x1 + 0.5 * k);
@@ -460,7 +482,9 @@ fn add_tanker_top(mesh: &mut BodyMesh, form: &Form) {
     add_block(mesh, Role::Mast, (mast_x - 0.4 * k, mast_x + 0.4 * k), 4.0 * k, deck, (top + 5.5 * k, top + 6.1 * k));
     // funnel on the after part of the block, with a black top band
     let fx = (x0 + 1.0 * k, x0 + 9.0 * k);
-    add_block(mesh, Role::Funnel, fx, 4.5 * k, deck, (block_h, block_h + 11.0 * k));
+    add_block(mesh, Role::FunnelBody, fx, 4.5 * k, deck, (block_h, block_h + 7.5 * k));
+    add_block(mesh, Role::FunnelBand, (fx.0 - 0.05 * k, fx.1 + 0.05 * k), 4.55 * k, deck, (block_h + 7.5 * k, block_h + 9.5 * k));
+    add_block(mesh, Role::FunnelBody, fx, 4.5 * k, deck, (block_h + 9.5 * k, block_h + 11.0 * k));
     add_block(mesh, Role::FunnelTop, (fx.0 - 0.1 * k, fx.1 + 0.1 * k), 4.6 * k, deck, (block_h + 11.0 * k, block_h + 12.5 * k));
     // engine casing and poop deck aft of the block
     add_block(mesh, Role::Superstructure, (-0.5 * l + 0.012 * l, x0), 0.3 * b, deck, (0.0, 3.0 * k));
@@ -500,13 +524,13 @@ fn add_tug_top(mesh: &mut BodyMesh, form: &Form) {
     let fc = -(form.fb + form.raise);
     // deckhouse on the forecastle deck, wheelhouse on top, forward of midships
     let dh = (-3.5 * k, 5.0 * k);
-    let dh_h = 2.4 * k;
+    let dh_h = 2.6 * k;
     add_block(mesh, Role::Superstructure, dh, 0.30 * b, fc, (0.0, dh_h));
     let wh = (-0.5 * k, 4.6 * k);
-    let wh_half = 0.34 * b;
-    let wh_h = 2.5 * k;
+    let wh_half = 0.38 * b;
+    let wh_h = 2.7 * k;
     add_block(mesh, Role::Superstructure, wh, wh_half, fc, (dh_h, dh_h + wh_h));
-    add_block(mesh, Role::Windows, (wh.0 - 0.05 * k, wh.1 + 0.05 * k), wh_half + 0.05 * k, fc, (dh_h + 0.9 * k, dh_h + 2.2 * k));
+    add_block(mesh, Role::Windows, (wh.0 - 0.05 * k, wh.1 + 0.05 * k), wh_half + 0.05 * k, fc, (dh_h + 0.8 * k, dh_h + 2.3 * k));
     let roof = dh_h + wh_h;
     add_block(mesh, Role::Superstructure, (wh.0 - 0.2 * k, wh.1 + 0.45 * k), wh_half + 0.15 * k, fc, (roof, roof + 0.18 * k));
     // mast with crossbar on the wheelhouse roof
@@ -521,6 +545,15 @@ fn add_tug_top(mesh: &mut BodyMesh, form: &Form) {
         add_box(mesh, DVec3::new(-3.3 * k, y - 0.55 * k, fc - dh_h - 1.9 * k), DVec3::new(-1.5 * k, y + 0.55 * k, fc - dh_h));
         mesh.set(Role::FunnelTop);
         add_box(mesh, DVec3::new(-3.35 * k, y - 0.6 * k, fc - dh_h - 2.3 * k), DVec3::new(-1.45 * k, y + 0.6 * k, fc - dh_h - 1.9 * k));
+    }
+    // bitts on the aft deck
+    mesh.set(Role::Machinery);
+    for y in [-3.2 * k, 3.2 * k] {
+        let x = -11.5 * k;
+        let z = form.deck_z(x);
+        for dx in [-0.35 * k, 0.35 * k] {
+            add_cylinder(mesh, DVec3::new(x + dx, y, z), DVec3::new(x + dx, y, z - 0.7 * k), 0.2 * k, 8, true);
+        }
     }
     // bow winch: drum athwartships between two side frames
     let wx = 8.3 * k;

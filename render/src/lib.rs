@@ -21,7 +21,7 @@
 //! # Modules
 //!
 //! * [`scene`]: the public frame description (vessels, towline, arrows, tracks, camera).
-//! * [`frames`]: frame conversions and colour-space helpers.
+//! * [`frames`]: frame and colour-space conversions.
 //! * [`camera`]: eye placement, matrices, and [`project_to_pixel`].
 //! * `hull`: procedural body-frame meshes of the tanker and the tug.
 //! * `mesh`: vertex format and primitive shapes; `geometry`: per-frame geometry.
@@ -35,6 +35,8 @@
 //! [`SceneRenderer::color_view`] (plain `Rgba8Unorm`, sRGB-encoded content) as a native texture,
 //! and call [`SceneRenderer::render`] each frame with an encoder that is submitted before the UI
 //! samples the texture.
+
+#![warn(missing_docs)]
 
 pub mod camera;
 mod error;

@@ -65,10 +65,15 @@ impl Sink for FrameMesh {
     }
 }
 
+/// `x > min`, false for NaN.
+pub(crate) fn above(x: f64, min: f64) -> bool {
+    x > min
+}
+
 /// Two unit vectors perpendicular to `axis` (unit) and to each other.
 pub(crate) fn perpendicular_basis(axis: DVec3) -> (DVec3, DVec3) {
-    let helper = if axis.x.abs() < 0.9 { DVec3::X } else { DVec3::Y };
-    let u = axis.cross(helper).normalize();
+    let other = if axis.x.abs() < 0.9 { DVec3::X } else { DVec3::Y };
+    let u = axis.cross(other).normalize();
     let v = axis.cross(u);
     (u, v)
 }
@@ -89,7 +94,7 @@ pub(crate) fn add_box(sink: &mut impl Sink, lo: DVec3, hi: DVec3) {
 /// A closed cylinder from `a` to `b` with `sides` facets, smooth-shaded sides and flat caps.
 pub(crate) fn add_cylinder(sink: &mut impl Sink, a: DVec3, b: DVec3, radius: f64, sides: u32, caps: bool) {
     let axis = b - a;
-    if !(axis.length() > 1e-9) || !(radius > 0.0) {
+    if !above(axis.length(), 1e-9) || !above(radius, 0.0) {
         return;
     }
     let dir = axis.normalize();
@@ -126,7 +131,7 @@ pub(crate) fn add_cylinder(sink: &mut impl Sink, a: DVec3, b: DVec3, radius: f64
 pub(crate) fn add_cone(sink: &mut impl Sink, base: DVec3, tip: DVec3, radius: f64, sides: u32) {
     let axis = tip - base;
     let len = axis.length();
-    if !(len > 1e-9) || !(radius > 0.0) {
+    if !above(len, 1e-9) || !above(radius, 0.0) {
         return;
     }
     let dir = axis / len;
@@ -198,7 +203,7 @@ pub(crate) fn add_tube(sink: &mut impl Sink, points: &[DVec3], radii: &[f64], si
     let mut t0 = tangent(0);
     let (mut u, _) = perpendicular_basis(t0);
     let mut prev_ring: Option<u32> = None;
-    for i in 0..pts.len() {
+    for (i, &(centre, radius)) in pts.iter().enumerate() {
         let t = tangent(i);
         if t.length() < 0.5 {
             continue;
@@ -215,7 +220,6 @@ pub(crate) fn add_tube(sink: &mut impl Sink, points: &[DVec3], radii: &[f64], si
         }
         let v = t.cross(u);
         t0 = t;
-        let (centre, radius) = pts[i];
         let first = sink.vertex(centre + u * radius, u);
         for k in 1..=sides {
             let a = std::f64::consts::TAU * f64::from(k) / f64::from(sides);

@@ -82,6 +82,9 @@ impl Palette {
             Role::Topside | Role::Funnel => lit(own),
             Role::Antifouling => lit([0.56, 0.17, 0.14]),
             Role::Deck => lit([0.42, 0.49, 0.42]),
+            Role::WorkDeck => lit([0.4, 0.41, 0.42]),
+            Role::FunnelBody => lit([0.9, 0.88, 0.82]),
+            Role::FunnelBand => lit([0.78, 0.12, 0.1]),
             Role::Bulwark => lit([0.78, 0.78, 0.76]),
             Role::Superstructure => lit([0.93, 0.93, 0.9]),
             Role::Windows if self.night => {

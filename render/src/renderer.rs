@@ -6,6 +6,10 @@
 //! native texture. Backends that cannot reinterpret texture formats (GL) get a plain `Rgba8Unorm`
 //! target and the shaders encode sRGB themselves; the bytes come out the same. Depth is
 //! `Depth32Float`, reversed (cleared to 0, nearer is greater). MSAA is off.
+//!
+//! Drawing order in the single pass: opaque meshes; the sea (depth-tested, so it is shaded only
+//! where no hull stands in front, and covers hull parts below the waterline); arrows again,
+//! faintly, where hidden; the sky last, only where nothing was drawn.
 
 use std::borrow::Cow;
 
@@ -26,6 +30,40 @@ pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 /// Period (m) of the ripple pattern; the eye position is passed to the shader modulo it.
 const RIPPLE_PERIOD_M: f64 = 2048.0;
 
+/// Radius of the sea mesh (m): well past the distance where the fog is complete.
+const SEA_RADIUS_M: f64 = 50_000.0;
+
+/// Ring radii of the polar sea mesh as fractions of its radius, and segments around.
+const SEA_RINGS: [f32; 8] = [0.001, 0.003, 0.008, 0.02, 0.05, 0.12, 0.3, 1.0];
+const SEA_SEGMENTS: u32 = 48;
+
+fn sea_radius_m(rig: &CameraRig) -> f64 {
+    if rig.ortho { SEA_RADIUS_M.max(2.0 * rig.half_x.hypot(rig.half_y)) } else { SEA_RADIUS_M }
+}
+
+/// The unit-radius polar sea mesh: vertices (x, z) and triangle indices.
+fn sea_mesh() -> (Vec<[f32; 2]>, Vec<u32>) {
+    let mut vertices = vec![[0.0f32, 0.0]];
+    for r in SEA_RINGS {
+        for k in 0..SEA_SEGMENTS {
+            let a = std::f32::consts::TAU * k as f32 / SEA_SEGMENTS as f32;
+            vertices.push([r * a.cos(), r * a.sin()]);
+        }
+    }
+    let ring = |i: u32, k: u32| 1 + i * SEA_SEGMENTS + k % SEA_SEGMENTS;
+    let mut indices = Vec::new();
+    for k in 0..SEA_SEGMENTS {
+        indices.extend_from_slice(&[0, ring(0, k), ring(0, k + 1)]);
+    }
+    for i in 0..(SEA_RINGS.len() as u32 - 1) {
+        for k in 0..SEA_SEGMENTS {
+            let (a, b, c, d) = (ring(i, k), ring(i, k + 1), ring(i + 1, k + 1), ring(i + 1, k));
+            indices.extend_from_slice(&[a, b, c, a, c, d]);
+        }
+    }
+    (vertices, indices)
+}
+
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Pod, Zeroable)]
 struct Globals {
@@ -43,7 +81,7 @@ struct Globals {
 }
 
 impl Globals {
-    fn new(rig: &CameraRig, palette: &Palette, time_s: f64, encode_srgb: bool) -> Self {
+    fn new(rig: &CameraRig, palette: &Palette, time_s: f64) -> Self {
         let v4 = |v: glam::DVec3, w: f64| [v.x as f32, v.y as f32, v.z as f32, w as f32];
         let c4 = |c: [f32; 3], w: f32| [c[0], c[1], c[2], w];
         let sun = render_from_ned(palette.sun_dir_ned);
@@ -59,12 +97,7 @@ impl Globals {
             sky_zenith: c4(palette.sky_zenith, (-eye.z) as f32),
             sky_horizon: c4(palette.sky_horizon, time_s.rem_euclid(1.0e5) as f32),
             sea: c4(palette.sea, palette.ripple),
-            misc: [
-                eye.y.rem_euclid(RIPPLE_PERIOD_M) as f32,
-                (-eye.x).rem_euclid(RIPPLE_PERIOD_M) as f32,
-                if encode_srgb { 1.0 } else { 0.0 },
-                0.0,
-            ],
+            misc: [eye.y.rem_euclid(RIPPLE_PERIOD_M) as f32, (-eye.x).rem_euclid(RIPPLE_PERIOD_M) as f32, sea_radius_m(rig) as f32, 0.0],
         }
     }
 }
@@ -135,6 +168,14 @@ impl DynamicBuffer {
         }
     }
 
+    /// Replaces the buffer by one created holding `data` (for static contents).
+    fn init(&mut self, device: &wgpu::Device, data: &[u8]) {
+        use wgpu::util::DeviceExt;
+        self.buffer =
+            device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(self.label), contents: data, usage: self.usage });
+        self.capacity = data.len() as u64;
+    }
+
     fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, data: &[u8]) {
         let needed = data.len() as u64;
         if needed > self.capacity {
@@ -163,6 +204,10 @@ pub struct SceneRenderer {
     sea_pipeline: wgpu::RenderPipeline,
     mesh_pipeline: wgpu::RenderPipeline,
     ghost_pipeline: wgpu::RenderPipeline,
+    sky_pipeline: wgpu::RenderPipeline,
+    sea_vertices: DynamicBuffer,
+    sea_indices: DynamicBuffer,
+    sea_index_count: u32,
     vertices: DynamicBuffer,
     indices: DynamicBuffer,
     hulls: HullCache,
@@ -211,6 +256,8 @@ impl SceneRenderer {
             step_mode: wgpu::VertexStepMode::Vertex,
             attributes: &vertex_attributes,
         };
+        let constants = [("ENCODE_SRGB", if encode_srgb { 1.0 } else { 0.0 })];
+        let options = wgpu::PipelineCompilationOptions { constants: &constants, ..Default::default() };
         let pipeline = |label: &str,
                         vs: &str,
                         fs: &str,
@@ -234,19 +281,28 @@ impl SceneRenderer {
                 fragment: Some(wgpu::FragmentState {
                     module: &shader,
                     entry_point: Some(fs),
-                    compilation_options: Default::default(),
+                    compilation_options: options.clone(),
                     targets: &[Some(wgpu::ColorTargetState { format: target_format, blend, write_mask: wgpu::ColorWrites::ALL })],
                 }),
                 multiview_mask: None,
                 cache: None,
             })
         };
-        let sea_pipeline = pipeline("tugsim sea and sky", "vs_sea", "fs_sea", &[], true, wgpu::CompareFunction::Always, None);
         let mesh_pipeline = pipeline(
             "tugsim meshes",
             "vs_mesh",
             "fs_mesh",
             &[Some(vertex_layout.clone())],
+            true,
+            wgpu::CompareFunction::GreaterEqual,
+            None,
+        );
+        let sea_attributes = wgpu::vertex_attr_array![0 => Float32x2];
+        let sea_pipeline = pipeline(
+            "tugsim sea",
+            "vs_sea",
+            "fs_sea",
+            &[Some(wgpu::VertexBufferLayout { array_stride: 8, step_mode: wgpu::VertexStepMode::Vertex, attributes: &sea_attributes })],
             true,
             wgpu::CompareFunction::GreaterEqual,
             None,
@@ -260,6 +316,12 @@ impl SceneRenderer {
             wgpu::CompareFunction::Less,
             Some(wgpu::BlendState::ALPHA_BLENDING),
         );
+        let sky_pipeline = pipeline("tugsim sky", "vs_sky", "fs_sky", &[], false, wgpu::CompareFunction::GreaterEqual, None);
+        let (sea_vertices, sea_indices) = sea_mesh();
+        let mut sea_vertex_buffer = DynamicBuffer::new(device, "tugsim sea vertices", wgpu::BufferUsages::VERTEX, 8);
+        let mut sea_index_buffer = DynamicBuffer::new(device, "tugsim sea indices", wgpu::BufferUsages::INDEX, 4);
+        sea_vertex_buffer.init(device, bytemuck::cast_slice(&sea_vertices));
+        sea_index_buffer.init(device, bytemuck::cast_slice(&sea_indices));
         Self {
             width,
             height,
@@ -270,6 +332,10 @@ impl SceneRenderer {
             sea_pipeline,
             mesh_pipeline,
             ghost_pipeline,
+            sky_pipeline,
+            sea_vertices: sea_vertex_buffer,
+            sea_indices: sea_index_buffer,
+            sea_index_count: u32::try_from(sea_indices.len()).unwrap_or(0),
             vertices: DynamicBuffer::new(device, "tugsim scene vertices", wgpu::BufferUsages::VERTEX, 1 << 18),
             indices: DynamicBuffer::new(device, "tugsim scene indices", wgpu::BufferUsages::INDEX, 1 << 17),
             hulls: HullCache::default(),
@@ -301,11 +367,18 @@ impl SceneRenderer {
         let palette = Palette::new(frame.night);
         let t0 = std::time::Instant::now();
         let ranges: Ranges = build_frame(&mut self.mesh, &mut self.hulls, frame, &rig, &palette);
-        if std::env::var_os("TUGSIM_PROFILE").is_some() { eprintln!("build {:.3} ms, {} verts {} tris", t0.elapsed().as_secs_f64()*1e3, self.mesh.vertices.len(), self.mesh.indices.len()/3); }
+        if std::env::var_os("TUGSIM_PROFILE").is_some() {
+            eprintln!(
+                "build {:.3} ms, {} verts {} tris",
+                t0.elapsed().as_secs_f64() * 1e3,
+                self.mesh.vertices.len(),
+                self.mesh.indices.len() / 3
+            );
+        }
         self.vertices.upload(device, queue, bytemuck::cast_slice(&self.mesh.vertices));
         self.indices.upload(device, queue, bytemuck::cast_slice(&self.mesh.indices));
         let time_s = if frame.time_s.is_finite() { frame.time_s } else { 0.0 };
-        let globals = Globals::new(&rig, &palette, time_s, self.encode_srgb);
+        let globals = Globals::new(&rig, &palette, time_s);
         queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&globals));
 
         let h = palette.sky_horizon;
@@ -330,18 +403,25 @@ impl SceneRenderer {
             multiview_mask: None,
         });
         pass.set_bind_group(0, &self.bind_group, &[]);
-        pass.set_pipeline(&self.sea_pipeline);
-        pass.draw(0..3, 0..1);
-        if !ranges.opaque.is_empty() {
+        let has_mesh = !ranges.opaque.is_empty();
+        if has_mesh {
             pass.set_vertex_buffer(0, self.vertices.buffer.slice(..));
             pass.set_index_buffer(self.indices.buffer.slice(..), wgpu::IndexFormat::Uint32);
             pass.set_pipeline(&self.mesh_pipeline);
             pass.draw_indexed(ranges.opaque.clone(), 0, 0..1);
-            if !ranges.arrows.is_empty() {
-                pass.set_pipeline(&self.ghost_pipeline);
-                pass.draw_indexed(ranges.arrows.clone(), 0, 0..1);
-            }
         }
+        pass.set_pipeline(&self.sea_pipeline);
+        pass.set_vertex_buffer(0, self.sea_vertices.buffer.slice(..));
+        pass.set_index_buffer(self.sea_indices.buffer.slice(..), wgpu::IndexFormat::Uint32);
+        pass.draw_indexed(0..self.sea_index_count, 0, 0..1);
+        if has_mesh && !ranges.arrows.is_empty() {
+            pass.set_vertex_buffer(0, self.vertices.buffer.slice(..));
+            pass.set_index_buffer(self.indices.buffer.slice(..), wgpu::IndexFormat::Uint32);
+            pass.set_pipeline(&self.ghost_pipeline);
+            pass.draw_indexed(ranges.arrows.clone(), 0, 0..1);
+        }
+        pass.set_pipeline(&self.sky_pipeline);
+        pass.draw(0..3, 0..1);
     }
 
     /// The plain `Rgba8Unorm` view of the colour target (sRGB-encoded bytes), to register with
@@ -359,4 +439,24 @@ impl SceneRenderer {
 fn clamp_size(device: &wgpu::Device, width: u32, height: u32) -> (u32, u32) {
     let max = device.limits().max_texture_dimension_2d.max(1);
     (width.clamp(1, max), height.clamp(1, max))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn renderer_can_live_in_a_ui_resource_map() {
+        fn send_sync<T: Send + Sync + 'static>() {}
+        send_sync::<SceneRenderer>();
+    }
+
+    #[test]
+    fn sea_mesh_is_closed_and_reaches_the_rim() {
+        let (v, i) = sea_mesh();
+        assert!(i.iter().all(|&k| (k as usize) < v.len()));
+        let rim = v.iter().map(|p| p[0].hypot(p[1])).fold(0.0f32, f32::max);
+        assert!((rim - 1.0).abs() < 1e-6);
+        assert_eq!(i.len() % 3, 0);
+    }
 }

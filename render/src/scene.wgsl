@@ -3,13 +3,16 @@
 // Render axes: x east, y up, z south, positions relative to the camera eye (metres).
 // Depth is reversed: 1 at the near plane, 0 at infinity (or the orthographic far plane).
 //
-// * vs_sea / fs_sea: one full-screen triangle. Each pixel's view ray is intersected with the sea
-//   plane y = -eye_height; hits are shaded as water (ripple normals, Fresnel reflection of the
-//   sky, sun glint, distance fog) and write their true depth, so hull parts below the waterline
-//   are hidden by the sea. Misses are sky (gradient and sun halo) at depth 0.
+// Drawing order: meshes, sea, hidden arrows, sky.
 // * vs_mesh / fs_mesh: lit triangles (hulls, towline, arrows, tracks, lights): ambient + sun,
 //   emissive fraction in the colour alpha, distance fog.
-// * fs_ghost: the same triangles drawn faintly where they are hidden (arrows through hulls).
+// * vs_sea / fs_sea: the sea plane y = -eye_height, a polar mesh under the eye reaching past the
+//   fog. Drawn after the meshes with the depth test, so it covers hull parts below the
+//   waterline and is not shaded where a hull stands in front. Water shading: ripple normals,
+//   Fresnel reflection of the sky gradient, sun glint, distance fog.
+// * fs_ghost: the arrows again, faintly, where they are hidden (inside hulls or under water).
+// * vs_sky / fs_sky: one full-screen triangle at depth 0 where nothing else was drawn: sky
+//   gradient with the sun's halo and disc.
 
 struct Globals {
     view_proj: mat4x4<f32>,
@@ -31,12 +34,16 @@ struct Globals {
     sky_horizon: vec4<f32>,
     // rgb: deep water; w: ripple slope
     sea: vec4<f32>,
-    // xy: eye position (render x, z) modulo the ripple period (m); z: 1 to encode sRGB in the
-    // shader (target without an sRGB view); w: unused
+    // xy: eye position (render x, z) modulo the ripple period (m); z: sea mesh radius (m);
+    // w: unused
     misc: vec4<f32>,
 }
 
 @group(0) @binding(0) var<uniform> g: Globals;
+
+// 1 to encode sRGB in the shader (a target without an sRGB view); fixed per pipeline, so the
+// unused branch compiles away.
+override ENCODE_SRGB: f32 = 0.0;
 
 fn linear_to_srgb(c: vec3<f32>) -> vec3<f32> {
     let lo = c * 12.92;
@@ -46,15 +53,17 @@ fn linear_to_srgb(c: vec3<f32>) -> vec3<f32> {
 
 fn finish(c: vec3<f32>, alpha: f32) -> vec4<f32> {
     let cc = clamp(c, vec3<f32>(0.0), vec3<f32>(1.0));
-    if (g.misc.z > 0.5) {
+    if (ENCODE_SRGB > 0.5) {
         return vec4<f32>(linear_to_srgb(cc), alpha);
     }
     return vec4<f32>(cc, alpha);
 }
 
 fn fog(c: vec3<f32>, dist: f32) -> vec3<f32> {
+    // 1 - exp(-x) with x = (d·density)², through a cheap rational approximation of exp(-x)
     let d = dist * g.ambient.w;
-    let f = 1.0 - exp(-d * d);
+    let x = d * d;
+    let f = 1.0 - 1.0 / (1.0 + x * (1.0 + x * (0.5 + x * (1.0 / 6.0))));
     return mix(c, g.sky_horizon.rgb, f);
 }
 
@@ -84,98 +93,97 @@ fn sky(dir: vec3<f32>) -> vec3<f32> {
     return sky_gradient(dir) + g.sun_colour.rgb * (g.sun_dir.w * (0.3 * s16 + 0.9 * disc));
 }
 
-// ---------------------------------------------------------------- sea and sky
+// ---------------------------------------------------------------- sky
 
-struct FullscreenOut {
+struct SkyOut {
     @builtin(position) pos: vec4<f32>,
     @location(0) ndc: vec2<f32>,
 }
 
+// One full-screen triangle at depth 0 (infinity), drawn last where nothing else was drawn.
 @vertex
-fn vs_sea(@builtin(vertex_index) vi: u32) -> FullscreenOut {
+fn vs_sky(@builtin(vertex_index) vi: u32) -> SkyOut {
     let uv = vec2<f32>(f32((vi << 1u) & 2u), f32(vi & 2u));
     let ndc = uv * 2.0 - vec2<f32>(1.0);
-    var out: FullscreenOut;
+    var out: SkyOut;
     out.pos = vec4<f32>(ndc, 0.0, 1.0);
     out.ndc = ndc;
     return out;
 }
 
-struct SeaOut {
-    @location(0) colour: vec4<f32>,
-    @builtin(frag_depth) depth: f32,
+@fragment
+fn fs_sky(in: SkyOut) -> @location(0) vec4<f32> {
+    var dir = g.cam_fwd.xyz;
+    if (g.cam_fwd.w < 0.5) {
+        dir = normalize(g.cam_fwd.xyz + g.cam_right.xyz * (in.ndc.x * g.cam_right.w)
+            + g.cam_up.xyz * (in.ndc.y * g.cam_up.w));
+    }
+    return finish(sky(dir), 1.0);
 }
 
-// Ripple components, precomputed: xy = wave vector (rad/m) with integer wave numbers over a
-// 2048 m period (so the pattern can follow an eye position taken modulo the period),
-// z = angular frequency sqrt(g k) (rad/s), w = wavelength (m); and the slope amplitude along
-// the wave direction.
-const N_WAVES: u32 = 5u;
+// ---------------------------------------------------------------- sea
 
+// The sea is a polar mesh on the plane y = -eye_height, centred under the eye, of radius
+// misc.z (beyond the fog's reach, so its rim meets the sky's horizon colour seamlessly).
+
+struct SeaVaryings {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) rel: vec3<f32>,
+}
+
+@vertex
+fn vs_sea(@location(0) unit: vec2<f32>) -> SeaVaryings {
+    let rel = vec3<f32>(unit.x * g.misc.z, -g.sky_zenith.w, unit.y * g.misc.z);
+    var out: SeaVaryings;
+    out.clip = g.view_proj * vec4<f32>(rel, 1.0);
+    out.rel = rel;
+    return out;
+}
+
+// One ripple component: wave vector k (rad/m), angular frequency omega = sqrt(g |k|) (rad/s),
+// wavelength (m) and slope amplitude along the wave direction (a vector). The wave numbers are
+// integers over a 2048 m period, so the pattern can follow an eye position taken modulo it.
+// A component fades out once it is shorter than a few pixel footprints (no shimmer).
+fn ripple(p: vec2<f32>, t: f32, inv_footprint: f32, k: vec2<f32>, omega: f32, lambda: f32, slope: vec2<f32>) -> vec2<f32> {
+    let fade = clamp((lambda * inv_footprint - 3.0) * (1.0 / 6.0), 0.0, 1.0);
+    return slope * (fade * cheap_cos(dot(k, p) - omega * t));
+}
+
+// Parabolic approximation of cos(x) (within 6 %), far cheaper than cos on a software rasteriser.
+fn cheap_cos(x: f32) -> f32 {
+    let u = fract(x * 0.15915494 + 0.25) - 0.5;
+    return -8.0 * u * (1.0 - 2.0 * abs(u));
+}
+
+// Gradient of the ripple height field at p (m); written out (no arrays, no loop), which keeps
+// it cheap on software rasterisers.
 fn ripple_gradient(p: vec2<f32>, t: f32, inv_footprint: f32) -> vec2<f32> {
-    var waves = array<vec4<f32>, 5>(
-        vec4<f32>(0.12579, 0.05216, 1.15578, 46.1),
-        vec4<f32>(-0.08897, 0.25464, 1.62669, 23.3),
-        vec4<f32>(0.29759, 0.09511, 1.75067, 20.1),
-        vec4<f32>(-0.16260, 0.36816, 1.98700, 15.6),
-        vec4<f32>(0.49087, -0.21476, 2.29263, 11.7),
-    );
-    var slopes = array<vec2<f32>, 5>(
-        vec2<f32>(0.8314, 0.3447),
-        vec2<f32>(-0.2639, 0.7552),
-        vec2<f32>(0.6668, 0.2131),
-        vec2<f32>(-0.2424, 0.5489),
-        vec2<f32>(0.4581, -0.2004),
-    );
-    var grad = vec2<f32>(0.0);
-    for (var i = 0u; i < N_WAVES; i = i + 1u) {
-        let w = waves[i];
-        let fade = clamp((w.w * inv_footprint - 3.0) * (1.0 / 6.0), 0.0, 1.0);
-        grad += slopes[i] * (fade * cos(dot(w.xy, p) - w.z * t));
-    }
+    var grad = ripple(p, t, inv_footprint, vec2<f32>(0.12579, 0.05216), 1.15578, 46.1, vec2<f32>(0.8314, 0.3447));
+    grad += ripple(p, t, inv_footprint, vec2<f32>(-0.08897, 0.25464), 1.62669, 23.3, vec2<f32>(-0.2639, 0.7552));
+    grad += ripple(p, t, inv_footprint, vec2<f32>(-0.16260, 0.36816), 1.98700, 15.6, vec2<f32>(-0.3232, 0.7318));
+    grad += ripple(p, t, inv_footprint, vec2<f32>(0.49087, -0.21476), 2.29263, 11.7, vec2<f32>(0.4581, -0.2004));
     return grad * g.sea.w;
 }
 
 @fragment
-fn fs_sea(in: FullscreenOut) -> SeaOut {
-    var origin = vec3<f32>(0.0);
-    var dir: vec3<f32>;
+fn fs_sea(in: SeaVaryings) -> @location(0) vec4<f32> {
     let ortho = g.cam_fwd.w > 0.5;
-    if (ortho) {
-        origin = g.cam_right.xyz * (in.ndc.x * g.cam_right.w) + g.cam_up.xyz * (in.ndc.y * g.cam_up.w);
-        dir = g.cam_fwd.xyz;
-    } else {
-        dir = normalize(g.cam_fwd.xyz + g.cam_right.xyz * (in.ndc.x * g.cam_right.w)
-            + g.cam_up.xyz * (in.ndc.y * g.cam_up.w));
-    }
     let h = g.sky_zenith.w;
-    var t = -1.0;
-    if (abs(dir.y) > 1e-7) {
-        t = (-h - origin.y) / dir.y;
-    }
-    var out: SeaOut;
-    if (t <= 0.0) {
-        out.colour = finish(sky(dir), 1.0);
-        out.depth = 0.0;
-        return out;
-    }
-    let hit = origin + dir * t;
-    let clip = g.view_proj * vec4<f32>(hit, 1.0);
-    out.depth = clamp(clip.z / clip.w, 0.0, 1.0);
-
-    let dist = length(hit - origin);
+    var dir = g.cam_fwd.xyz;
+    var dist = abs(h);
     var footprint = g.sun_colour.w;
     if (!ortho) {
+        dist = length(in.rel);
+        dir = in.rel / dist;
         footprint = dist * g.sun_colour.w / max(abs(dir.y), 0.08);
     }
-    let p = hit.xz + g.misc.xy;
-    let grad = vec2<f32>(0.0);
+    let p = in.rel.xz + g.misc.xy;
+    let grad = ripple_gradient(p, g.sky_horizon.w, 1.0 / footprint) * (1.0 / (1.0 + dist * (1.0 / 800.0)));
     var n = normalize(vec3<f32>(-grad.x, 1.0, -grad.y));
     if (h < 0.0) {
         n = -n;
     }
-    let v = -dir;
-    let ndv = clamp(dot(n, v), 0.0, 1.0);
+    let ndv = clamp(-dot(n, dir), 0.0, 1.0);
     let fresnel = 0.02 + 0.98 * pow5(1.0 - ndv);
     var refl = reflect(dir, n);
     refl.y = abs(refl.y);
@@ -188,8 +196,7 @@ fn fs_sea(in: FullscreenOut) -> SeaOut {
     if (!ortho) {
         c = fog(c, dist);
     }
-    out.colour = finish(c, 1.0);
-    return out;
+    return finish(c, 1.0);
 }
 
 // ---------------------------------------------------------------- meshes

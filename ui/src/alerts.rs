@@ -72,7 +72,7 @@ pub fn derive_alerts(view: &ConsoleView) -> Vec<Alert> {
         alerts.push(Alert::new(AlertLevel::Caution, format!("RUNNING SLOW ×{ratio:.1}")));
     }
     // Stable sort: most urgent first, the order above within a level.
-    alerts.sort_by(|a, b| b.level.cmp(&a.level));
+    alerts.sort_by_key(|a| std::cmp::Reverse(a.level));
     alerts
 }
 

@@ -186,11 +186,7 @@ impl Palette {
 
     /// Text colour that reads on a fill of the given alert colour.
     pub fn on_level(&self, level: AlertLevel) -> Color32 {
-        match (level, self.dark) {
-            (AlertLevel::Alarm, _) => Color32::WHITE,
-            (_, true) => rgb(0, 0, 0),
-            (_, false) => rgb(0, 0, 0),
-        }
+        if level == AlertLevel::Alarm { Color32::WHITE } else { Color32::BLACK }
     }
 
     /// Colour of an optional alert level: the enhanced colour when `None`.

@@ -196,11 +196,8 @@ impl Trends {
             *self = Self::default();
         }
         let cut = s.t_s - window_s;
-        let mut series: Vec<(&mut Vec<[f64; 2]>, f64)> = vec![
-            (&mut self.tension_t, s.tension_t),
-            (&mut self.steering_t, s.steering_t),
-            (&mut self.braking_t, s.braking_t),
-        ];
+        let mut series: Vec<(&mut Vec<[f64; 2]>, f64)> =
+            vec![(&mut self.tension_t, s.tension_t), (&mut self.steering_t, s.steering_t), (&mut self.braking_t, s.braking_t)];
         let [rpm0, rpm1] = &mut self.engine_rpm;
         let [load0, load1] = &mut self.engine_load_pct;
         series.push((rpm0, s.engine_rpm[0]));

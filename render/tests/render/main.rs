@@ -4,13 +4,16 @@
 //! Example images are written to `$TUGSIM_RENDER_OUT`, or `render-dev` in the system temporary
 //! directory.
 
+// A test binary: functions outside #[test] may unwrap too.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
 use std::path::PathBuf;
 use std::sync::Mutex;
 use std::time::Instant;
 
 use tugsim_render::{
-    Arrow, Camera, HeadlessRenderer, HullShape, RenderError, SceneFrame, Towline, Track, VesselInstance,
-    project_to_pixel, render_to_png, render_to_rgba, tension_colour,
+    Arrow, Camera, HeadlessRenderer, HullShape, RenderError, SceneFrame, Towline, Track, VesselInstance, project_to_pixel, render_to_png,
+    render_to_rgba, tension_colour,
 };
 
 /// Tests share the two CPU cores; rendering one at a time keeps the timings meaningful.
@@ -34,10 +37,7 @@ fn headless(width: u32, height: u32) -> Option<HeadlessRenderer> {
     match HeadlessRenderer::new(width, height) {
         Ok(r) => {
             let info = r.adapter_info();
-            println!(
-                "adapter: {} ({:?}, {:?}, driver {} {})",
-                info.name, info.backend, info.device_type, info.driver, info.driver_info
-            );
+            println!("adapter: {} ({:?}, {:?}, driver {} {})", info.name, info.backend, info.device_type, info.driver, info.driver_info);
             Some(r)
         }
         Err(RenderError::NoAdapter(why)) => {
@@ -49,19 +49,13 @@ fn headless(width: u32, height: u32) -> Option<HeadlessRenderer> {
 }
 
 fn out_dir() -> PathBuf {
-    let dir = std::env::var_os("TUGSIM_RENDER_OUT")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| std::env::temp_dir().join("render-dev"));
+    let dir = std::env::var_os("TUGSIM_RENDER_OUT").map(PathBuf::from).unwrap_or_else(|| std::env::temp_dir().join("render-dev"));
     std::fs::create_dir_all(&dir).unwrap();
     dir
 }
 
 fn tug_position() -> [f64; 3] {
-    [
-        TANKER_POS[0] + FAIRLEAD[0] - LINE_LENGTH_M - STAPLE[0],
-        TANKER_POS[1],
-        0.0,
-    ]
+    [TANKER_POS[0] + FAIRLEAD[0] - LINE_LENGTH_M - STAPLE[0], TANKER_POS[1], 0.0]
 }
 
 fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
@@ -90,44 +84,15 @@ fn escort_frame(camera: Camera, tension: f32) -> SceneFrame {
     let staple = add(tug, STAPLE);
     SceneFrame {
         vessels: vec![
-            VesselInstance {
-                shape: HullShape::kvlcc2(),
-                position_ned_m: TANKER_POS,
-                euler_rad: [0.0, 0.0, 0.0],
-                colour: TANKER_COLOUR,
-            },
-            VesselInstance {
-                shape: HullShape::escort_tug(),
-                position_ned_m: tug,
-                euler_rad: [0.0, 0.0, 0.0],
-                colour: TUG_COLOUR,
-            },
+            VesselInstance { shape: HullShape::kvlcc2(), position_ned_m: TANKER_POS, euler_rad: [0.0, 0.0, 0.0], colour: TANKER_COLOUR },
+            VesselInstance { shape: HullShape::escort_tug(), position_ned_m: tug, euler_rad: [0.0, 0.0, 0.0], colour: TUG_COLOUR },
         ],
-        towline: Some(Towline {
-            points_ned_m: sagging_line(staple, fairlead, 1.5, 24),
-            tension_fraction: tension,
-        }),
+        towline: Some(Towline { points_ned_m: sagging_line(staple, fairlead, 1.5, 24), tension_fraction: tension }),
         arrows: vec![
-            Arrow {
-                origin_ned_m: fairlead,
-                vector_ned_m: [-35.0, 0.0, 0.0],
-                colour: [1.0, 0.85, 0.1],
-            },
-            Arrow {
-                origin_ned_m: add(tug, [-11.0, -3.2, -2.0]),
-                vector_ned_m: [12.0, -4.0, 0.0],
-                colour: [0.1, 0.8, 1.0],
-            },
-            Arrow {
-                origin_ned_m: add(tug, [-11.0, 3.2, -2.0]),
-                vector_ned_m: [12.0, 4.0, 0.0],
-                colour: [0.1, 0.8, 1.0],
-            },
-            Arrow {
-                origin_ned_m: add(tug, [0.0, 0.0, -8.0]),
-                vector_ned_m: [0.0, 14.0, 0.0],
-                colour: [0.9, 0.25, 0.9],
-            },
+            Arrow { origin_ned_m: fairlead, vector_ned_m: [-35.0, 0.0, 0.0], colour: [1.0, 0.85, 0.1] },
+            Arrow { origin_ned_m: add(tug, [-11.0, -3.2, -2.0]), vector_ned_m: [12.0, -4.0, 0.0], colour: [0.1, 0.8, 1.0] },
+            Arrow { origin_ned_m: add(tug, [-11.0, 3.2, -2.0]), vector_ned_m: [12.0, 4.0, 0.0], colour: [0.1, 0.8, 1.0] },
+            Arrow { origin_ned_m: add(tug, [0.0, 0.0, -8.0]), vector_ned_m: [0.0, 14.0, 0.0], colour: [0.9, 0.25, 0.9] },
         ],
         tracks: vec![
             Track {
@@ -151,13 +116,7 @@ fn escort_frame(camera: Camera, tension: f32) -> SceneFrame {
 }
 
 fn sea_only(frame: &SceneFrame) -> SceneFrame {
-    SceneFrame {
-        vessels: vec![],
-        towline: None,
-        arrows: vec![],
-        tracks: vec![],
-        ..frame.clone()
-    }
+    SceneFrame { vessels: vec![], towline: None, arrows: vec![], tracks: vec![], ..frame.clone() }
 }
 
 fn pixel(rgba: &[u8], width: u32, p: [f64; 2]) -> [i32; 3] {
@@ -171,11 +130,7 @@ fn diff(a: [i32; 3], b: [i32; 3]) -> i32 {
 }
 
 fn top_down(centre: [f64; 3], span_m: f64) -> Camera {
-    Camera::TopDown {
-        centre_ned_m: centre,
-        span_m,
-        heading_up: None,
-    }
+    Camera::TopDown { centre_ned_m: centre, span_m, heading_up: None }
 }
 
 #[test]
@@ -210,18 +165,12 @@ fn top_down_hulls_and_towline_are_where_the_projection_says() {
     // north-up plan view: 1 m per pixel here (480 m over 480 px), east to the right
     let expected = |p: [f64; 3]| {
         let mpp = span / f64::from(h);
-        [
-            f64::from(w) / 2.0 + (p[1] - centre[1]) / mpp,
-            f64::from(h) / 2.0 - (p[0] - centre[0]) / mpp,
-        ]
+        [f64::from(w) / 2.0 + (p[1] - centre[1]) / mpp, f64::from(h) / 2.0 - (p[0] - centre[0]) / mpp]
     };
     let check_projection = |p: [f64; 3]| {
         let got = project_to_pixel(&frame.camera, w, h, p).unwrap();
         let want = expected(p);
-        assert!(
-            (got[0] - want[0]).abs() < 1e-6 && (got[1] - want[1]).abs() < 1e-6,
-            "projection of {p:?}: {got:?} vs {want:?}"
-        );
+        assert!((got[0] - want[0]).abs() < 1e-6 && (got[1] - want[1]).abs() < 1e-6, "projection of {p:?}: {got:?} vs {want:?}");
         got
     };
 
@@ -281,18 +230,8 @@ fn towline_colour_follows_tension() {
 fn beam_view(roll_rad: f64, colour: [f32; 3]) -> SceneFrame {
     let tug = [0.0, 0.0, 0.0];
     SceneFrame {
-        vessels: vec![VesselInstance {
-            shape: HullShape::escort_tug(),
-            position_ned_m: tug,
-            euler_rad: [roll_rad, 0.0, 0.0],
-            colour,
-        }],
-        camera: Camera::Chase {
-            target_ned_m: [0.0, 0.0, -1.0],
-            heading_rad: std::f64::consts::FRAC_PI_2,
-            distance_m: 60.0,
-            height_m: 5.0,
-        },
+        vessels: vec![VesselInstance { shape: HullShape::escort_tug(), position_ned_m: tug, euler_rad: [roll_rad, 0.0, 0.0], colour }],
+        camera: Camera::Chase { target_ned_m: [0.0, 0.0, -1.0], heading_rad: std::f64::consts::FRAC_PI_2, distance_m: 60.0, height_m: 5.0 },
         ..Default::default()
     }
 }
@@ -343,15 +282,8 @@ fn tug_deck_is_in_front_of_the_sea_in_a_chase_view() {
     let (w, h) = (640u32, 360u32);
     let Some(mut r) = headless(w, h) else { return };
     let tug = tug_position();
-    let frame = escort_frame(
-        Camera::Chase {
-            target_ned_m: add(tug, [10.0, 0.0, 0.0]),
-            heading_rad: 0.0,
-            distance_m: 70.0,
-            height_m: 25.0,
-        },
-        0.8,
-    );
+    let frame =
+        escort_frame(Camera::Chase { target_ned_m: add(tug, [10.0, 0.0, 0.0]), heading_rad: 0.0, distance_m: 70.0, height_m: 25.0 }, 0.8);
     let image = r.render_rgba(&frame).unwrap();
     let sea = r.render_rgba(&sea_only(&frame)).unwrap();
     // aft main deck of the tug, starboard of the centreline, away from the arrows
@@ -373,15 +305,11 @@ fn night_is_dark_with_lights() {
     let _g = lock();
     let (w, h) = (320u32, 180u32);
     let Some(mut r) = headless(w, h) else { return };
-    let cam = Camera::Orbit {
-        target_ned_m: tug_position(),
-        azimuth_rad: 200f64.to_radians(),
-        elevation_rad: 0.25,
-        distance_m: 90.0,
-    };
+    let cam = Camera::Orbit { target_ned_m: tug_position(), azimuth_rad: 200f64.to_radians(), elevation_rad: 0.25, distance_m: 90.0 };
     let day = escort_frame(cam, 0.5);
     let night = SceneFrame { night: true, ..day.clone() };
-    let mean = |img: &[u8]| img.chunks(4).map(|p| u64::from(p[0]) + u64::from(p[1]) + u64::from(p[2])).sum::<u64>() / (img.len() as u64 / 4);
+    let mean =
+        |img: &[u8]| img.chunks(4).map(|p| u64::from(p[0]) + u64::from(p[1]) + u64::from(p[2])).sum::<u64>() / (img.len() as u64 / 4);
     let day_img = r.render_rgba(&day).unwrap();
     let night_img = r.render_rgba(&night).unwrap();
     let (d, n) = (mean(&day_img), mean(&night_img));
@@ -396,15 +324,7 @@ fn night_is_dark_with_lights() {
 fn renders_are_deterministic() {
     let _g = lock();
     let Some(mut r) = headless(320, 240) else { return };
-    let frame = escort_frame(
-        Camera::Orbit {
-            target_ned_m: TANKER_POS,
-            azimuth_rad: 3.6,
-            elevation_rad: 0.3,
-            distance_m: 500.0,
-        },
-        0.6,
-    );
+    let frame = escort_frame(Camera::Orbit { target_ned_m: TANKER_POS, azimuth_rad: 3.6, elevation_rad: 0.3, distance_m: 500.0 }, 0.6);
     let a = r.render_rgba(&frame).unwrap();
     let b = r.render_rgba(&frame).unwrap();
     assert!(a == b, "two renders on one device differ");
@@ -431,15 +351,8 @@ fn bench_60_frames_1280x720() {
     let _g = lock();
     let Some(mut r) = headless(1280, 720) else { return };
     let tug = tug_position();
-    let mut frame = escort_frame(
-        Camera::Chase {
-            target_ned_m: add(tug, [60.0, 0.0, 0.0]),
-            heading_rad: 0.0,
-            distance_m: 140.0,
-            height_m: 35.0,
-        },
-        0.5,
-    );
+    let mut frame =
+        escort_frame(Camera::Chase { target_ned_m: add(tug, [60.0, 0.0, 0.0]), heading_rad: 0.0, distance_m: 140.0, height_m: 35.0 }, 0.5);
     r.render(&frame).unwrap(); // warm-up: pipelines, buffers, hull meshes
     let start = Instant::now();
     for i in 0..60 {
@@ -447,12 +360,7 @@ fn bench_60_frames_1280x720() {
         r.render(&frame).unwrap();
     }
     let s = start.elapsed().as_secs_f64();
-    println!(
-        "1280x720 chase view on {}: 60 frames in {:.2} s = {:.1} fps",
-        r.adapter_info().name,
-        s,
-        60.0 / s
-    );
+    println!("1280x720 chase view on {}: 60 frames in {:.2} s = {:.1} fps", r.adapter_info().name, s, 60.0 / s);
 }
 
 #[test]
@@ -465,15 +373,11 @@ fn example_images() {
     let views = [
         (
             "chase.png",
-            Camera::Chase {
-                target_ned_m: add(tug, [60.0, 0.0, 0.0]),
-                heading_rad: 0.0,
-                distance_m: 140.0,
-                height_m: 35.0,
-            },
+            Camera::Chase { target_ned_m: add(tug, [60.0, 0.0, 0.0]), heading_rad: 0.0, distance_m: 140.0, height_m: 35.0 },
             false,
         ),
         ("top_down.png", top_down([TANKER_POS[0] - 120.0, TANKER_POS[1], 0.0], 420.0), false),
+        ("top_down_tug.png", Camera::TopDown { centre_ned_m: add(tug, [8.0, 0.0, 0.0]), span_m: 60.0, heading_up: Some(0.5) }, false),
         (
             "orbit_quarter.png",
             Camera::Orbit {
@@ -495,21 +399,33 @@ fn example_images() {
             false,
         ),
         (
-            "wheelhouse.png",
-            Camera::Wheelhouse {
-                eye_ned_m: add(tug, [2.0, 0.0, -8.0]),
-                look_at_ned_m: add(TANKER_POS, [-120.0, 0.0, -10.0]),
+            "tanker_bow.png",
+            Camera::Orbit {
+                target_ned_m: add(TANKER_POS, [120.0, 0.0, -10.0]),
+                azimuth_rad: 35f64.to_radians(),
+                elevation_rad: 0.12,
+                distance_m: 170.0,
             },
             false,
         ),
         (
-            "night_chase.png",
-            Camera::Chase {
-                target_ned_m: add(tug, [60.0, 0.0, 0.0]),
-                heading_rad: 0.3,
-                distance_m: 150.0,
-                height_m: 30.0,
+            "tug_fore.png",
+            Camera::Orbit {
+                target_ned_m: add(tug, [6.0, 0.0, -3.0]),
+                azimuth_rad: 50f64.to_radians(),
+                elevation_rad: 0.35,
+                distance_m: 34.0,
             },
+            false,
+        ),
+        (
+            "wheelhouse.png",
+            Camera::Wheelhouse { eye_ned_m: add(tug, [3.6, 0.0, -7.3]), look_at_ned_m: add(TANKER_POS, [-120.0, 0.0, -10.0]) },
+            false,
+        ),
+        (
+            "night_chase.png",
+            Camera::Chase { target_ned_m: add(tug, [60.0, 0.0, 0.0]), heading_rad: 0.3, distance_m: 150.0, height_m: 30.0 },
             true,
         ),
     ];
@@ -520,34 +436,5 @@ fn example_images() {
         let path = dir.join(name);
         tugsim_render::write_png(&path, w, h, &rgba).unwrap();
         println!("wrote {}", path.display());
-    }
-}
-
-#[test]
-fn zz_profile() {
-    let _g = lock();
-    let Some(mut r) = headless(1280, 720) else { return };
-    let tug = tug_position();
-    let frame = escort_frame(
-        Camera::Chase {
-            target_ned_m: add(tug, [60.0, 0.0, 0.0]),
-            heading_rad: 0.0,
-            distance_m: 140.0,
-            height_m: 35.0,
-        },
-        0.5,
-    );
-    let sea = sea_only(&frame);
-    let mut sky = sea.clone();
-    sky.camera = Camera::Wheelhouse { eye_ned_m: [0.0, 0.0, -10.0], look_at_ned_m: [0.0, 0.0, -1000.0] };
-    let vessels_only = SceneFrame { towline: None, arrows: vec![], tracks: vec![], ..frame.clone() };
-    let tanker_only = SceneFrame { vessels: vec![frame.vessels[0].clone()], ..vessels_only.clone() };
-    let tug_only = SceneFrame { vessels: vec![frame.vessels[1].clone()], ..vessels_only.clone() };
-    let overlays = SceneFrame { vessels: vec![], ..frame.clone() };
-    for (name, f) in [("full", &frame), ("sea", &sea), ("sky", &sky), ("vessels", &vessels_only), ("tanker", &tanker_only), ("tug", &tug_only), ("overlays", &overlays), ("full", &frame)] {
-        r.render(f).unwrap();
-        let start = Instant::now();
-        for _ in 0..30 { r.render(f).unwrap(); }
-        println!("{name}: {:.2} ms", start.elapsed().as_secs_f64() * 1000.0 / 30.0);
     }
 }

@@ -1,0 +1,158 @@
+//! Instructor station: trigger faults now or at a set sim time, restore them, and read the event
+//! log. Faults: tanker propulsion failure (shaft locked or windmilling), tanker steering failure
+//! (rudder jam), loss of tug engine 1 or 2, winch brake failure, towline break.
+//!
+//! The station returns `(at sim time, command)` pairs (`None` = now) with `Command::Fail` /
+//! `Command::Restore` addressed to the vessel and line names of the view; the trainer stamps and
+//! sends them. Each button's text is its accessibility label.
+
+use egui::{Color32, RichText, Ui};
+use tugsim_sim::command::{Command, Fault};
+use tugsim_sim::tanker::ShaftFailureMode;
+
+use crate::instruments::clock::format_sim_time;
+use crate::palette::{Palette, mix};
+use crate::state::InstructorState;
+use crate::view::ConsoleView;
+
+/// A fault row of the station.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FaultKind {
+    /// Tanker propulsion failure.
+    TankerPropulsion,
+    /// Tanker steering failure.
+    TankerSteering,
+    /// Tug engine 1 (port) loss.
+    TugEngine1,
+    /// Tug engine 2 (starboard) loss.
+    TugEngine2,
+    /// Winch brake failure.
+    WinchBrake,
+    /// Towline break.
+    TowlineBreak,
+}
+
+impl FaultKind {
+    /// All rows, in station order.
+    pub const ALL: [FaultKind; 6] = [
+        FaultKind::TankerPropulsion,
+        FaultKind::TankerSteering,
+        FaultKind::TugEngine1,
+        FaultKind::TugEngine2,
+        FaultKind::WinchBrake,
+        FaultKind::TowlineBreak,
+    ];
+
+    /// Text (and accessibility label) of the trigger button.
+    pub fn fail_label(self) -> &'static str {
+        match self {
+            FaultKind::TankerPropulsion => "Tanker propulsion failure",
+            FaultKind::TankerSteering => "Tanker steering failure",
+            FaultKind::TugEngine1 => "Tug engine 1 loss",
+            FaultKind::TugEngine2 => "Tug engine 2 loss",
+            FaultKind::WinchBrake => "Winch brake failure",
+            FaultKind::TowlineBreak => "Towline break",
+        }
+    }
+
+    /// Text (and accessibility label) of the restore button.
+    pub fn restore_label(self) -> &'static str {
+        match self {
+            FaultKind::TankerPropulsion => "Restore tanker propulsion",
+            FaultKind::TankerSteering => "Restore tanker steering",
+            FaultKind::TugEngine1 => "Restore tug engine 1",
+            FaultKind::TugEngine2 => "Restore tug engine 2",
+            FaultKind::WinchBrake => "Restore winch brake",
+            FaultKind::TowlineBreak => "Restore towline",
+        }
+    }
+
+    /// The model's fault for this row.
+    pub fn fault(self, view: &ConsoleView, mode: ShaftFailureMode) -> Fault {
+        match self {
+            FaultKind::TankerPropulsion => Fault::TankerPropulsion { vessel: view.tanker_name.clone(), mode },
+            FaultKind::TankerSteering => Fault::TankerSteering { vessel: view.tanker_name.clone() },
+            FaultKind::TugEngine1 => Fault::TugEngine { vessel: view.tug_name.clone(), unit: 0 },
+            FaultKind::TugEngine2 => Fault::TugEngine { vessel: view.tug_name.clone(), unit: 1 },
+            FaultKind::WinchBrake => Fault::WinchBrake { line: view.line_name.clone() },
+            FaultKind::TowlineBreak => Fault::TowlineBreak { line: view.line_name.clone() },
+        }
+    }
+}
+
+/// Paints the station; returns the commands to send, each with the sim time to apply it at
+/// (`None` = now).
+pub fn instructor_ui(ui: &mut Ui, view: &ConsoleView, state: &mut InstructorState, pal: &Palette) -> Vec<(Option<f64>, Command)> {
+    let mut out = Vec::new();
+    ui.horizontal(|ui| {
+        ui.label(RichText::new("INSTRUCTOR STATION").strong().color(pal.regular));
+        ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+            ui.label(RichText::new(format_sim_time(view.sim_time_s)).monospace().color(pal.enhanced));
+            ui.label(RichText::new("SIM").small().color(pal.dim));
+        });
+    });
+    ui.separator();
+
+    ui.label(RichText::new("WHEN").small().color(pal.dim));
+    ui.horizontal(|ui| {
+        ui.radio_value(&mut state.at_time, false, "Now");
+        ui.radio_value(&mut state.at_time, true, "At sim time");
+        let label = ui.label(RichText::new("t =").color(pal.dim));
+        ui.add_enabled(state.at_time, egui::DragValue::new(&mut state.at_time_s).range(0.0..=1.0e6).speed(1.0).suffix(" s"))
+            .labelled_by(label.id);
+    });
+    if state.at_time {
+        let dt = state.at_time_s - view.sim_time_s;
+        let note = if dt > 0.0 {
+            format!("at {} (in {:.0} s)", format_sim_time(state.at_time_s), dt)
+        } else {
+            "that time has passed: the fault applies at once".to_string()
+        };
+        ui.label(RichText::new(note).small().color(pal.dim));
+    }
+    ui.add_space(4.0);
+
+    ui.label(RichText::new("TANKER SHAFT AFTER PROPULSION FAILURE").small().color(pal.dim));
+    ui.horizontal(|ui| {
+        ui.radio_value(&mut state.propulsion_mode, ShaftFailureMode::Locked, "Locked");
+        ui.radio_value(&mut state.propulsion_mode, ShaftFailureMode::Windmilling, "Windmilling");
+    });
+    ui.add_space(4.0);
+
+    ui.label(RichText::new("FAULTS").small().color(pal.dim));
+    let when = if state.at_time { Some(state.at_time_s) } else { None };
+    let fail_fill = mix(pal.surface, pal.warning, 0.35);
+    let fail_text = if pal.dark { Color32::WHITE } else { Color32::BLACK };
+    egui::Grid::new("instructor_faults").num_columns(2).spacing([8.0, 6.0]).show(ui, |ui| {
+        for kind in FaultKind::ALL {
+            let fail =
+                egui::Button::new(RichText::new(kind.fail_label()).color(fail_text)).fill(fail_fill).min_size(egui::vec2(170.0, 24.0));
+            if ui.add(fail).clicked() {
+                out.push((when, Command::Fail { fault: kind.fault(view, state.propulsion_mode) }));
+            }
+            if ui.add(egui::Button::new(kind.restore_label()).min_size(egui::vec2(150.0, 24.0))).clicked() {
+                out.push((when, Command::Restore { fault: kind.fault(view, state.propulsion_mode) }));
+            }
+            ui.end_row();
+        }
+    });
+    ui.add_space(6.0);
+    ui.separator();
+
+    ui.label(RichText::new("EVENT LOG").small().color(pal.dim));
+    egui::ScrollArea::vertical().max_height(ui.available_height().max(60.0)).stick_to_bottom(true).auto_shrink([false, false]).show(
+        ui,
+        |ui| {
+            if view.events.is_empty() {
+                ui.label(RichText::new("no events yet").color(pal.dim));
+            }
+            for (t, text) in &view.events {
+                ui.horizontal(|ui| {
+                    ui.label(RichText::new(format_sim_time(*t)).monospace().color(pal.dim));
+                    ui.label(RichText::new(text).color(pal.regular));
+                });
+            }
+        },
+    );
+    out
+}

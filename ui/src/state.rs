@@ -1,0 +1,79 @@
+//! Console state that lives between frames: palette, overlays, mini-map orientation and the
+//! instructor station's inputs.
+
+use tugsim_sim::tanker::ShaftFailureMode;
+
+use crate::input::{Mapping, UiAction};
+use crate::palette::{Palette, PaletteKind};
+
+/// The instructor station's inputs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct InstructorState {
+    /// Trigger at a set sim time instead of now.
+    pub at_time: bool,
+    /// The set sim time [s].
+    pub at_time_s: f64,
+    /// What the tanker's shaft does after a propulsion failure.
+    pub propulsion_mode: ShaftFailureMode,
+}
+
+impl Default for InstructorState {
+    fn default() -> Self {
+        Self { at_time: false, at_time_s: 60.0, propulsion_mode: ShaftFailureMode::Locked }
+    }
+}
+
+/// Console state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct UiState {
+    /// Palette in use.
+    pub palette: PaletteKind,
+    /// Help overlay shown.
+    pub show_help: bool,
+    /// Instructor station shown.
+    pub show_instructor: bool,
+    /// Mini-map north-up (true) or ship's-head-up.
+    pub map_north_up: bool,
+    /// Instructor inputs.
+    pub instructor: InstructorState,
+    /// The input mapping (the help overlay lists it).
+    pub mapping: Mapping,
+}
+
+impl Default for UiState {
+    fn default() -> Self {
+        Self {
+            palette: PaletteKind::Night,
+            show_help: false,
+            show_instructor: false,
+            map_north_up: true,
+            instructor: InstructorState::default(),
+            mapping: Mapping::default(),
+        }
+    }
+}
+
+impl UiState {
+    /// The palette's colours.
+    pub fn pal(&self) -> Palette {
+        Palette::of(self.palette)
+    }
+
+    /// Applies a console action (help, instructor, palette, map orientation). Returns `false` for
+    /// the actions the trainer handles (camera, pause, time scale, reset, pad mode).
+    pub fn apply(&mut self, action: UiAction) -> bool {
+        match action {
+            UiAction::ToggleHelp => self.show_help = !self.show_help,
+            UiAction::ToggleInstructor => self.show_instructor = !self.show_instructor,
+            UiAction::CyclePalette => self.palette = self.palette.next(),
+            UiAction::ToggleMapOrientation => self.map_north_up = !self.map_north_up,
+            UiAction::CycleCamera
+            | UiAction::TogglePause
+            | UiAction::TimeScaleUp
+            | UiAction::TimeScaleDown
+            | UiAction::Reset
+            | UiAction::SwitchPadMode(_) => return false,
+        }
+        true
+    }
+}

@@ -1,0 +1,257 @@
+//! Rendering with egui_kittest on the software rasterizer: every instrument paints, the console
+//! snapshot at 1280×720, the instructor panel's buttons, the help overlay and the pad diagram.
+
+use egui::{Color32, UiBuilder, Vec2};
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use tugsim_sim::command::{Command, Fault};
+use tugsim_sim::tanker::ShaftFailureMode;
+use tugsim_ui::input::bindings::{key_rows, pad_rows};
+use tugsim_ui::instruments::{self, ClockView};
+use tugsim_ui::{ConsoleOutput, ConsoleView, InstructorState, Mapping, Palette, PaletteKind, UiState};
+
+/// Pixels within `tol` (per channel) of `color`.
+fn count_color(harness: &mut Harness<'_, impl Sized>, color: Color32, tol: i32) -> usize {
+    let image = harness.render().expect("render");
+    image
+        .pixels()
+        .filter(|p| {
+            let [r, g, b, _] = p.0;
+            (i32::from(r) - i32::from(color.r())).abs() <= tol
+                && (i32::from(g) - i32::from(color.g())).abs() <= tol
+                && (i32::from(b) - i32::from(color.b())).abs() <= tol
+        })
+        .count()
+}
+
+/// Renders one instrument on the night palette and checks it painted its enhanced colour and
+/// published its accessibility label.
+fn instrument(name: &str, size: Vec2, label_part: &str, paint: impl FnMut(&mut egui::Ui, &Palette)) {
+    instrument_in(name, size, label_part, Palette::night().enhanced, paint);
+}
+
+fn instrument_in(name: &str, size: Vec2, label_part: &str, color: Color32, mut paint: impl FnMut(&mut egui::Ui, &Palette)) {
+    let pal = Palette::night();
+    let mut harness = Harness::builder().with_size(size).build_ui(move |ui| {
+        ui.style_mut().visuals = pal.visuals();
+        paint(ui, &pal);
+    });
+    harness.run();
+    let n = count_color(&mut harness, color, 6);
+    assert!(n > 30, "{name}: only {n} pixels in the expected colour");
+    let found = harness.query_all_by(|node| node.label().is_some_and(|l| l.contains(label_part))).count();
+    assert!(found >= 1, "{name}: no node labelled with {label_part:?}");
+}
+
+#[test]
+fn every_instrument_renders() {
+    let v = ConsoleView::sample();
+    let size = Vec2::new(320.0, 240.0);
+    instrument("azimuth", size, "PORT azimuth S 35°", |ui, pal| {
+        instruments::azimuth_ui(ui, &v.units[0], pal);
+    });
+    instrument("engine", size, "STBD engine 1690 rpm", |ui, pal| {
+        instruments::engine_ui(ui, &v.units[1], &v.trends.engine_rpm[1], pal);
+    });
+    instrument("winch", size, "winch line out 80 m", |ui, pal| {
+        instruments::winch_ui(ui, &v.winch, pal);
+    });
+    // Above the SWL the gauge reads in the caution colour.
+    instrument_in("tension", size, "towline tension 176 t, 43 % MBL, above SWL", Palette::night().caution, |ui, pal| {
+        instruments::tension_ui(ui, &v.towline, &v.trends.tension_t, pal);
+    });
+    instrument("ship forces", size, "steering 92 t P, braking 150 t", |ui, pal| {
+        instruments::ship_forces_ui(ui, &v.forces, pal);
+    });
+    instrument("attitude", size, "tug heel S 9.5°", |ui, pal| {
+        instruments::attitude_ui(ui, &v.tug, pal);
+    });
+    instrument("ship", size, "ship speed 6.1 kn, heading 005°", |ui, pal| {
+        instruments::ship_ui(ui, &v.ship, pal);
+    });
+    instrument_in("mini-map", size, "plan view, north up", Palette::night().water, |ui, pal| {
+        instruments::minimap_ui(ui, &v.map, pal);
+    });
+    instrument("plots", size, "force plot", |ui, pal| {
+        instruments::plots_ui(ui, &v.trends, v.towline.swl_t, pal);
+    });
+    instrument_in("alert banner", Vec2::new(900.0, 40.0), "TOWLINE 43 % MBL — ABOVE SWL", Palette::night().warning, |ui, pal| {
+        instruments::alert_banner_ui(ui, &v.alerts, pal);
+    });
+    instrument("clock", Vec2::new(600.0, 40.0), "", |ui, pal| {
+        let clock = ClockView { sim_time_s: 742.5, time_scale: 2.0, paused: true, running_slow: Some(0.8) };
+        instruments::clock_ui(ui, &clock, pal);
+    });
+}
+
+#[test]
+fn broken_line_and_failures_render_in_alarm_colours() {
+    let pal = Palette::night();
+    let mut v = ConsoleView::sample();
+    v.towline.broken = true;
+    v.units[0].engine_running = false;
+    v.winch.brake_failed = true;
+    let mut harness = Harness::builder().with_size(Vec2::new(700.0, 240.0)).build_ui(move |ui| {
+        ui.style_mut().visuals = pal.visuals();
+        ui.horizontal(|ui| {
+            instruments::tension_ui(ui, &v.towline, &v.trends.tension_t, &pal);
+            instruments::azimuth_ui(ui, &v.units[0], &pal);
+            instruments::winch_ui(ui, &v.winch, &pal);
+        });
+    });
+    harness.run();
+    assert!(count_color(&mut harness, pal.alarm, 4) > 300, "alarm chips are painted");
+    assert!(harness.query_by_label("towline parted").is_some());
+}
+
+/// The console filling a 1280×720 window.
+fn console_harness<'a>(view: ConsoleView, state: UiState) -> Harness<'a, (UiState, Option<ConsoleOutput>)> {
+    Harness::builder().with_size(Vec2::new(1280.0, 720.0)).build_ui_state(
+        move |ui, (state, out): &mut (UiState, Option<ConsoleOutput>)| {
+            let screen = ui.ctx().content_rect();
+            let mut full = ui.new_child(UiBuilder::new().max_rect(screen));
+            full.set_clip_rect(screen);
+            let o = tugsim_ui::console_ui(&mut full, &view, state);
+            tugsim_ui::scene_placeholder_ui(&full, o.scene_rect, &state.pal());
+            *out = Some(o);
+        },
+        (state, None),
+    )
+}
+
+#[test]
+fn console_snapshot_night() {
+    let mut harness = console_harness(ConsoleView::sample(), UiState::default());
+    harness.run();
+    let out = harness.state().1.clone().expect("output");
+    let free = out.scene_rect;
+    assert!(free.width() > 900.0 && free.height() > 420.0, "3D area {free:?}");
+    assert!(free.left() >= 0.0 && free.top() >= 30.0 && free.right() <= 1280.0 - 290.0 && free.bottom() <= 720.0 - 220.0);
+    assert!(out.commands.is_empty() && out.actions.is_empty());
+    harness.snapshot("console_night");
+}
+
+#[test]
+fn console_snapshot_with_instructor_station() {
+    let state = UiState { show_instructor: true, ..UiState::default() };
+    let mut harness = console_harness(ConsoleView::sample(), state);
+    harness.run();
+    let free = harness.state().1.as_ref().expect("output").scene_rect;
+    assert!(free.left() >= 370.0, "the station takes the left of the 3D area: {free:?}");
+    harness.snapshot("console_instructor");
+}
+
+#[test]
+fn console_applies_every_palette() {
+    for kind in PaletteKind::ALL {
+        let state = UiState { palette: kind, ..UiState::default() };
+        let mut harness = console_harness(ConsoleView::sample(), state);
+        harness.run();
+        let pal = Palette::of(kind);
+        let n = count_color(&mut harness, pal.background, 1);
+        assert!(n > 100_000, "{kind:?}: {n} background pixels");
+    }
+}
+
+#[test]
+fn console_buttons_toggle_overlays_and_return_actions() {
+    let mut harness = console_harness(ConsoleView::sample(), UiState::default());
+    harness.run();
+    harness.get_by_label("HELP F1").click();
+    harness.run();
+    assert!(harness.state().0.show_help);
+    harness.get_by_label("INSTRUCTOR F2").click();
+    harness.run();
+    assert!(harness.state().0.show_instructor);
+    harness.get_by_label("PAUSE").click();
+    harness.step();
+    let actions = harness.state().1.as_ref().expect("output").actions.clone();
+    assert_eq!(actions, vec![tugsim_ui::UiAction::TogglePause]);
+}
+
+#[test]
+fn help_overlay_lists_every_key_and_pad_control() {
+    let state = UiState { show_help: true, ..UiState::default() };
+    let mut harness = console_harness(ConsoleView::sample(), state);
+    harness.run();
+    let m = Mapping::default();
+    let mode = ConsoleView::sample().pad.mode;
+    for row in key_rows(&m).into_iter().chain(pad_rows(&m, mode)) {
+        assert!(harness.query_all_by_label(&row.control).count() >= 1, "help lacks the control {:?}", row.control);
+        assert!(harness.query_all_by_label(&row.action).count() >= 1, "help lacks {:?}", row.action);
+    }
+}
+
+type Sent = Vec<(Option<f64>, Command)>;
+
+fn instructor_harness<'a>() -> Harness<'a, (InstructorState, Sent)> {
+    let view = ConsoleView::sample();
+    Harness::builder().with_size(Vec2::new(420.0, 520.0)).build_ui_state(
+        move |ui, (state, sent): &mut (InstructorState, Sent)| {
+            let pal = Palette::night();
+            ui.style_mut().visuals = pal.visuals();
+            sent.extend(tugsim_ui::instructor_ui(ui, &view, state, &pal));
+        },
+        (InstructorState::default(), Vec::new()),
+    )
+}
+
+#[test]
+fn instructor_propulsion_failure_button_returns_the_fail_command() {
+    let mut harness = instructor_harness();
+    harness.run();
+    harness.get_by_label("Tanker propulsion failure").click();
+    harness.run();
+    let sent = &harness.state().1;
+    assert_eq!(
+        sent,
+        &vec![(None, Command::Fail { fault: Fault::TankerPropulsion { vessel: "tanker".to_string(), mode: ShaftFailureMode::Locked } })]
+    );
+}
+
+#[test]
+fn instructor_schedules_and_restores() {
+    let mut harness = instructor_harness();
+    harness.run();
+    harness.get_by_label("Windmilling").click();
+    harness.get_by_label("At sim time").click();
+    harness.run();
+    harness.state_mut().0.at_time_s = 900.0;
+    harness.run();
+    harness.get_by_label("Tanker propulsion failure").click();
+    harness.run();
+    harness.get_by_label("Restore tug engine 2").click();
+    harness.run();
+    harness.get_by_label("Towline break").click();
+    harness.run();
+    let sent = harness.state().1.clone();
+    assert_eq!(
+        sent,
+        vec![
+            (
+                Some(900.0),
+                Command::Fail { fault: Fault::TankerPropulsion { vessel: "tanker".to_string(), mode: ShaftFailureMode::Windmilling } }
+            ),
+            (Some(900.0), Command::Restore { fault: Fault::TugEngine { vessel: "tug".to_string(), unit: 1 } }),
+            (Some(900.0), Command::Fail { fault: Fault::TowlineBreak { line: "towline".to_string() } }),
+        ]
+    );
+    for label in ["Tanker steering failure", "Tug engine 1 loss", "Tug engine 2 loss", "Winch brake failure", "Restore tanker propulsion"] {
+        assert!(harness.query_by_label(label).is_some(), "{label}");
+    }
+    assert!(harness.query_by_label("FAULT tanker propulsion lost (Locked)").is_some(), "event log");
+}
+
+#[test]
+fn gamepad_mapping_diagram() {
+    let pal = Palette::night();
+    let mapping = Mapping::default();
+    let mut harness = Harness::builder().with_size(Vec2::new(1000.0, 520.0)).build_ui(move |ui| {
+        let screen = ui.ctx().content_rect();
+        let mut full = ui.new_child(UiBuilder::new().max_rect(screen));
+        full.set_clip_rect(screen);
+        tugsim_ui::gamepad_diagram_ui(&mut full, &mapping, &pal);
+    });
+    harness.run();
+    harness.snapshot("gamepad_mapping");
+}
