@@ -31,6 +31,12 @@ enum Command {
         /// Prints the peak resident memory of the process at the end (Linux), for memory checks.
         #[arg(long, hide = true)]
         print_peak_memory: bool,
+        /// Records the run for the Rerun viewer to FILE.rrd.
+        #[arg(long, value_name = "FILE.rrd")]
+        record: Option<PathBuf>,
+        /// Streams the run to a Rerun viewer (connects to a running one or starts `rerun`).
+        #[arg(long)]
+        rerun: bool,
     },
     /// Checks a scenario file (and the vessel files it names) and prints every problem.
     Check {
@@ -59,6 +65,12 @@ enum Command {
         /// Output folder (default: <run_dir>/replay).
         #[arg(long)]
         out: Option<PathBuf>,
+        /// Records the replay for the Rerun viewer to FILE.rrd.
+        #[arg(long, value_name = "FILE.rrd")]
+        record: Option<PathBuf>,
+        /// Streams the replay to a Rerun viewer.
+        #[arg(long)]
+        rerun: bool,
     },
 }
 
@@ -193,14 +205,15 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
                     "cannot find the default scenario assets/scenarios/escort_standby_10kn.toml (set TUGSIM_ASSETS to the assets folder)"
                 );
             };
-            open_or_headless(&scenario, None)
+            open_or_headless(&scenario, None, &headless::TelemetryOptions::default())
         }
-        Some(Command::Run { scenario, headless, out, print_peak_memory }) => {
+        Some(Command::Run { scenario, headless, out, print_peak_memory, record, rerun }) => {
+            let telemetry = headless::TelemetryOptions { record, viewer: rerun };
             let code = if headless {
                 let out = out.unwrap_or_else(|| default_out(&scenario));
-                headless::run_scenario(&scenario, &out)
+                headless::run_scenario(&scenario, &out, &telemetry)
             } else {
-                open_or_headless(&scenario, out)
+                open_or_headless(&scenario, out, &telemetry)
             };
             if print_peak_memory {
                 println!("peak_rss_kb {}", peak_rss_kb().map_or_else(|| "unknown".to_string(), |k| k.to_string()));
@@ -228,7 +241,9 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
                 Ok(ExitCode::from(2))
             }
         },
-        Some(Command::Replay { run_dir, out }) => headless::replay(&run_dir, out.as_deref()),
+        Some(Command::Replay { run_dir, out, record, rerun }) => {
+            headless::replay(&run_dir, out.as_deref(), &headless::TelemetryOptions { record, viewer: rerun })
+        }
         Some(Command::Towline { tool: TowlineTool::Solve { span, height, length, weight, ea, cases, out, json } }) => match cases {
             Some(c) => towline_cli::solve_cases(&c, out.as_deref()),
             None => {
@@ -272,14 +287,14 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
     }
 }
 
-fn open_or_headless(scenario: &std::path::Path, out: Option<PathBuf>) -> Result<ExitCode> {
+fn open_or_headless(scenario: &std::path::Path, out: Option<PathBuf>, telemetry: &headless::TelemetryOptions) -> Result<ExitCode> {
     let out = out.unwrap_or_else(|| default_out(scenario));
     if !has_display() {
         println!("no display found (DISPLAY/WAYLAND_DISPLAY unset): running {} headless into {}", scenario.display(), out.display());
-        return headless::run_scenario(scenario, &out);
+        return headless::run_scenario(scenario, &out, telemetry);
     }
     println!("the interactive trainer is not built into this binary yet: running {} headless into {}", scenario.display(), out.display());
-    headless::run_scenario(scenario, &out)
+    headless::run_scenario(scenario, &out, telemetry)
 }
 
 /// Peak resident set size of this process [kB], from /proc/self/status (Linux only).

@@ -16,6 +16,34 @@ use tugsim_sim::run::Run;
 use tugsim_sim::scenario::{Scenario, read_scenario};
 
 use crate::output::{CsvStream, EventLog, RunRecord, write_summary};
+use crate::telemetry::{Sink, Telemetry};
+use crate::telemetry_bridge::telemetry_frame;
+
+/// Where a run's telemetry goes (Rerun).
+#[derive(Clone, Debug, Default)]
+pub struct TelemetryOptions {
+    /// Record to this `.rrd` file.
+    pub record: Option<PathBuf>,
+    /// Stream to a live viewer (connect to a running one, or spawn `rerun`).
+    pub viewer: bool,
+}
+
+impl TelemetryOptions {
+    /// Starts the telemetry, or nothing if no sink was asked for.
+    pub fn start(&self) -> Result<Option<Telemetry>> {
+        let mut sinks = Vec::new();
+        if let Some(p) = &self.record {
+            sinks.push(Sink::File(p.clone()));
+        }
+        if self.viewer {
+            sinks.push(Sink::Viewer);
+        }
+        if sinks.is_empty() {
+            return Ok(None);
+        }
+        Ok(Some(Telemetry::start("tugsim", &sinks).map_err(|e| anyhow::anyhow!("{e}"))?))
+    }
+}
 
 /// CSV lines are flushed at least this often in simulated time [s].
 const FLUSH_INTERVAL_S: f64 = 60.0;
@@ -34,7 +62,7 @@ fn interrupt_flag() -> Arc<AtomicBool> {
 }
 
 /// Runs a scenario headless into `out_dir`.
-pub fn run_scenario(path: &Path, out_dir: &Path) -> Result<ExitCode> {
+pub fn run_scenario(path: &Path, out_dir: &Path, telemetry: &TelemetryOptions) -> Result<ExitCode> {
     let scenario = load(path)?;
     let run = Run::new(&scenario).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
     let record = RunRecord {
@@ -43,11 +71,11 @@ pub fn run_scenario(path: &Path, out_dir: &Path) -> Result<ExitCode> {
         scenario_text: std::fs::read_to_string(path).unwrap_or_default(),
         journal: Vec::new(),
     };
-    drive(run, out_dir, record, &scenario)
+    drive(run, out_dir, record, &scenario, telemetry)
 }
 
 /// Replays a run folder written by `run`, into `<run>/replay` (or `out_dir`).
-pub fn replay(run_dir: &Path, out_dir: Option<&Path>) -> Result<ExitCode> {
+pub fn replay(run_dir: &Path, out_dir: Option<&Path>, telemetry: &TelemetryOptions) -> Result<ExitCode> {
     let rec_path = run_dir.join("run.json");
     let text = std::fs::read_to_string(&rec_path).with_context(|| format!("cannot read {}", rec_path.display()))?;
     let record: RunRecord = serde_json::from_str(&text).with_context(|| format!("{} is not a tugsim run record", rec_path.display()))?;
@@ -59,11 +87,12 @@ pub fn replay(run_dir: &Path, out_dir: Option<&Path>) -> Result<ExitCode> {
     let scenario = load(&path)?;
     let run = Run::replay(&scenario, &record.journal).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
     let out = out_dir.map_or_else(|| run_dir.join("replay"), Path::to_path_buf);
-    drive(run, &out, RunRecord { journal: Vec::new(), ..record }, &scenario)
+    drive(run, &out, RunRecord { journal: Vec::new(), ..record }, &scenario, telemetry)
 }
 
-fn drive(mut run: Run, out_dir: &Path, mut record: RunRecord, scenario: &Scenario) -> Result<ExitCode> {
+fn drive(mut run: Run, out_dir: &Path, mut record: RunRecord, scenario: &Scenario, telemetry: &TelemetryOptions) -> Result<ExitCode> {
     std::fs::create_dir_all(out_dir).with_context(|| format!("cannot create {}", out_dir.display()))?;
+    let mut rerun = telemetry.start()?;
     let stop = interrupt_flag();
     let header = run.world.channel_names();
     let mut csv = CsvStream::create(&out_dir.join("timeseries.csv"), &header, FLUSH_INTERVAL_S)?;
@@ -75,6 +104,9 @@ fn drive(mut run: Run, out_dir: &Path, mut record: RunRecord, scenario: &Scenari
     write_record(&record)?;
     run.world.channel_values(&mut values);
     csv.row(run.world.time_s(), &values)?;
+    if let Some(t) = &mut rerun {
+        t.log(&telemetry_frame(&run.world)).map_err(|e| anyhow::anyhow!("{e}"))?;
+    }
     let mut failure = None;
     while !run.done() {
         if stop.load(Ordering::Relaxed) {
@@ -86,6 +118,9 @@ fn drive(mut run: Run, out_dir: &Path, mut record: RunRecord, scenario: &Scenari
         }
         for e in run.world.drain_events() {
             log.line(e.time_s, &e.message)?;
+            if let Some(t) = &mut rerun {
+                t.log_event(e.time_s, &e.message).map_err(|e| anyhow::anyhow!("{e}"))?;
+            }
         }
         if run.world.journal().len() != record.journal.len() {
             record.journal = run.world.journal().to_vec();
@@ -94,14 +129,24 @@ fn drive(mut run: Run, out_dir: &Path, mut record: RunRecord, scenario: &Scenari
         if run.output_due() {
             run.world.channel_values(&mut values);
             csv.row(run.world.time_s(), &values)?;
+            if let Some(t) = &mut rerun {
+                t.log(&telemetry_frame(&run.world)).map_err(|e| anyhow::anyhow!("{e}"))?;
+            }
         }
     }
     csv.finish()?;
+    if let Some(t) = rerun {
+        t.finish().map_err(|e| anyhow::anyhow!("{e}"))?;
+    }
     let mut summary = run.summary();
     if let Some(e) = &failure {
         summary.push(("error".into(), tugsim_sim::manoeuvre::SummaryValue::Text(e.to_string())));
     }
     write_summary(&out_dir.join("summary.json"), &summary)?;
+    if let Some(tugsim_sim::manoeuvre::ManoeuvreSpec::EscortFailure { vessel, tug, line, .. }) = &scenario.manoeuvre {
+        let lpp = run.world.vessel_index(vessel).map_or(1.0, |i| run.world.vessels()[i].length_m());
+        crate::escort_plots::escort_failure_plots(out_dir, vessel, tug, line, lpp)?;
+    }
     if let Some(e) = failure {
         bail!("{}: the simulation stopped: {e}", scenario.name);
     }

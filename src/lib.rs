@@ -8,9 +8,11 @@
 pub mod assets;
 pub mod cli;
 pub mod escort_cli;
+pub mod escort_plots;
 pub mod headless;
 pub mod output;
 pub mod plot;
 pub mod telemetry;
+pub mod telemetry_bridge;
 pub mod towline_cli;
 pub mod trial;

@@ -617,7 +617,9 @@ fn draw_series<'a>(chart: &mut Chart<'a, 'a>, series: &Series, index: usize, ran
             if series.style == Style::Dashed {
                 chart.draw_series(DashedLineSeries::new(run, dash, gap, line)).map_err(draw_err)?;
             } else {
-                chart.draw_series(LineSeries::new(run, line)).map_err(draw_err)?;
+                // Segment by segment: plotters' thick polylines mitre sharp corners into long
+                // spikes (a sudden jump in a time history draws a stray line across the figure).
+                chart.draw_series(run.windows(2).map(|w| PathElement::new(vec![w[0], w[1]], line))).map_err(draw_err)?;
             }
         }
     }

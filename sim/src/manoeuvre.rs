@@ -249,7 +249,10 @@ impl Manoeuvre {
             ManoeuvreSpec::RollDecay { .. } => {}
             ManoeuvreSpec::EscortFailure { tug, .. } => {
                 // Total loss of propulsion and control means: the shaft locks, the rudder freezes.
-                world.submit(start_step, Command::Fail { fault: Fault::TankerPropulsion { vessel: name.clone(), mode: ShaftFailureMode::Locked } });
+                world.submit(
+                    start_step,
+                    Command::Fail { fault: Fault::TankerPropulsion { vessel: name.clone(), mode: ShaftFailureMode::Locked } },
+                );
                 world.submit(start_step, Command::Fail { fault: Fault::TankerSteering { vessel: name.clone() } });
                 world.submit(start_step, Command::SetEscortController { vessel: tug.clone(), enabled: true });
             }
@@ -403,7 +406,9 @@ impl Manoeuvre {
         if e.broken_at.is_none() && world.towlines()[e.line].broken {
             e.broken_at = Some(s.t - r.t);
         }
-        let cross = |target: f64| if p.speed >= target && s.speed < target { Some(lerp(p.t, s.t, (p.speed - target) / (p.speed - s.speed)) - r.t) } else { None };
+        let cross = |target: f64| {
+            if p.speed >= target && s.speed < target { Some(lerp(p.t, s.t, (p.speed - target) / (p.speed - s.speed)) - r.t) } else { None }
+        };
         if e.time_to_1kn.is_none() {
             if let Some(t) = cross(crate::units::kn_to_m_s(1.0)) {
                 e.time_to_1kn = Some(t);

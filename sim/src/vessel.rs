@@ -124,6 +124,14 @@ impl Vessel {
         self.towing_points().iter().map(|(n, _)| n.clone()).collect()
     }
 
+    /// Principal dimensions for displays: (length overall, beam, depth, draught) [m].
+    pub fn dimensions(&self) -> (f64, f64, f64, f64) {
+        match &self.model {
+            VesselModel::Tanker(t) => (t.particulars.lpp_m * 1.02, t.particulars.beam_m, t.particulars.depth_m, t.particulars.draught_m),
+            VesselModel::Tug(t) => (t.particulars.loa_m, t.particulars.beam_m, t.particulars.depth_m, t.particulars.draught_m),
+        }
+    }
+
     /// Length between perpendiculars (or waterline length) [m].
     pub fn length_m(&self) -> f64 {
         match &self.model {

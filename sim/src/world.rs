@@ -229,7 +229,10 @@ impl World {
                     WinchRequest::Hold => WinchCommand::Hold,
                     WinchRequest::Render { set_n, band_n } => WinchCommand::Render { set_tension_n: set_n, dead_band_n: band_n },
                 });
-                self.events.push(WorldEvent { time_s: self.time_s, message: format!("{}: escort controller sets the winch to {req:?}", self.vessels[c.tug].name) });
+                self.events.push(WorldEvent {
+                    time_s: self.time_s,
+                    message: format!("{}: escort controller sets the winch to {req:?}", self.vessels[c.tug].name),
+                });
             }
             if let VesselModel::Tug(t) = &mut self.vessels[c.tug].model {
                 for u in &mut t.controls {
@@ -248,6 +251,53 @@ impl World {
     /// The towlines' states at the current world state.
     pub fn line_states(&self) -> &[LineState] {
         &self.line_states
+    }
+
+    /// Shape of towline `k` in NED at the current state (`n` points; empty when parted).
+    pub fn line_shape_ned(&self, k: usize, n: usize) -> Vec<glam::DVec3> {
+        let line = &self.towlines[k];
+        line.shape_ned(&line.ends(&self.state, &self.offsets), n)
+    }
+
+    /// Where each propulsor of vessel `i` is and the force it puts on the hull, both in NED
+    /// (thrust arrows for displays): (name, position, force).
+    pub fn propulsor_forces_ned(&self, i: usize) -> Vec<(String, glam::DVec3, glam::DVec3)> {
+        use crate::vessel::VesselModel;
+        let x = self.vessel_state(i);
+        let eta = [x[0], x[1], x[2], x[3], x[4], x[5]];
+        let r = crate::kinematics::world_from_body(x[3], x[4], x[5]);
+        match &self.vessels[i].model {
+            VesselModel::Tug(t) => {
+                let loads = t.loads(x, &[0.0; 6]);
+                t.units
+                    .iter()
+                    .zip(loads.units.iter())
+                    .map(|(u, l)| (u.name.clone(), crate::kinematics::point_in_world(&eta, u.position_m), r * l.force_n))
+                    .collect()
+            }
+            VesselModel::Tanker(t) => {
+                let loads = t.loads(x, &[0.0; 6]);
+                let at = glam::DVec3::new(t.rudder.x_r_m, 0.0, 0.5 * t.particulars.draught_m);
+                vec![("propeller".into(), crate::kinematics::point_in_world(&eta, at), r * glam::DVec3::new(loads.propeller.x_n, 0.0, 0.0))]
+            }
+        }
+    }
+
+    /// Hull force on vessel `i` in NED (planar force of the hydrodynamic hull model).
+    pub fn hull_force_ned(&self, i: usize) -> glam::DVec3 {
+        use crate::vessel::VesselModel;
+        let x = self.vessel_state(i);
+        let r = crate::kinematics::world_from_body(x[3], x[4], x[5]);
+        match &self.vessels[i].model {
+            VesselModel::Tug(t) => {
+                let h = t.hull.forces(x[6], x[7], x[11], x[3]);
+                r * glam::DVec3::new(h.total[0], h.total[1], 0.0)
+            }
+            VesselModel::Tanker(t) => {
+                let h = t.hull.forces(x[6], x[7], x[11]);
+                r * glam::DVec3::new(h.x_n, h.y_n, 0.0)
+            }
+        }
     }
 
     /// Index of a towline by name.

@@ -181,7 +181,11 @@ impl EscortController {
             // the line closer to astern; less yaw lets the hull carry the tug further out.
             self.heading_target_rad = (self.heading_target_rad - s * p.k_bearing_1_s * err * dt)
                 .clamp(-(p.heading_deg + 20.0).to_radians(), (p.heading_deg + 20.0).to_radians());
-            (self.heading_target_rad, p.azimuth_ff_deg.to_radians(), (p.azimuth_range_deg.0.to_radians(), p.azimuth_range_deg.1.to_radians()))
+            (
+                self.heading_target_rad,
+                p.azimuth_ff_deg.to_radians(),
+                (p.azimuth_range_deg.0.to_radians(), p.azimuth_range_deg.1.to_radians()),
+            )
         };
         let rate_rel = i.tug_yaw_rate_rad_s - i.ship_yaw_rate_rad_s;
         // With the tug on the port quarter (s = −1) the azimuth is positive (thrust to starboard).

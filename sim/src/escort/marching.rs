@@ -161,7 +161,11 @@ impl Marcher {
                     };
                     let t_mean = samples.iter().map(|s| s.3).sum::<f64>() / samples.len() as f64;
                     let r_max = samples.iter().map(|s| s.2.abs()).fold(0.0, f64::max);
-                    if range(&|s| s.0) < 0.5 && range(&|s| s.1) < 0.5 && r_max < 0.01f64.to_radians() && range(&|s| s.3) < 0.01 * t_mean.max(1.0) {
+                    if range(&|s| s.0) < 0.5
+                        && range(&|s| s.1) < 0.5
+                        && r_max < 0.01f64.to_radians()
+                        && range(&|s| s.3) < 0.01 * t_mean.max(1.0)
+                    {
                         converged = true;
                         break;
                     }

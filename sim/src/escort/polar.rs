@@ -109,7 +109,11 @@ pub fn direct_polar(rig: &EscortRig, spec: &PolarSpec, progress: &mut dyn FnMut(
         let mut row: Vec<Option<[f64; 6]>> = vec![None; n_az];
         let mut points: Vec<EscortPoint> = (0..n_az).map(|k| EscortPoint::none(&cmd(k), Method::Direct)).collect();
         // `neighbour` and `second` are the solutions one and two sweep steps away (secant predictor).
-        let solve_at = |k: usize, neighbour: Option<[f64; 6]>, second: Option<[f64; 6]>, row: &mut Vec<Option<[f64; 6]>>, points: &mut Vec<EscortPoint>| {
+        let solve_at = |k: usize,
+                        neighbour: Option<[f64; 6]>,
+                        second: Option<[f64; 6]>,
+                        row: &mut Vec<Option<[f64; 6]>>,
+                        points: &mut Vec<EscortPoint>| {
             if row[k].is_some() {
                 return;
             }

@@ -329,6 +329,29 @@ impl Towline {
         }
     }
 
+    /// The line's shape in NED from A to B (`n` points along the catenary, or the lumped line's
+    /// nodes), for drawing; empty when parted or released.
+    pub fn shape_ned(&self, ends: &EndKinematics, n: usize) -> Vec<DVec3> {
+        if self.broken || self.winch.as_ref().is_some_and(Winch::is_released) {
+            return Vec::new();
+        }
+        match &self.model {
+            LineModel::Lumped(line) => line.node_positions().to_vec(),
+            LineModel::Catenary => {
+                let (_, _, alpha) = self.geometry(ends);
+                let dir = DVec3::new(alpha.cos(), alpha.sin(), 0.0);
+                match &self.warm {
+                    Some(sol) => {
+                        let mut pts = vec![(0.0, 0.0); n.max(2)];
+                        sol.sample_shape(&mut pts);
+                        pts.iter().map(|(x, z)| ends.a + dir * *x - DVec3::Z * *z).collect()
+                    }
+                    None => vec![ends.a, ends.b],
+                }
+            }
+        }
+    }
+
     /// Reconnects a parted line (instructor restore).
     pub fn reconnect(&mut self) {
         self.broken = false;
