@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use anyhow::{Result, bail};
 use clap::{Parser, Subcommand};
 
-use crate::{assets, escort_cli, headless, towline_cli, trial};
+use crate::{assets, bench, escort_cli, headless, towline_cli, trial};
 
 /// Real-time escort-tug handling trainer and fast-time escort simulator.
 #[derive(Parser, Debug)]
@@ -57,6 +57,12 @@ enum Command {
     Escort {
         #[command(subcommand)]
         analysis: EscortAnalysis,
+    },
+    /// Benchmarks: real-time factors, catenary solves, the escort polar by both methods.
+    Bench {
+        /// One JSON object on stdout.
+        #[arg(long)]
+        json: bool,
     },
     /// Replays a recorded run folder headless, with the same commands at the same steps.
     Replay {
@@ -270,6 +276,11 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
                 out,
                 progress: !quiet,
             })?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Some(Command::Bench { json }) => {
+            let dir = assets::assets_dir().ok_or_else(|| anyhow::anyhow!("cannot find the assets folder (set TUGSIM_ASSETS)"))?;
+            bench::bench(&dir, json)?;
             Ok(ExitCode::SUCCESS)
         }
         Some(Command::Trial { trial }) => {

@@ -6,6 +6,7 @@
 //! that tests construct its parts; `src/main.rs` only parses the command line.
 
 pub mod assets;
+pub mod bench;
 pub mod cli;
 pub mod escort_cli;
 pub mod escort_plots;

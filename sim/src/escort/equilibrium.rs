@@ -63,6 +63,13 @@ fn scaled(r: &[f64; 6], s: &[f64; 6]) -> Vector6<f64> {
     Vector6::from_fn(|i, _| r[i] / s[i])
 }
 
+/// The scaled residual (max norm) at pose `eta`: how far the pose is from an equilibrium, in the
+/// solver's own units; `None` where the line has no solution.
+pub fn scaled_residual_norm(rig: &EscortRig, cmd: &MimicCommand, eta: &[f64; 6]) -> Option<f64> {
+    let (r, _) = rig.residual(&rig.tug_for(cmd), eta, None)?;
+    Some(scaled(&r, &scales(rig)).amax())
+}
+
 /// Levenberg–Marquardt-damped Newton from `guess`: the Gauss–Newton step
 /// (JᵀJ + μ·diag(JᵀJ))·Δ = −Jᵀr with μ lowered after each successful step and raised after
 /// each rejected one, so that it is a plain Newton step near the solution and a short
@@ -109,7 +116,6 @@ pub fn solve_equilibrium(rig: &EscortRig, cmd: &MimicCommand, guess: [f64; 6], o
             since_fd = 0;
         }
         let jt = jac.transpose();
-        let _ = &jt;
         let a = jt * jac;
         let g = jt * f;
         let d_max = (0..6).map(|i| a[(i, i)]).fold(0.0_f64, f64::max).max(1e-300);

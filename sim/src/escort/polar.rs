@@ -70,9 +70,8 @@ pub fn direct_point(rig: &EscortRig, cmd: &MimicCommand, guesses: &[[f64; 6]]) -
     // Cold starts get a short budget: a guess that is not in the basin shows it within a few steps.
     let short = NewtonOptions { max_iterations: 30, ..full };
     let mut tried: Vec<([f64; 6], NewtonOptions)> = guesses.iter().map(|g| (*g, full)).collect();
-    // Multi-start only where continuation has nothing to offer: a point whose neighbours in the
-    // sweep have no equilibrium is taken to have none either (the sweep's continuation finds the
-    // branch again where it exists).
+    // Multi-start only where continuation has nothing to offer: the sweep passes no guess only
+    // while no equilibrium at all is known.
     if guesses.is_empty() {
         tried.extend(fallback_guesses(rig).into_iter().map(|g| (g, short)));
     }
@@ -90,16 +89,25 @@ pub fn direct_point(rig: &EscortRig, cmd: &MimicCommand, guesses: &[[f64; 6]]) -
     (EscortPoint::none(cmd, Method::Direct), None)
 }
 
+/// The solved pose nearest in azimuth to index `k` in a row of the sweep.
+fn nearest_solved(row: &[Option<[f64; 6]>], k: usize) -> Option<[f64; 6]> {
+    (0..row.len()).filter_map(|j| row[j].map(|eta| (j.abs_diff(k), eta))).min_by_key(|(d, _)| *d).map(|(_, eta)| eta)
+}
+
 /// The whole polar by the direct solver. `progress(done, total)` is called after each row.
 ///
 /// Continuation in two directions: each rpm row is swept up in azimuth from the previous rpm's
-/// solution at the same azimuth and from the previous azimuth, then down again to fill the points
-/// the upward sweep missed (folds of the equilibrium branch are approached from both sides).
+/// solution at the same azimuth and from the previous azimuth (secant predictor), then down again
+/// to fill the points the upward sweep missed (folds of the equilibrium branch are approached
+/// from both sides). A point with no neighbour solved starts from the nearest solved point of its
+/// row or of the previous row; the multi-start of [`direct_point`] runs only while no equilibrium
+/// at all is known.
 pub fn direct_polar(rig: &EscortRig, spec: &PolarSpec, progress: &mut dyn FnMut(usize, usize)) -> Vec<EscortPoint> {
     let n_az = spec.azimuths_deg.len();
     let total = n_az * spec.propeller_rpms.len();
     let mut out: Vec<EscortPoint> = Vec::with_capacity(total);
     let mut previous_row: Vec<Option<[f64; 6]>> = vec![None; n_az];
+    let mut any_solved = false;
     let extrapolate = |a: Option<[f64; 6]>, b: Option<[f64; 6]>| -> Option<[f64; 6]> {
         let (a, b) = (a?, b?);
         Some(std::array::from_fn(|i| 2.0 * a[i] - b[i]))
@@ -109,17 +117,24 @@ pub fn direct_polar(rig: &EscortRig, spec: &PolarSpec, progress: &mut dyn FnMut(
         let mut row: Vec<Option<[f64; 6]>> = vec![None; n_az];
         let mut points: Vec<EscortPoint> = (0..n_az).map(|k| EscortPoint::none(&cmd(k), Method::Direct)).collect();
         // `neighbour` and `second` are the solutions one and two sweep steps away (secant predictor).
-        let solve_at = |k: usize,
-                        neighbour: Option<[f64; 6]>,
-                        second: Option<[f64; 6]>,
-                        row: &mut Vec<Option<[f64; 6]>>,
-                        points: &mut Vec<EscortPoint>| {
+        let mut solve_at = |k: usize,
+                            neighbour: Option<[f64; 6]>,
+                            second: Option<[f64; 6]>,
+                            row: &mut Vec<Option<[f64; 6]>>,
+                            points: &mut Vec<EscortPoint>| {
             if row[k].is_some() {
                 return;
             }
-            let guesses: Vec<[f64; 6]> = [extrapolate(neighbour, second), neighbour, previous_row[k]].into_iter().flatten().collect();
+            let mut guesses: Vec<[f64; 6]> = [extrapolate(neighbour, second), neighbour, previous_row[k]].into_iter().flatten().collect();
+            if guesses.is_empty() {
+                guesses.extend([nearest_solved(row, k), nearest_solved(&previous_row, k)].into_iter().flatten());
+            }
+            if guesses.is_empty() && any_solved {
+                return;
+            }
             let (p, eta) = direct_point(rig, &cmd(k), &guesses);
             if eta.is_some() {
+                any_solved = true;
                 row[k] = eta;
                 points[k] = p;
             }

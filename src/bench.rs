@@ -1,0 +1,142 @@
+//! `tugsim bench`: speeds that matter, measured in one run, printed as ratios.
+//!
+//! * real-time factor of the default coupled scenario (KVLCC2 + RAstar 3200-W on the HMPE line,
+//!   escort stand-by, dt = 0.02 s) — simulated seconds per wall-clock second, one core;
+//! * the tanker alone (the full-scale turning test) and one tug step / a 600 s free-running tug;
+//! * cold and warm-started catenary solves over a fixed random set;
+//! * one 36-azimuth × 8-rpm escort polar at 10 kn by the direct solver and by time-domain
+//!   marching, and their ratio.
+
+use std::hint::black_box;
+use std::path::Path;
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+use serde_json::json;
+use tugsim_sim::escort::marching::{MarchOptions, marching_polar};
+use tugsim_sim::escort::polar::{PolarSpec, direct_polar};
+use tugsim_sim::escort::rig_from_files;
+use tugsim_sim::run::Run;
+use tugsim_sim::scenario::read_scenario;
+use tugsim_sim::towline::catenary::{CatenaryInput, solve};
+
+fn run_rtf(path: &Path, seconds: Option<f64>) -> Result<(f64, f64)> {
+    let mut scenario = read_scenario(path).map_err(|p| anyhow::anyhow!("{p}"))?;
+    if let Some(s) = seconds {
+        scenario.duration_s = s;
+    }
+    let mut run = Run::new(&scenario).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let t0 = Instant::now();
+    while !run.done() {
+        run.step().map_err(|e| anyhow::anyhow!("{e}"))?;
+    }
+    let wall = t0.elapsed().as_secs_f64();
+    Ok((scenario.duration_s / wall, wall / run.world.step_index() as f64))
+}
+
+fn catenary_times() -> (f64, f64, f64) {
+    // A fixed pseudo-random set over the property-test ranges (splitmix64).
+    let mut state = 0x9E37_79B9_7F4A_7C15_u64;
+    let mut rnd = || {
+        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let cases: Vec<CatenaryInput> = (0..20_000)
+        .map(|_| {
+            let l = 10.0 + 290.0 * rnd();
+            let chord = l * (0.1 + 1.1 * rnd());
+            let h = (rnd() - 0.5) * chord.min(l);
+            let span = (chord * chord - h * h).max(0.0).sqrt();
+            let w = (5.0 * (100.0f64).powf(rnd())) * if rnd() < 0.5 { -1.0 } else { 1.0 };
+            let ea = 1e6 * 1e4f64.powf(rnd());
+            CatenaryInput { span, height: h, length: l, weight: w, ea }
+        })
+        .collect();
+    let t0 = Instant::now();
+    let mut iters = 0u64;
+    let mut sols = Vec::with_capacity(cases.len());
+    for c in &cases {
+        let s = solve(black_box(c), None);
+        if let Ok(s) = s {
+            iters += u64::from(s.iterations);
+            sols.push(s);
+        }
+    }
+    let cold = t0.elapsed().as_secs_f64() / cases.len() as f64;
+    // Warm: each case re-solved after a 1 cm move of B, seeded by the previous solution.
+    let moved: Vec<CatenaryInput> = cases.iter().map(|c| CatenaryInput { span: c.span + 0.01, ..*c }).collect();
+    let t0 = Instant::now();
+    for (c, s) in moved.iter().zip(&sols) {
+        let _ = black_box(solve(black_box(c), s.predict_warm_start(c)));
+    }
+    let warm = t0.elapsed().as_secs_f64() / moved.len() as f64;
+    (cold, warm, iters as f64 / cases.len() as f64)
+}
+
+/// Runs the benchmarks; prints text or one JSON object.
+pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
+    let coupled = assets.join("scenarios/escort_standby_10kn.toml");
+    let (rtf, step_coupled) = run_rtf(&coupled, Some(600.0)).context("coupled scenario")?;
+    let (rtf_tanker, step_tanker) = run_rtf(&assets.join("scenarios/kvlcc2_turning_stbd35.toml"), None).context("tanker scenario")?;
+    // The tug alone, free running for 600 s: full power, both units at 20° (a steady turn).
+    let mut tug = crate::trial::load_tug(&assets.join("vessels/tugs/rastar_3200w.toml"))?;
+    let mut x = vec![0.0; tug.state_len()];
+    if !tug.initial_state(&mut x, 5.0, 0.0) {
+        anyhow::bail!("the tug has no self-propulsion point at 5 m/s");
+    }
+    for c in &mut tug.controls {
+        c.throttle = 1.0;
+        c.azimuth_cmd_rad = 20f64.to_radians();
+    }
+    let vessel = tugsim_sim::vessel::Vessel { name: "tug".into(), model: tugsim_sim::vessel::VesselModel::Tug(Box::new(tug)) };
+    let mut world = tugsim_sim::world::World::new(0.02, vec![(vessel, x)]);
+    let t0 = Instant::now();
+    for _ in 0..30_000 {
+        world.step().map_err(|e| anyhow::anyhow!("{e}"))?;
+    }
+    let tug_wall = t0.elapsed().as_secs_f64();
+    let (cold, warm, iters) = catenary_times();
+    let rig = rig_from_files(&assets.join("vessels/kvlcc2.toml"), &assets.join("vessels/tugs/rastar_3200w.toml"), &assets.join("towlines/hmpe_80mm.toml"), 10.0, None)
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    let (lo, hi) = (rig.idle_propeller_rpm(), rig.max_propeller_rpm());
+    let spec = PolarSpec { azimuths_deg: (0..36).map(|i| f64::from(i) * 5.0).collect(), propeller_rpms: (0..8).map(|i| lo + (hi - lo) * f64::from(i) / 7.0).collect() };
+    let t0 = Instant::now();
+    let direct = direct_polar(&rig, &spec, &mut |_, _| {});
+    let direct_s = t0.elapsed().as_secs_f64();
+    let t0 = Instant::now();
+    let marching = marching_polar(&rig, &spec, Some(&direct), MarchOptions::default(), &mut |_, _| {}).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let marching_s = t0.elapsed().as_secs_f64();
+    let value = json!({
+        "realtime_factor": rtf,
+        "coupled_step_us": step_coupled * 1e6,
+        "tanker_realtime_factor": rtf_tanker,
+        "tanker_step_us": step_tanker * 1e6,
+        "tug_realtime_factor": 600.0 / tug_wall,
+        "tug_step_us": tug_wall / 30_000.0 * 1e6,
+        "catenary_cold_ns": cold * 1e9,
+        "catenary_warm_ns": warm * 1e9,
+        "catenary_iterations_cold": iters,
+        "polar_points": spec.azimuths_deg.len() * spec.propeller_rpms.len(),
+        "polar_direct_s": direct_s,
+        "polar_marching_s": marching_s,
+        "polar_speedup": marching_s / direct_s,
+        "polar_direct_equilibria": direct.iter().filter(|p| p.converged).count(),
+        "polar_marching_converged": marching.iter().filter(|p| p.converged).count(),
+    });
+    if json_out {
+        println!("{value}");
+    } else {
+        println!("coupled escort stand-by (KVLCC2 + RAstar 3200-W + HMPE line, dt 0.02 s): {rtf:.0}x real time ({:.2} µs per step)", step_coupled * 1e6);
+        println!("tanker alone (KVLCC2 turning test, dt 0.02 s):                          {rtf_tanker:.0}x real time ({:.2} µs per step)", step_tanker * 1e6);
+        println!("tug alone (RAstar 3200-W, 600 s free-running turn, dt 0.02 s):           {:.0}x real time ({:.2} µs per step)", 600.0 / tug_wall, tug_wall / 30_000.0 * 1e6);
+        println!("catenary: {:.0} ns cold ({iters:.2} iterations), {:.0} ns warm-started", cold * 1e9, warm * 1e9);
+        println!(
+            "escort polar 36 x 8 at 10 kn: direct {direct_s:.2} s, marching {marching_s:.1} s: direct solver {:.0}x faster",
+            marching_s / direct_s
+        );
+    }
+    Ok(())
+}
