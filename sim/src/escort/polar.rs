@@ -64,24 +64,27 @@ fn fallback_guesses(rig: &EscortRig) -> Vec<[f64; 6]> {
     g
 }
 
-/// Solves one point from a guess, else from the fallback guesses; returns the point and the pose.
+/// Describes an equilibrium if it lies on the physically meaningful branch (line taut, tug abaft).
+fn accept(rig: &EscortRig, cmd: &MimicCommand, eta: &[f64; 6], line: &super::rig::LineSolution) -> Option<EscortPoint> {
+    let nu = rig.steady_velocity(eta);
+    let stab = stability(rig, cmd, eta);
+    let p = EscortPoint::describe(rig, cmd, eta, &nu, line, stab.as_ref(), Method::Direct);
+    (p.line_taut && p.abaft).then_some(p)
+}
+
+/// Solves one point from the given guesses, else (no guess at all) by multi-start from the
+/// fallback guesses; returns the point and the pose.
 pub fn direct_point(rig: &EscortRig, cmd: &MimicCommand, guesses: &[[f64; 6]]) -> (EscortPoint, Option<[f64; 6]>) {
     let full = NewtonOptions::default();
     // Cold starts get a short budget: a guess that is not in the basin shows it within a few steps.
     let short = NewtonOptions { max_iterations: 30, ..full };
     let mut tried: Vec<([f64; 6], NewtonOptions)> = guesses.iter().map(|g| (*g, full)).collect();
-    // Multi-start only where continuation has nothing to offer: the sweep passes no guess only
-    // while no equilibrium at all is known.
     if guesses.is_empty() {
         tried.extend(fallback_guesses(rig).into_iter().map(|g| (g, short)));
     }
     for (g, opts) in tried {
         if let Ok(eq) = solve_equilibrium(rig, cmd, g, &opts) {
-            let nu = rig.steady_velocity(&eq.eta);
-            let stab = stability(rig, cmd, &eq.eta);
-            let p = EscortPoint::describe(rig, cmd, &eq.eta, &nu, &eq.line, stab.as_ref(), Method::Direct);
-            // Continuation must stay on the physically meaningful branch: line taut, tug abaft.
-            if p.line_taut && p.abaft {
+            if let Some(p) = accept(rig, cmd, &eq.eta, &eq.line) {
                 return (p, Some(eq.eta));
             }
         }
@@ -89,53 +92,101 @@ pub fn direct_point(rig: &EscortRig, cmd: &MimicCommand, guesses: &[[f64; 6]]) -
     (EscortPoint::none(cmd, Method::Direct), None)
 }
 
-/// The solved pose nearest in azimuth to index `k` in a row of the sweep.
-fn nearest_solved(row: &[Option<[f64; 6]>], k: usize) -> Option<[f64; 6]> {
-    (0..row.len()).filter_map(|j| row[j].map(|eta| (j.abs_diff(k), eta))).min_by_key(|(d, _)| *d).map(|(_, eta)| eta)
+/// A solved point of the sweep: its command and the tug's pose.
+type Seed = (MimicCommand, [f64; 6]);
+
+/// Smallest fraction of the way from a seed to a target that continuation steps by.
+const MIN_CONTINUATION_STEP: f64 = 1.0 / 8.0;
+
+/// Natural-parameter continuation from `seed` to `target`: the command is moved by the largest
+/// fraction of the remaining way that converges from the last equilibrium (halved after a failure
+/// down to [`MIN_CONTINUATION_STEP`], doubled after a success), so that sparse sweeps follow the
+/// branch as well as dense ones.
+fn continue_to(rig: &EscortRig, seed: &Seed, target: &MimicCommand) -> Option<(EscortPoint, [f64; 6])> {
+    let opts = NewtonOptions::default();
+    let (from, mut eta) = *seed;
+    let lerp = |t: f64| MimicCommand {
+        azimuth_rad: from.azimuth_rad + t * (target.azimuth_rad - from.azimuth_rad),
+        propeller_rpm: from.propeller_rpm + t * (target.propeller_rpm - from.propeller_rpm),
+    };
+    let (mut done, mut step) = (0.0_f64, 1.0_f64);
+    loop {
+        let t = (done + step).min(1.0);
+        match solve_equilibrium(rig, &lerp(t), eta, &opts) {
+            Ok(eq) if t >= 1.0 => return accept(rig, target, &eq.eta, &eq.line).map(|p| (p, eq.eta)),
+            Ok(eq) => {
+                eta = eq.eta;
+                done = t;
+                step = (2.0 * step).min(1.0 - done);
+            }
+            Err(_) => {
+                step *= 0.5;
+                if step < MIN_CONTINUATION_STEP * (1.0 - 1e-9) {
+                    return None;
+                }
+            }
+        }
+    }
+}
+
+/// The solved point nearest in azimuth to index `k` in a row of the sweep.
+fn nearest_solved(row: &[Option<Seed>], k: usize) -> Option<Seed> {
+    (0..row.len()).filter_map(|j| row[j].map(|seed| (j.abs_diff(k), seed))).min_by_key(|(d, _)| *d).map(|(_, seed)| seed)
 }
 
 /// The whole polar by the direct solver. `progress(done, total)` is called after each row.
 ///
-/// Continuation in two directions: each rpm row is swept up in azimuth from the previous rpm's
-/// solution at the same azimuth and from the previous azimuth (secant predictor), then down again
-/// to fill the points the upward sweep missed (folds of the equilibrium branch are approached
-/// from both sides). A point with no neighbour solved starts from the nearest solved point of its
-/// row or of the previous row; the multi-start of [`direct_point`] runs only while no equilibrium
-/// at all is known.
+/// Continuation in two directions: each rpm row is swept up in azimuth from the previous azimuth
+/// (secant predictor first) and from the previous rpm's solution at the same azimuth, then down
+/// again to fill the points the upward sweep missed (folds of the equilibrium branch are
+/// approached from both sides). A point with no neighbour solved continues from the nearest solved
+/// point of its row or of the previous row; the multi-start of [`direct_point`] runs only while no
+/// equilibrium at all is known.
 pub fn direct_polar(rig: &EscortRig, spec: &PolarSpec, progress: &mut dyn FnMut(usize, usize)) -> Vec<EscortPoint> {
     let n_az = spec.azimuths_deg.len();
     let total = n_az * spec.propeller_rpms.len();
     let mut out: Vec<EscortPoint> = Vec::with_capacity(total);
-    let mut previous_row: Vec<Option<[f64; 6]>> = vec![None; n_az];
+    let mut previous_row: Vec<Option<Seed>> = vec![None; n_az];
     let mut any_solved = false;
-    let extrapolate = |a: Option<[f64; 6]>, b: Option<[f64; 6]>| -> Option<[f64; 6]> {
-        let (a, b) = (a?, b?);
-        Some(std::array::from_fn(|i| 2.0 * a[i] - b[i]))
-    };
     for &rpm in &spec.propeller_rpms {
         let cmd = |k: usize| MimicCommand { azimuth_rad: spec.azimuths_deg[k].to_radians(), propeller_rpm: rpm };
-        let mut row: Vec<Option<[f64; 6]>> = vec![None; n_az];
+        let mut row: Vec<Option<Seed>> = vec![None; n_az];
         let mut points: Vec<EscortPoint> = (0..n_az).map(|k| EscortPoint::none(&cmd(k), Method::Direct)).collect();
-        // `neighbour` and `second` are the solutions one and two sweep steps away (secant predictor).
-        let mut solve_at = |k: usize,
-                            neighbour: Option<[f64; 6]>,
-                            second: Option<[f64; 6]>,
-                            row: &mut Vec<Option<[f64; 6]>>,
-                            points: &mut Vec<EscortPoint>| {
+        // `neighbour` and `second` are the solutions one and two sweep steps away.
+        let mut solve_at = |k: usize, neighbour: Option<Seed>, second: Option<Seed>, row: &mut Vec<Option<Seed>>, points: &mut Vec<EscortPoint>| {
             if row[k].is_some() {
                 return;
             }
-            let mut guesses: Vec<[f64; 6]> = [extrapolate(neighbour, second), neighbour, previous_row[k]].into_iter().flatten().collect();
-            if guesses.is_empty() {
-                guesses.extend([nearest_solved(row, k), nearest_solved(&previous_row, k)].into_iter().flatten());
+            let target = cmd(k);
+            let mut found: Option<EscortPoint> = None;
+            let mut eta_found = None;
+            // Secant predictor: a single solve from the extrapolated pose.
+            if let (Some((_, a)), Some((_, b))) = (neighbour, second) {
+                let predicted: [f64; 6] = std::array::from_fn(|i| 2.0 * a[i] - b[i]);
+                if let (p, Some(eta)) = direct_point(rig, &target, &[predicted]) {
+                    (found, eta_found) = (Some(p), Some(eta));
+                }
             }
-            if guesses.is_empty() && any_solved {
-                return;
+            let mut seeds: Vec<Seed> = [neighbour, previous_row[k]].into_iter().flatten().collect();
+            if seeds.is_empty() {
+                seeds.extend([nearest_solved(row, k), nearest_solved(&previous_row, k)].into_iter().flatten());
             }
-            let (p, eta) = direct_point(rig, &cmd(k), &guesses);
-            if eta.is_some() {
+            for seed in &seeds {
+                if found.is_some() {
+                    break;
+                }
+                if let Some((p, eta)) = continue_to(rig, seed, &target) {
+                    (found, eta_found) = (Some(p), Some(eta));
+                }
+            }
+            if found.is_none() && !any_solved {
+                if let (p, Some(eta)) = direct_point(rig, &target, &[]) {
+                    (found, eta_found) = (Some(p), Some(eta));
+                }
+            }
+            if let (Some(p), Some(eta)) = (found, eta_found) {
                 any_solved = true;
-                row[k] = eta;
+                row[k] = Some((target, eta));
                 points[k] = p;
             }
         };
