@@ -53,6 +53,11 @@ pub struct NoEquilibrium {
 /// Finite-difference steps for the pose [m, m, m, rad, rad, rad].
 const STEPS: [f64; 6] = [1e-3, 1e-3, 1e-4, 1e-5, 1e-5, 1e-5];
 
+/// Damping increases (×4 each) tried before a step is given up: up to μ ≈ 1e-4·4²⁴, enough for
+/// a gradient step of millimetres where a stiff line is nearly taut (HMPE: the tension grows
+/// from 2 t to 130 t over half a metre of tug motion there).
+const LM_TRIES: usize = 25;
+
 fn scales(rig: &EscortRig) -> [f64; 6] {
     let f = rig.bollard_pull_n.max(1.0);
     let l = rig.tug.particulars.lwl_m;
@@ -121,7 +126,7 @@ pub fn solve_equilibrium(rig: &EscortRig, cmd: &MimicCommand, guess: [f64; 6], o
         let d_max = (0..6).map(|i| a[(i, i)]).fold(0.0_f64, f64::max).max(1e-300);
         let sq = f.norm_squared();
         let mut accepted = false;
-        for _ in 0..10 {
+        for _ in 0..LM_TRIES {
             let mut damped = a;
             for i in 0..6 {
                 damped[(i, i)] += mu * a[(i, i)].max(1e-12 * d_max);

@@ -6,6 +6,7 @@ use super::equilibrium::{NewtonOptions, solve_equilibrium};
 use super::point::{EscortPoint, Method};
 use super::rig::{EscortRig, MimicCommand};
 use super::stability::stability;
+use crate::towline::catenary::{CatenaryInput, solve};
 use crate::units::TONNE_FORCE;
 
 /// The sweep: every azimuth at every propeller speed.
@@ -46,10 +47,30 @@ pub struct PolarSummary {
     pub beyond_deck_edge: usize,
 }
 
-/// Guesses around the stand-by position and on the quarters, used when continuation fails.
+/// Horizontal span between the towing points at which the line's horizontal tension is
+/// `target_n`, with the tug's towing point at its height for an upright tug (bisection; a stiff
+/// line is slack a metre short of its length and at full load a few decimetres beyond it).
+fn span_at_tension(rig: &EscortRig, target_n: f64) -> f64 {
+    let height = rig.ship_point_ned().z - rig.tug_towing_point.z;
+    let tension = |span: f64| {
+        let input = CatenaryInput { span, height, length: rig.line_length_m, weight: rig.line_weight_n_m, ea: rig.line.ea_n };
+        solve(&input, None).map_or(f64::NAN, |c| c.horizontal_tension)
+    };
+    let (mut lo, mut hi) = (0.5 * rig.line_length_m, 1.2 * rig.line_length_m);
+    for _ in 0..50 {
+        let mid = 0.5 * (lo + hi);
+        // A failed solve (NaN) counts as too stretched.
+        if tension(mid) < target_n { lo = mid } else { hi = mid }
+    }
+    0.5 * (lo + hi)
+}
+
+/// Guesses on the quarters and astern, with the line at half the bollard pull (where the tension
+/// of an escorting tug lies; a guess on a slack or over-stretched line is far from any basin of
+/// the stiff line's equilibria), used when the sweep has nothing to continue from.
 fn fallback_guesses(rig: &EscortRig) -> Vec<[f64; 6]> {
     let a = rig.ship_point_ned();
-    let r = 0.99 * rig.line_length_m;
+    let r = span_at_tension(rig, 0.5 * rig.bollard_pull_n);
     let tp = rig.tug_towing_point;
     let mut g = Vec::new();
     for bearing_deg in [0.0, 20.0, -20.0, 40.0, -40.0, 60.0, -60.0, 75.0, -75.0] {
@@ -134,26 +155,54 @@ fn nearest_solved(row: &[Option<Seed>], k: usize) -> Option<Seed> {
     (0..row.len()).filter_map(|j| row[j].map(|seed| (j.abs_diff(k), seed))).min_by_key(|(d, _)| *d).map(|(_, seed)| seed)
 }
 
+/// Sweep commands tried by multi-start for the anchor of the continuation.
+const ANCHOR_CANDIDATES: usize = 8;
+
+/// The anchor of the sweep's continuation: a statically stable equilibrium found by multi-start,
+/// trying the sweep's commands from those most likely to have one (azimuth nearest the beam,
+/// propeller speed nearest the middle of the sweep's range) outward; failing that, an unstable one.
+fn find_anchor(rig: &EscortRig, spec: &PolarSpec) -> Option<Seed> {
+    let (lo, hi) = spec.propeller_rpms.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), r| (a.min(*r), b.max(*r)));
+    let span = (hi - lo).max(1.0);
+    let mid = 0.5 * (lo + hi);
+    let mut candidates: Vec<(f64, MimicCommand)> = spec
+        .propeller_rpms
+        .iter()
+        .flat_map(|&rpm| spec.azimuths_deg.iter().map(move |&az| MimicCommand { azimuth_rad: az.to_radians(), propeller_rpm: rpm }))
+        .map(|c| ((c.azimuth_rad.abs().to_degrees() - 90.0).abs() / 90.0 + (c.propeller_rpm - mid).abs() / span, c))
+        .collect();
+    candidates.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut unstable = None;
+    for (_, cmd) in candidates.into_iter().take(ANCHOR_CANDIDATES) {
+        match direct_point(rig, &cmd, &[]) {
+            (p, Some(eta)) if p.statically_stable => return Some((cmd, eta)),
+            (_, Some(eta)) => unstable = unstable.or(Some((cmd, eta))),
+            _ => {}
+        }
+    }
+    unstable
+}
+
 /// The whole polar by the direct solver. `progress(done, total)` is called after each row.
 ///
 /// Continuation in two directions: each rpm row is swept up in azimuth from the previous azimuth
 /// (secant predictor first) and from the previous rpm's solution at the same azimuth, then down
 /// again to fill the points the upward sweep missed (folds of the equilibrium branch are
 /// approached from both sides). A point with no neighbour solved continues from the nearest solved
-/// point of its row or of the previous row; the multi-start of [`direct_point`] runs only while no
-/// equilibrium at all is known.
+/// point of its row or of the previous row, else from the anchor: one statically stable
+/// equilibrium of the sweep found by multi-start before it begins.
 pub fn direct_polar(rig: &EscortRig, spec: &PolarSpec, progress: &mut dyn FnMut(usize, usize)) -> Vec<EscortPoint> {
     let n_az = spec.azimuths_deg.len();
     let total = n_az * spec.propeller_rpms.len();
     let mut out: Vec<EscortPoint> = Vec::with_capacity(total);
     let mut previous_row: Vec<Option<Seed>> = vec![None; n_az];
-    let mut any_solved = false;
+    let anchor = find_anchor(rig, spec);
     for &rpm in &spec.propeller_rpms {
         let cmd = |k: usize| MimicCommand { azimuth_rad: spec.azimuths_deg[k].to_radians(), propeller_rpm: rpm };
         let mut row: Vec<Option<Seed>> = vec![None; n_az];
         let mut points: Vec<EscortPoint> = (0..n_az).map(|k| EscortPoint::none(&cmd(k), Method::Direct)).collect();
         // `neighbour` and `second` are the solutions one and two sweep steps away.
-        let mut solve_at = |k: usize, neighbour: Option<Seed>, second: Option<Seed>, row: &mut Vec<Option<Seed>>, points: &mut Vec<EscortPoint>| {
+        let solve_at = |k: usize, neighbour: Option<Seed>, second: Option<Seed>, row: &mut Vec<Option<Seed>>, points: &mut Vec<EscortPoint>| {
             if row[k].is_some() {
                 return;
             }
@@ -171,6 +220,9 @@ pub fn direct_polar(rig: &EscortRig, spec: &PolarSpec, progress: &mut dyn FnMut(
             if seeds.is_empty() {
                 seeds.extend([nearest_solved(row, k), nearest_solved(&previous_row, k)].into_iter().flatten());
             }
+            if seeds.is_empty() {
+                seeds.extend(anchor);
+            }
             for seed in &seeds {
                 if found.is_some() {
                     break;
@@ -179,13 +231,7 @@ pub fn direct_polar(rig: &EscortRig, spec: &PolarSpec, progress: &mut dyn FnMut(
                     (found, eta_found) = (Some(p), Some(eta));
                 }
             }
-            if found.is_none() && !any_solved {
-                if let (p, Some(eta)) = direct_point(rig, &target, &[]) {
-                    (found, eta_found) = (Some(p), Some(eta));
-                }
-            }
             if let (Some(p), Some(eta)) = (found, eta_found) {
-                any_solved = true;
                 row[k] = Some((target, eta));
                 points[k] = p;
             }

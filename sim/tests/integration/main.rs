@@ -2,6 +2,7 @@
 
 mod body;
 mod common;
+mod escort;
 mod tanker;
 mod towline;
 mod tug;
