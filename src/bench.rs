@@ -2,6 +2,7 @@
 //!
 //! * real-time factor of the default coupled scenario (KVLCC2 + RAstar 3200-W on the HMPE line,
 //!   escort stand-by, dt = 0.02 s) — simulated seconds per wall-clock second, one core;
+//! * the slowdown of the same run when it records Rerun telemetry to an `.rrd` file;
 //! * the tanker alone (the full-scale turning test) and one tug step / a 600 s free-running tug;
 //! * cold and warm-started catenary solves over a fixed random set;
 //! * one 36-azimuth × 8-rpm escort polar at 10 kn by the direct solver and by time-domain
@@ -20,6 +21,9 @@ use tugsim_sim::run::Run;
 use tugsim_sim::scenario::read_scenario;
 use tugsim_sim::towline::catenary::{CatenaryInput, solve};
 
+use crate::telemetry::{Sink, Telemetry};
+use crate::telemetry_bridge::telemetry_frame;
+
 fn run_rtf(path: &Path, seconds: Option<f64>) -> Result<(f64, f64)> {
     let mut scenario = read_scenario(path).map_err(|p| anyhow::anyhow!("{p}"))?;
     if let Some(s) = seconds {
@@ -32,6 +36,34 @@ fn run_rtf(path: &Path, seconds: Option<f64>) -> Result<(f64, f64)> {
     }
     let wall = t0.elapsed().as_secs_f64();
     Ok((scenario.duration_s / wall, wall / run.world.step_index() as f64))
+}
+
+/// Wall time of the default coupled scenario (600 s) stepped as the headless runner does, with
+/// and without recording telemetry to an `.rrd` file at every output interval.
+fn recording_times(path: &Path) -> Result<(f64, f64)> {
+    let mut scenario = read_scenario(path).map_err(|p| anyhow::anyhow!("{p}"))?;
+    scenario.duration_s = 600.0;
+    let rrd = std::env::temp_dir().join(format!("tugsim-bench-{}.rrd", std::process::id()));
+    let mut times = [0.0; 2];
+    for (k, record) in [false, true].into_iter().enumerate() {
+        let mut run = Run::new(&scenario).map_err(|e| anyhow::anyhow!("{e}"))?;
+        let t0 = Instant::now();
+        let mut tel = if record { Some(Telemetry::start("tugsim_bench", &[Sink::File(rrd.clone())]).map_err(|e| anyhow::anyhow!("{e}"))?) } else { None };
+        while !run.done() {
+            run.step().map_err(|e| anyhow::anyhow!("{e}"))?;
+            if run.output_due() {
+                if let Some(t) = &mut tel {
+                    t.log(&telemetry_frame(&run.world)).map_err(|e| anyhow::anyhow!("{e}"))?;
+                }
+            }
+        }
+        if let Some(t) = tel {
+            t.finish().map_err(|e| anyhow::anyhow!("{e}"))?;
+        }
+        times[k] = t0.elapsed().as_secs_f64();
+    }
+    let _ = std::fs::remove_file(&rrd);
+    Ok((times[0], times[1]))
 }
 
 fn catenary_times() -> (f64, f64, f64) {
@@ -80,6 +112,7 @@ fn catenary_times() -> (f64, f64, f64) {
 pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
     let coupled = assets.join("scenarios/escort_standby_10kn.toml");
     let (rtf, step_coupled) = run_rtf(&coupled, Some(600.0)).context("coupled scenario")?;
+    let (plain_s, recorded_s) = recording_times(&coupled).context("recording overhead")?;
     let (rtf_tanker, step_tanker) = run_rtf(&assets.join("scenarios/kvlcc2_turning_stbd35.toml"), None).context("tanker scenario")?;
     // The tug alone, free running for 600 s: full power, both units at 20° (a steady turn).
     let mut tug = crate::trial::load_tug(&assets.join("vessels/tugs/rastar_3200w.toml"))?;
@@ -112,6 +145,7 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
     let value = json!({
         "realtime_factor": rtf,
         "coupled_step_us": step_coupled * 1e6,
+        "recording_slowdown": recorded_s / plain_s,
         "tanker_realtime_factor": rtf_tanker,
         "tanker_step_us": step_tanker * 1e6,
         "tug_realtime_factor": 600.0 / tug_wall,
@@ -130,6 +164,11 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
         println!("{value}");
     } else {
         println!("coupled escort stand-by (KVLCC2 + RAstar 3200-W + HMPE line, dt 0.02 s): {rtf:.0}x real time ({:.2} µs per step)", step_coupled * 1e6);
+        println!(
+            "the same with Rerun recording to .rrd every output interval:              {:.2}x slower ({:.0}x real time)",
+            recorded_s / plain_s,
+            600.0 / recorded_s
+        );
         println!("tanker alone (KVLCC2 turning test, dt 0.02 s):                          {rtf_tanker:.0}x real time ({:.2} µs per step)", step_tanker * 1e6);
         println!("tug alone (RAstar 3200-W, 600 s free-running turn, dt 0.02 s):           {:.0}x real time ({:.2} µs per step)", 600.0 / tug_wall, tug_wall / 30_000.0 * 1e6);
         println!("catenary: {:.0} ns cold ({iters:.2} iterations), {:.0} ns warm-started", cold * 1e9, warm * 1e9);

@@ -100,10 +100,10 @@ enum EscortAnalysis {
         #[arg(long)]
         line_length_m: Option<f64>,
         /// Azimuths [deg], comma separated (default 0,5,…,180).
-        #[arg(long, value_delimiter = ',', allow_hyphen_values = true, num_args = 0..)]
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true, num_args = 1)]
         azimuths: Option<Vec<f64>>,
         /// Propeller speeds [rpm], comma separated (default 8 levels from idle to rated).
-        #[arg(long, value_delimiter = ',', num_args = 0..)]
+        #[arg(long, value_delimiter = ',')]
         rpm: Option<Vec<f64>>,
         /// More speeds [kn] for the envelope-against-speed table, comma separated.
         #[arg(long, value_delimiter = ',')]

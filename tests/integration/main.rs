@@ -2,6 +2,7 @@
 //! streaming outputs and memory.
 
 mod cli_core;
+mod cli_escort;
 mod cli_tug_towline;
 mod support;
 mod telemetry;

@@ -18,11 +18,20 @@ pub struct NewtonOptions {
     pub tolerance: f64,
     /// Iteration limit.
     pub max_iterations: usize,
+    /// Give up at this iteration if the residual has not fallen below `stall_ratio` times its
+    /// starting value (the guess is not in a basin of attraction).
+    pub stall_iteration: usize,
+    /// See `stall_iteration`.
+    pub stall_ratio: f64,
+    /// Damping increases (×4 each) tried before a step is given up: 25 reach μ ≈ 1e-4·4²⁴,
+    /// enough for a gradient step of millimetres where a stiff line is nearly taut (HMPE: the
+    /// tension grows from 2 t to 130 t over half a metre of tug motion there).
+    pub damping_tries: usize,
 }
 
 impl Default for NewtonOptions {
     fn default() -> Self {
-        Self { tolerance: 1e-6, max_iterations: 60 }
+        Self { tolerance: 1e-6, max_iterations: 60, stall_iteration: 20, stall_ratio: 1e-2, damping_tries: 25 }
     }
 }
 
@@ -52,11 +61,6 @@ pub struct NoEquilibrium {
 
 /// Finite-difference steps for the pose [m, m, m, rad, rad, rad].
 const STEPS: [f64; 6] = [1e-3, 1e-3, 1e-4, 1e-5, 1e-5, 1e-5];
-
-/// Damping increases (×4 each) tried before a step is given up: up to μ ≈ 1e-4·4²⁴, enough for
-/// a gradient step of millimetres where a stiff line is nearly taut (HMPE: the tension grows
-/// from 2 t to 130 t over half a metre of tug motion there).
-const LM_TRIES: usize = 25;
 
 fn scales(rig: &EscortRig) -> [f64; 6] {
     let f = rig.bollard_pull_n.max(1.0);
@@ -100,7 +104,7 @@ pub fn solve_equilibrium(rig: &EscortRig, cmd: &MimicCommand, guess: [f64; 6], o
             return Ok(Equilibrium { eta, line, iterations: it, residual: norm });
         }
         // Stalling far from a root: this guess is not in a basin of attraction.
-        if it == 20 && norm > 1e-2 * start_norm.max(opts.tolerance) {
+        if it == opts.stall_iteration && norm > opts.stall_ratio * start_norm.max(opts.tolerance) {
             return Err(fail(eta, it, norm));
         }
         // A finite-difference Jacobian at the start and every few iterations (or after a rejected
@@ -126,7 +130,7 @@ pub fn solve_equilibrium(rig: &EscortRig, cmd: &MimicCommand, guess: [f64; 6], o
         let d_max = (0..6).map(|i| a[(i, i)]).fold(0.0_f64, f64::max).max(1e-300);
         let sq = f.norm_squared();
         let mut accepted = false;
-        for _ in 0..LM_TRIES {
+        for _ in 0..opts.damping_tries {
             let mut damped = a;
             for i in 0..6 {
                 damped[(i, i)] += mu * a[(i, i)].max(1e-12 * d_max);

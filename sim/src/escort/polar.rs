@@ -85,6 +85,12 @@ fn fallback_guesses(rig: &EscortRig) -> Vec<[f64; 6]> {
     g
 }
 
+/// Multi-start guesses are dropped when, after this many iterations, the residual has not fallen
+/// below `STALL_RATIO` of its start.
+const STALL_ITERATION: usize = 8;
+/// See [`STALL_ITERATION`].
+const STALL_RATIO: f64 = 0.3;
+
 /// Describes an equilibrium if it lies on the physically meaningful branch (line taut, tug abaft).
 fn accept(rig: &EscortRig, cmd: &MimicCommand, eta: &[f64; 6], line: &super::rig::LineSolution) -> Option<EscortPoint> {
     let nu = rig.steady_velocity(eta);
@@ -98,7 +104,7 @@ fn accept(rig: &EscortRig, cmd: &MimicCommand, eta: &[f64; 6], line: &super::rig
 pub fn direct_point(rig: &EscortRig, cmd: &MimicCommand, guesses: &[[f64; 6]]) -> (EscortPoint, Option<[f64; 6]>) {
     let full = NewtonOptions::default();
     // Cold starts get a short budget: a guess that is not in the basin shows it within a few steps.
-    let short = NewtonOptions { max_iterations: 30, ..full };
+    let short = NewtonOptions { max_iterations: 30, stall_iteration: STALL_ITERATION, stall_ratio: STALL_RATIO, damping_tries: 12, ..full };
     let mut tried: Vec<([f64; 6], NewtonOptions)> = guesses.iter().map(|g| (*g, full)).collect();
     if guesses.is_empty() {
         tried.extend(fallback_guesses(rig).into_iter().map(|g| (g, short)));
@@ -155,6 +161,9 @@ fn nearest_solved(row: &[Option<Seed>], k: usize) -> Option<Seed> {
     (0..row.len()).filter_map(|j| row[j].map(|seed| (j.abs_diff(k), seed))).min_by_key(|(d, _)| *d).map(|(_, seed)| seed)
 }
 
+/// Failed multi-starts per row at the edges of the continuation before the row is left as it is.
+const FRONTIER_FAILURES: usize = 2;
+
 /// Sweep commands tried by multi-start for the anchor of the continuation.
 const ANCHOR_CANDIDATES: usize = 8;
 
@@ -190,7 +199,9 @@ fn find_anchor(rig: &EscortRig, spec: &PolarSpec) -> Option<Seed> {
 /// again to fill the points the upward sweep missed (folds of the equilibrium branch are
 /// approached from both sides). A point with no neighbour solved continues from the nearest solved
 /// point of its row or of the previous row, else from the anchor: one statically stable
-/// equilibrium of the sweep found by multi-start before it begins.
+/// equilibrium of the sweep found by multi-start before it begins. Then multi-start just beyond
+/// the edges of each row's solved points, where a branch the continuation cannot follow (a jump
+/// of the tug to the other side, a fold) may begin; each success is swept again.
 pub fn direct_polar(rig: &EscortRig, spec: &PolarSpec, progress: &mut dyn FnMut(usize, usize)) -> Vec<EscortPoint> {
     let n_az = spec.azimuths_deg.len();
     let total = n_az * spec.propeller_rpms.len();
@@ -236,15 +247,39 @@ pub fn direct_polar(rig: &EscortRig, spec: &PolarSpec, progress: &mut dyn FnMut(
                 points[k] = p;
             }
         };
-        for k in 0..n_az {
-            let neighbour = if k > 0 { row[k - 1] } else { None };
-            let second = if k > 1 { row[k - 2] } else { None };
-            solve_at(k, neighbour, second, &mut row, &mut points);
-        }
-        for k in (0..n_az.saturating_sub(1)).rev() {
-            let neighbour = row[k + 1];
-            if neighbour.is_some() {
-                solve_at(k, neighbour, row.get(k + 2).copied().flatten(), &mut row, &mut points);
+        let sweep = |row: &mut Vec<Option<Seed>>, points: &mut Vec<EscortPoint>| {
+            for k in 0..n_az {
+                let neighbour = if k > 0 { row[k - 1] } else { None };
+                let second = if k > 1 { row[k - 2] } else { None };
+                solve_at(k, neighbour, second, row, points);
+            }
+            for k in (0..n_az.saturating_sub(1)).rev() {
+                let neighbour = row[k + 1];
+                if neighbour.is_some() {
+                    solve_at(k, neighbour, row.get(k + 2).copied().flatten(), row, points);
+                }
+            }
+        };
+        sweep(&mut row, &mut points);
+        // Multi-start just beyond the edges of what continuation reached (in a row where it
+        // reached nothing, at the azimuth nearest the beam): another branch may begin there, as
+        // where the tug's equilibrium jumps from one side of the ship to the other.
+        let mut tried = vec![false; n_az];
+        let mut failures = 0;
+        while failures < FRONTIER_FAILURES {
+            let known = |j: usize| row[j].is_some() || tried[j];
+            let adjacent = |k: usize| (k > 0 && known(k - 1)) || (k + 1 < n_az && known(k + 1));
+            let any_known = (0..n_az).any(known);
+            let beam = |k: usize| ((spec.azimuths_deg[k].abs() - 90.0).abs() * 1e3) as u64;
+            let Some(k) = (0..n_az).filter(|&k| !known(k) && (adjacent(k) || !any_known)).min_by_key(|&k| beam(k)) else { break };
+            tried[k] = true;
+            match direct_point(rig, &cmd(k), &[]) {
+                (p, Some(eta)) => {
+                    row[k] = Some((cmd(k), eta));
+                    points[k] = p;
+                    sweep(&mut row, &mut points);
+                }
+                _ => failures += 1,
             }
         }
         out.extend(points);
