@@ -2,7 +2,8 @@
 //!
 //! * real-time factor of the default coupled scenario (KVLCC2 + RAstar 3200-W on the HMPE line,
 //!   escort stand-by, dt = 0.02 s) — simulated seconds per wall-clock second, one core;
-//! * the slowdown of the same run when it records Rerun telemetry to an `.rrd` file;
+//! * the slowdown of its headless run (`tugsim run --headless`, all outputs) when it also records
+//!   Rerun telemetry to an `.rrd` file;
 //! * the tanker alone (the full-scale turning test) and one tug step / a 600 s free-running tug;
 //! * cold and warm-started catenary solves over a fixed random set;
 //! * one 36-azimuth × 8-rpm escort polar at 10 kn by the direct solver and by time-domain
@@ -21,8 +22,7 @@ use tugsim_sim::run::Run;
 use tugsim_sim::scenario::read_scenario;
 use tugsim_sim::towline::catenary::{CatenaryInput, solve};
 
-use crate::telemetry::{Sink, Telemetry};
-use crate::telemetry_bridge::telemetry_frame;
+use crate::headless::{TelemetryOptions, run_scenario_quietly};
 
 fn run_rtf(path: &Path, seconds: Option<f64>) -> Result<(f64, f64)> {
     let mut scenario = read_scenario(path).map_err(|p| anyhow::anyhow!("{p}"))?;
@@ -38,31 +38,18 @@ fn run_rtf(path: &Path, seconds: Option<f64>) -> Result<(f64, f64)> {
     Ok((scenario.duration_s / wall, wall / run.world.step_index() as f64))
 }
 
-/// Wall time of the default coupled scenario (600 s) stepped as the headless runner does, with
-/// and without recording telemetry to an `.rrd` file at every output interval.
+/// Wall time of the headless run of the default coupled scenario (the whole hour, outputs
+/// written as `tugsim run --headless` writes them), without and with a Rerun `.rrd` recording.
 fn recording_times(path: &Path) -> Result<(f64, f64)> {
-    let mut scenario = read_scenario(path).map_err(|p| anyhow::anyhow!("{p}"))?;
-    scenario.duration_s = 600.0;
-    let rrd = std::env::temp_dir().join(format!("tugsim-bench-{}.rrd", std::process::id()));
+    let dir = std::env::temp_dir().join(format!("tugsim-bench-{}", std::process::id()));
     let mut times = [0.0; 2];
     for (k, record) in [false, true].into_iter().enumerate() {
-        let mut run = Run::new(&scenario).map_err(|e| anyhow::anyhow!("{e}"))?;
+        let telemetry = TelemetryOptions { record: record.then(|| dir.join("run.rrd")), viewer: false };
         let t0 = Instant::now();
-        let mut tel = if record { Some(Telemetry::start("tugsim_bench", &[Sink::File(rrd.clone())]).map_err(|e| anyhow::anyhow!("{e}"))?) } else { None };
-        while !run.done() {
-            run.step().map_err(|e| anyhow::anyhow!("{e}"))?;
-            if run.output_due() {
-                if let Some(t) = &mut tel {
-                    t.log(&telemetry_frame(&run.world)).map_err(|e| anyhow::anyhow!("{e}"))?;
-                }
-            }
-        }
-        if let Some(t) = tel {
-            t.finish().map_err(|e| anyhow::anyhow!("{e}"))?;
-        }
+        run_scenario_quietly(path, &dir, &telemetry)?;
         times[k] = t0.elapsed().as_secs_f64();
     }
-    let _ = std::fs::remove_file(&rrd);
+    let _ = std::fs::remove_dir_all(&dir);
     Ok((times[0], times[1]))
 }
 
@@ -165,9 +152,8 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
     } else {
         println!("coupled escort stand-by (KVLCC2 + RAstar 3200-W + HMPE line, dt 0.02 s): {rtf:.0}x real time ({:.2} µs per step)", step_coupled * 1e6);
         println!(
-            "the same with Rerun recording to .rrd every output interval:              {:.2}x slower ({:.0}x real time)",
-            recorded_s / plain_s,
-            600.0 / recorded_s
+            "headless run of it (1 h, CSV etc.) with a Rerun .rrd recording:           {:.2}x the time without ({plain_s:.2} s vs {recorded_s:.2} s)",
+            recorded_s / plain_s
         );
         println!("tanker alone (KVLCC2 turning test, dt 0.02 s):                          {rtf_tanker:.0}x real time ({:.2} µs per step)", step_tanker * 1e6);
         println!("tug alone (RAstar 3200-W, 600 s free-running turn, dt 0.02 s):           {:.0}x real time ({:.2} µs per step)", 600.0 / tug_wall, tug_wall / 30_000.0 * 1e6);

@@ -63,6 +63,15 @@ fn interrupt_flag() -> Arc<AtomicBool> {
 
 /// Runs a scenario headless into `out_dir`.
 pub fn run_scenario(path: &Path, out_dir: &Path, telemetry: &TelemetryOptions) -> Result<ExitCode> {
+    start_run(path, out_dir, telemetry, true)
+}
+
+/// As [`run_scenario`], without the closing line on stdout (for tools that time runs).
+pub fn run_scenario_quietly(path: &Path, out_dir: &Path, telemetry: &TelemetryOptions) -> Result<ExitCode> {
+    start_run(path, out_dir, telemetry, false)
+}
+
+fn start_run(path: &Path, out_dir: &Path, telemetry: &TelemetryOptions, announce: bool) -> Result<ExitCode> {
     let scenario = load(path)?;
     let run = Run::new(&scenario).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
     let record = RunRecord {
@@ -71,7 +80,7 @@ pub fn run_scenario(path: &Path, out_dir: &Path, telemetry: &TelemetryOptions) -
         scenario_text: std::fs::read_to_string(path).unwrap_or_default(),
         journal: Vec::new(),
     };
-    drive(run, out_dir, record, &scenario, telemetry)
+    drive(run, out_dir, record, &scenario, telemetry, announce)
 }
 
 /// Replays a run folder written by `run`, into `<run>/replay` (or `out_dir`).
@@ -87,10 +96,10 @@ pub fn replay(run_dir: &Path, out_dir: Option<&Path>, telemetry: &TelemetryOptio
     let scenario = load(&path)?;
     let run = Run::replay(&scenario, &record.journal).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
     let out = out_dir.map_or_else(|| run_dir.join("replay"), Path::to_path_buf);
-    drive(run, &out, RunRecord { journal: Vec::new(), ..record }, &scenario, telemetry)
+    drive(run, &out, RunRecord { journal: Vec::new(), ..record }, &scenario, telemetry, true)
 }
 
-fn drive(mut run: Run, out_dir: &Path, mut record: RunRecord, scenario: &Scenario, telemetry: &TelemetryOptions) -> Result<ExitCode> {
+fn drive(mut run: Run, out_dir: &Path, mut record: RunRecord, scenario: &Scenario, telemetry: &TelemetryOptions, announce: bool) -> Result<ExitCode> {
     std::fs::create_dir_all(out_dir).with_context(|| format!("cannot create {}", out_dir.display()))?;
     let mut rerun = telemetry.start()?;
     let stop = interrupt_flag();
@@ -154,12 +163,14 @@ fn drive(mut run: Run, out_dir: &Path, mut record: RunRecord, scenario: &Scenari
         eprintln!("interrupted at t = {:.1} s; outputs so far are in {}", run.world.time_s(), out_dir.display());
         return Ok(ExitCode::from(130));
     }
-    println!(
-        "{}: {:.1} s simulated in {} steps; outputs in {}",
-        scenario.name,
-        run.world.time_s(),
-        run.world.step_index(),
-        out_dir.display()
-    );
+    if announce {
+        println!(
+            "{}: {:.1} s simulated in {} steps; outputs in {}",
+            scenario.name,
+            run.world.time_s(),
+            run.world.step_index(),
+            out_dir.display()
+        );
+    }
     Ok(ExitCode::SUCCESS)
 }

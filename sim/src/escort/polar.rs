@@ -65,24 +65,56 @@ fn span_at_tension(rig: &EscortRig, target_n: f64) -> f64 {
     0.5 * (lo + hi)
 }
 
+/// Multi-start guesses (line bearing off astern, tug heading relative to the ship) [deg] for
+/// a positive azimuth, most often successful first (counted over four tugs at 8–12 kn); a
+/// negative azimuth uses their mirror images.
+const GUESS_BEARING_HEADING_DEG: [(f64, f64); 26] = [
+    (40.0, 0.0),
+    (60.0, 0.0),
+    (40.0, -30.0),
+    (20.0, 0.0),
+    (20.0, -60.0),
+    (60.0, -30.0),
+    (0.0, -60.0),
+    (20.0, -30.0),
+    (75.0, 0.0),
+    (40.0, -60.0),
+    (75.0, -30.0),
+    (60.0, -60.0),
+    (0.0, -30.0),
+    (0.0, 0.0),
+    (-20.0, -60.0),
+    (40.0, 30.0),
+    (60.0, 30.0),
+    (75.0, 30.0),
+    (75.0, -60.0),
+    (20.0, 30.0),
+    (0.0, 30.0),
+    (0.0, 60.0),
+    (20.0, 60.0),
+    (40.0, 60.0),
+    (60.0, 60.0),
+    (75.0, 60.0),
+];
+
 /// Guesses on the quarters and astern, with the line at half the bollard pull (where the tension
 /// of an escorting tug lies; a guess on a slack or over-stretched line is far from any basin of
 /// the stiff line's equilibria), used when the sweep has nothing to continue from.
-fn fallback_guesses(rig: &EscortRig) -> Vec<[f64; 6]> {
+fn fallback_guesses(rig: &EscortRig, cmd: &MimicCommand) -> Vec<[f64; 6]> {
     let a = rig.ship_point_ned();
     let r = span_at_tension(rig, 0.5 * rig.bollard_pull_n);
     let tp = rig.tug_towing_point;
-    let mut g = Vec::new();
-    for bearing_deg in [0.0, 20.0, -20.0, 40.0, -40.0, 60.0, -60.0, 75.0, -75.0] {
-        for heading_deg in [0.0, 30.0, -30.0, 60.0, -60.0] {
-            let b: f64 = f64::to_radians(180.0 + bearing_deg);
-            let h: f64 = f64::to_radians(heading_deg);
+    let mirror = if cmd.azimuth_rad < 0.0 { -1.0 } else { 1.0 };
+    GUESS_BEARING_HEADING_DEG
+        .iter()
+        .map(|&(bearing_deg, heading_deg)| {
+            let b: f64 = f64::to_radians(180.0 + mirror * bearing_deg);
+            let h: f64 = f64::to_radians(mirror * heading_deg);
             let pb = (a.x + r * b.cos(), a.y + r * b.sin());
             let (c, s) = (h.cos(), h.sin());
-            g.push([pb.0 - (c * tp.x - s * tp.y), pb.1 - (s * tp.x + c * tp.y), 0.0, 0.0, 0.0, h]);
-        }
-    }
-    g
+            [pb.0 - (c * tp.x - s * tp.y), pb.1 - (s * tp.x + c * tp.y), 0.0, 0.0, 0.0, h]
+        })
+        .collect()
 }
 
 /// Multi-start guesses are dropped when, after this many iterations, the residual has not fallen
@@ -107,7 +139,7 @@ pub fn direct_point(rig: &EscortRig, cmd: &MimicCommand, guesses: &[[f64; 6]]) -
     let short = NewtonOptions { max_iterations: 30, stall_iteration: STALL_ITERATION, stall_ratio: STALL_RATIO, damping_tries: 12, ..full };
     let mut tried: Vec<([f64; 6], NewtonOptions)> = guesses.iter().map(|g| (*g, full)).collect();
     if guesses.is_empty() {
-        tried.extend(fallback_guesses(rig).into_iter().map(|g| (g, short)));
+        tried.extend(fallback_guesses(rig, cmd).into_iter().map(|g| (g, short)));
     }
     for (g, opts) in tried {
         if let Ok(eq) = solve_equilibrium(rig, cmd, g, &opts) {
