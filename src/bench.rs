@@ -119,15 +119,25 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
     }
     let tug_wall = t0.elapsed().as_secs_f64();
     let (cold, warm, iters) = catenary_times();
-    let rig = rig_from_files(&assets.join("vessels/kvlcc2.toml"), &assets.join("vessels/tugs/rastar_3200w.toml"), &assets.join("towlines/hmpe_80mm.toml"), 10.0, None)
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    let rig = rig_from_files(
+        &assets.join("vessels/kvlcc2.toml"),
+        &assets.join("vessels/tugs/rastar_3200w.toml"),
+        &assets.join("towlines/hmpe_80mm.toml"),
+        10.0,
+        None,
+    )
+    .map_err(|e| anyhow::anyhow!("{e}"))?;
     let (lo, hi) = (rig.idle_propeller_rpm(), rig.max_propeller_rpm());
-    let spec = PolarSpec { azimuths_deg: (0..36).map(|i| f64::from(i) * 5.0).collect(), propeller_rpms: (0..8).map(|i| lo + (hi - lo) * f64::from(i) / 7.0).collect() };
+    let spec = PolarSpec {
+        azimuths_deg: (0..36).map(|i| f64::from(i) * 5.0).collect(),
+        propeller_rpms: (0..8).map(|i| lo + (hi - lo) * f64::from(i) / 7.0).collect(),
+    };
     let t0 = Instant::now();
     let direct = direct_polar(&rig, &spec, &mut |_, _| {});
     let direct_s = t0.elapsed().as_secs_f64();
     let t0 = Instant::now();
-    let marching = marching_polar(&rig, &spec, Some(&direct), MarchOptions::default(), &mut |_, _| {}).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let marching =
+        marching_polar(&rig, &spec, Some(&direct), MarchOptions::default(), &mut |_, _| {}).map_err(|e| anyhow::anyhow!("{e}"))?;
     let marching_s = t0.elapsed().as_secs_f64();
     let value = json!({
         "realtime_factor": rtf,
@@ -150,13 +160,23 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
     if json_out {
         println!("{value}");
     } else {
-        println!("coupled escort stand-by (KVLCC2 + RAstar 3200-W + HMPE line, dt 0.02 s): {rtf:.0}x real time ({:.2} µs per step)", step_coupled * 1e6);
+        println!(
+            "coupled escort stand-by (KVLCC2 + RAstar 3200-W + HMPE line, dt 0.02 s): {rtf:.0}x real time ({:.2} µs per step)",
+            step_coupled * 1e6
+        );
         println!(
             "headless run of it (1 h, CSV etc.) with a Rerun .rrd recording:           {:.2}x the time without ({plain_s:.2} s vs {recorded_s:.2} s)",
             recorded_s / plain_s
         );
-        println!("tanker alone (KVLCC2 turning test, dt 0.02 s):                          {rtf_tanker:.0}x real time ({:.2} µs per step)", step_tanker * 1e6);
-        println!("tug alone (RAstar 3200-W, 600 s free-running turn, dt 0.02 s):           {:.0}x real time ({:.2} µs per step)", 600.0 / tug_wall, tug_wall / 30_000.0 * 1e6);
+        println!(
+            "tanker alone (KVLCC2 turning test, dt 0.02 s):                          {rtf_tanker:.0}x real time ({:.2} µs per step)",
+            step_tanker * 1e6
+        );
+        println!(
+            "tug alone (RAstar 3200-W, 600 s free-running turn, dt 0.02 s):           {:.0}x real time ({:.2} µs per step)",
+            600.0 / tug_wall,
+            tug_wall / 30_000.0 * 1e6
+        );
         println!("catenary: {:.0} ns cold ({iters:.2} iterations), {:.0} ns warm-started", cold * 1e9, warm * 1e9);
         println!(
             "escort polar 36 x 8 at 10 kn: direct {direct_s:.2} s, marching {marching_s:.1} s: direct solver {:.0}x faster",

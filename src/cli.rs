@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use anyhow::{Result, bail};
 use clap::{Parser, Subcommand};
 
-use crate::{assets, bench, escort_cli, headless, towline_cli, trial};
+use crate::{assets, bench, escort_cli, headless, towline_cli, trainer, trial};
 
 /// Real-time escort-tug handling trainer and fast-time escort simulator.
 #[derive(Parser, Debug)]
@@ -31,6 +31,10 @@ enum Command {
         /// Prints the peak resident memory of the process at the end (Linux), for memory checks.
         #[arg(long, hide = true)]
         print_peak_memory: bool,
+        /// Trainer benchmark: closes after N frames and prints frames per second, frame times,
+        /// physics step jitter (p50/p99) and resident memory.
+        #[arg(long, value_name = "N")]
+        bench_frames: Option<u32>,
         /// Records the run for the Rerun viewer to FILE.rrd.
         #[arg(long, value_name = "FILE.rrd")]
         record: Option<PathBuf>,
@@ -198,10 +202,6 @@ fn default_out(scenario: &std::path::Path) -> PathBuf {
     PathBuf::from("runs").join(scenario.file_stem().map_or_else(|| "run".into(), |s| s.to_string_lossy().to_string()))
 }
 
-fn has_display() -> bool {
-    std::env::var_os("DISPLAY").is_some_and(|d| !d.is_empty()) || std::env::var_os("WAYLAND_DISPLAY").is_some_and(|d| !d.is_empty())
-}
-
 /// Runs the parsed command line.
 pub fn dispatch(cli: Cli) -> Result<ExitCode> {
     match cli.command {
@@ -211,15 +211,15 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
                     "cannot find the default scenario assets/scenarios/escort_standby_10kn.toml (set TUGSIM_ASSETS to the assets folder)"
                 );
             };
-            open_or_headless(&scenario, None, &headless::TelemetryOptions::default())
+            open_or_headless(&scenario, None, &headless::TelemetryOptions::default(), None)
         }
-        Some(Command::Run { scenario, headless, out, print_peak_memory, record, rerun }) => {
+        Some(Command::Run { scenario, headless, out, print_peak_memory, record, rerun, bench_frames }) => {
             let telemetry = headless::TelemetryOptions { record, viewer: rerun };
             let code = if headless {
                 let out = out.unwrap_or_else(|| default_out(&scenario));
                 headless::run_scenario(&scenario, &out, &telemetry)
             } else {
-                open_or_headless(&scenario, out, &telemetry)
+                open_or_headless(&scenario, out, &telemetry, bench_frames)
             };
             if print_peak_memory {
                 println!("peak_rss_kb {}", peak_rss_kb().map_or_else(|| "unknown".to_string(), |k| k.to_string()));
@@ -298,14 +298,19 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
     }
 }
 
-fn open_or_headless(scenario: &std::path::Path, out: Option<PathBuf>, telemetry: &headless::TelemetryOptions) -> Result<ExitCode> {
+/// The trainer on `scenario`, or, with no display, the same scenario headless (said in one line).
+fn open_or_headless(
+    scenario: &std::path::Path,
+    out: Option<PathBuf>,
+    telemetry: &headless::TelemetryOptions,
+    bench_frames: Option<u32>,
+) -> Result<ExitCode> {
     let out = out.unwrap_or_else(|| default_out(scenario));
-    if !has_display() {
+    if !trainer::display_available() {
         println!("no display found (DISPLAY/WAYLAND_DISPLAY unset): running {} headless into {}", scenario.display(), out.display());
         return headless::run_scenario(scenario, &out, telemetry);
     }
-    println!("the interactive trainer is not built into this binary yet: running {} headless into {}", scenario.display(), out.display());
-    headless::run_scenario(scenario, &out, telemetry)
+    trainer::run(scenario, trainer::TrainerOptions { out_dir: out, telemetry: telemetry.clone(), bench_frames })
 }
 
 /// Peak resident set size of this process [kB], from /proc/self/status (Linux only).

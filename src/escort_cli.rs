@@ -145,25 +145,25 @@ fn polar_figure(title: &str, rig: &EscortRig, points: &[EscortPoint], summary: &
     if !unstable.is_empty() {
         env.series.push(Series::new("dynamically unstable", unstable, Style::Points).with_color((0, 0, 0)));
     }
-    if summary.max_steering_force_t.is_finite() {
-        if let Some(p) = points.iter().find(|p| {
+    if summary.max_steering_force_t.is_finite()
+        && let Some(p) = points.iter().find(|p| {
             p.in_capability() && p.azimuth_deg == summary.azimuth_at_max_steering_deg && p.propeller_rpm_cmd == summary.rpm_at_max_steering
-        }) {
-            env.markers.push(Marker::new(
-                (p.braking_t, p.steering_t),
-                format!("max steering {:.0} t at {:.0}°", summary.max_steering_force_t, p.azimuth_deg),
-            ));
-        }
+        })
+    {
+        env.markers.push(Marker::new(
+            (p.braking_t, p.steering_t),
+            format!("max steering {:.0} t at {:.0}°", summary.max_steering_force_t, p.azimuth_deg),
+        ));
     }
-    if summary.max_braking_force_t.is_finite() {
-        if let Some(p) = points.iter().find(|p| {
+    if summary.max_braking_force_t.is_finite()
+        && let Some(p) = points.iter().find(|p| {
             p.in_capability() && p.azimuth_deg == summary.azimuth_at_max_braking_deg && p.propeller_rpm_cmd == summary.rpm_at_max_braking
-        }) {
-            env.markers.push(Marker::new(
-                (p.braking_t, p.steering_t),
-                format!("max braking {:.0} t at {:.0}°", summary.max_braking_force_t, p.azimuth_deg),
-            ));
-        }
+        })
+    {
+        env.markers.push(Marker::new(
+            (p.braking_t, p.steering_t),
+            format!("max braking {:.0} t at {:.0}°", summary.max_braking_force_t, p.azimuth_deg),
+        ));
     }
     let a = rig.ship_point_ned();
     pos.series.push(Series::new("ship's towing point", vec![(a.y, a.x)], Style::Points).with_color((0, 0, 0)));

@@ -10,14 +10,15 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Duration;
 
 use anyhow::{Context, Result, bail};
 use tugsim_sim::run::Run;
 use tugsim_sim::scenario::{Scenario, read_scenario};
 
-use crate::output::{CsvStream, EventLog, RunRecord, write_summary};
+use crate::output::RunRecord;
+use crate::run_folder::RunFolder;
 use crate::telemetry::{Sink, Telemetry};
-use crate::telemetry_bridge::telemetry_frame;
 
 /// Where a run's telemetry goes (Rerun).
 #[derive(Clone, Debug, Default)]
@@ -44,9 +45,6 @@ impl TelemetryOptions {
         Ok(Some(Telemetry::start("tugsim", &sinks).map_err(|e| anyhow::anyhow!("{e}"))?))
     }
 }
-
-/// CSV lines are flushed at least this often in simulated time [s].
-const FLUSH_INTERVAL_S: f64 = 60.0;
 
 /// Reads a scenario or returns every problem as one error.
 pub fn load(path: &Path) -> Result<Scenario> {
@@ -79,6 +77,7 @@ fn start_run(path: &Path, out_dir: &Path, telemetry: &TelemetryOptions, announce
         scenario: std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf()).display().to_string(),
         scenario_text: std::fs::read_to_string(path).unwrap_or_default(),
         journal: Vec::new(),
+        stop_step: None,
     };
     drive(run, out_dir, record, &scenario, telemetry, announce)
 }
@@ -96,28 +95,24 @@ pub fn replay(run_dir: &Path, out_dir: Option<&Path>, telemetry: &TelemetryOptio
     let scenario = load(&path)?;
     let run = Run::replay(&scenario, &record.journal).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
     let out = out_dir.map_or_else(|| run_dir.join("replay"), Path::to_path_buf);
+    // The replay writes its own record: the same scenario, and the journal as it is applied again.
     drive(run, &out, RunRecord { journal: Vec::new(), ..record }, &scenario, telemetry, true)
 }
 
-fn drive(mut run: Run, out_dir: &Path, mut record: RunRecord, scenario: &Scenario, telemetry: &TelemetryOptions, announce: bool) -> Result<ExitCode> {
-    std::fs::create_dir_all(out_dir).with_context(|| format!("cannot create {}", out_dir.display()))?;
+fn drive(
+    mut run: Run,
+    out_dir: &Path,
+    record: RunRecord,
+    scenario: &Scenario,
+    telemetry: &TelemetryOptions,
+    announce: bool,
+) -> Result<ExitCode> {
+    let stop_at = record.stop_step;
     let mut rerun = telemetry.start()?;
     let stop = interrupt_flag();
-    let header = run.world.channel_names();
-    let mut csv = CsvStream::create(&out_dir.join("timeseries.csv"), &header, FLUSH_INTERVAL_S)?;
-    let mut log = EventLog::create(&out_dir.join("events.log"))?;
-    let mut values = Vec::with_capacity(header.len());
-    let write_record = |record: &RunRecord| -> Result<()> {
-        std::fs::write(out_dir.join("run.json"), serde_json::to_string_pretty(record)?).context("cannot write run.json")
-    };
-    write_record(&record)?;
-    run.world.channel_values(&mut values);
-    csv.row(run.world.time_s(), &values)?;
-    if let Some(t) = &mut rerun {
-        t.log(&telemetry_frame(&run.world)).map_err(|e| anyhow::anyhow!("{e}"))?;
-    }
+    let mut folder = RunFolder::open(&run, scenario, out_dir, record, Duration::ZERO, &mut rerun)?;
     let mut failure = None;
-    while !run.done() {
+    while !run.done() && stop_at.is_none_or(|s| run.world.step_index() < s) {
         if stop.load(Ordering::Relaxed) {
             break;
         }
@@ -125,36 +120,11 @@ fn drive(mut run: Run, out_dir: &Path, mut record: RunRecord, scenario: &Scenari
             failure = Some(e);
             break;
         }
-        for e in run.world.drain_events() {
-            log.line(e.time_s, &e.message)?;
-            if let Some(t) = &mut rerun {
-                t.log_event(e.time_s, &e.message).map_err(|e| anyhow::anyhow!("{e}"))?;
-            }
-        }
-        if run.world.journal().len() != record.journal.len() {
-            record.journal = run.world.journal().to_vec();
-            write_record(&record)?;
-        }
-        if run.output_due() {
-            run.world.channel_values(&mut values);
-            csv.row(run.world.time_s(), &values)?;
-            if let Some(t) = &mut rerun {
-                t.log(&telemetry_frame(&run.world)).map_err(|e| anyhow::anyhow!("{e}"))?;
-            }
-        }
+        folder.after_step(&mut run, &mut rerun, |_, _| {})?;
     }
-    csv.finish()?;
+    folder.close(&run, failure.as_ref().map(ToString::to_string).as_deref())?;
     if let Some(t) = rerun {
         t.finish().map_err(|e| anyhow::anyhow!("{e}"))?;
-    }
-    let mut summary = run.summary();
-    if let Some(e) = &failure {
-        summary.push(("error".into(), tugsim_sim::manoeuvre::SummaryValue::Text(e.to_string())));
-    }
-    write_summary(&out_dir.join("summary.json"), &summary)?;
-    if let Some(tugsim_sim::manoeuvre::ManoeuvreSpec::EscortFailure { vessel, tug, line, .. }) = &scenario.manoeuvre {
-        let lpp = run.world.vessel_index(vessel).map_or(1.0, |i| run.world.vessels()[i].length_m());
-        crate::escort_plots::escort_failure_plots(out_dir, vessel, tug, line, lpp)?;
     }
     if let Some(e) = failure {
         bail!("{}: the simulation stopped: {e}", scenario.name);

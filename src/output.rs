@@ -82,7 +82,7 @@ pub fn summary_number(summary: &Summary, key: &str) -> Option<f64> {
 }
 
 /// What a run directory records so it can be replayed: the scenario and the command journal.
-#[derive(Serialize, serde::Deserialize)]
+#[derive(Clone, Serialize, serde::Deserialize)]
 pub struct RunRecord {
     /// Format marker.
     pub format: String,
@@ -92,6 +92,10 @@ pub struct RunRecord {
     pub scenario_text: String,
     /// Every command applied, with its step.
     pub journal: Vec<StampedCommand>,
+    /// The step the run stopped at, when it stopped before the scenario's end (closed,
+    /// reset or interrupted); a replay stops there too.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stop_step: Option<u64>,
 }
 
 /// An event log written line by line.

@@ -12,6 +12,8 @@
 //! Before the criterion groups it prints, per set and mode, the median (and minimum) over repeated
 //! passes of the time per solve and the mean Newton iterations per solve.
 
+#![allow(clippy::expect_used, clippy::unwrap_used)] // a benchmark that cannot set up is a failed run
+
 use std::hint::black_box;
 use std::time::Instant;
 

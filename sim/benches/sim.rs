@@ -2,6 +2,8 @@
 //! Run with `cargo bench -p tugsim-sim --bench sim`; the real-time factor of the turning test is
 //! printed after the criterion measurements (simulated seconds per wall-clock second).
 
+#![allow(clippy::expect_used, clippy::unwrap_used)] // a benchmark that cannot set up is a failed run
+
 use std::hint::black_box;
 use std::path::PathBuf;
 use std::time::Instant;

@@ -38,21 +38,20 @@ impl Rk4 {
         if self.k1.len() != n {
             *self = Self::new(n);
         }
+        let stage = |tmp: &mut [f64], x: &[f64], k: &[f64], h: f64| {
+            for ((t, xi), ki) in tmp.iter_mut().zip(x).zip(k) {
+                *t = xi + h * ki;
+            }
+        };
         system.derivative(t, x, &mut self.k1);
-        for i in 0..n {
-            self.tmp[i] = x[i] + 0.5 * dt * self.k1[i];
-        }
+        stage(&mut self.tmp, x, &self.k1, 0.5 * dt);
         system.derivative(t + 0.5 * dt, &self.tmp, &mut self.k2);
-        for i in 0..n {
-            self.tmp[i] = x[i] + 0.5 * dt * self.k2[i];
-        }
+        stage(&mut self.tmp, x, &self.k2, 0.5 * dt);
         system.derivative(t + 0.5 * dt, &self.tmp, &mut self.k3);
-        for i in 0..n {
-            self.tmp[i] = x[i] + dt * self.k3[i];
-        }
+        stage(&mut self.tmp, x, &self.k3, dt);
         system.derivative(t + dt, &self.tmp, &mut self.k4);
-        for i in 0..n {
-            x[i] += dt / 6.0 * (self.k1[i] + 2.0 * self.k2[i] + 2.0 * self.k3[i] + self.k4[i]);
+        for (i, xi) in x.iter_mut().enumerate() {
+            *xi += dt / 6.0 * (self.k1[i] + 2.0 * self.k2[i] + 2.0 * self.k3[i] + self.k4[i]);
         }
     }
 }

@@ -105,6 +105,7 @@ pub fn inverse(m: &Mat6) -> Option<Mat6> {
 
 /// True when the matrix is symmetric (to a relative tolerance) and positive definite
 /// (its Cholesky factorisation exists).
+#[allow(clippy::needless_range_loop)] // the Cholesky recurrences read as written in index form
 pub fn is_symmetric_positive_definite(m: &Mat6) -> bool {
     let scale = m.iter().flat_map(|r| r.iter()).fold(0.0_f64, |acc, x| acc.max(x.abs()));
     for r in 0..6 {
@@ -147,6 +148,7 @@ mod tests {
     }
 
     #[test]
+    #[allow(clippy::needless_range_loop)] // matrix indices
     fn inverse_times_matrix_is_identity() {
         let mut m = ZERO6;
         for r in 0..6 {

@@ -309,17 +309,17 @@ impl Manoeuvre {
         if world.step_index() == self.start_step {
             self.reference = Some(s);
         }
-        if let (Some(r), Some(p)) = (self.reference, self.previous) {
-            if s.t > r.t {
-                match self.spec.clone() {
-                    ManoeuvreSpec::Turning { rudder_deg, .. } => self.observe_turning(r, p, s, rudder_deg),
-                    ManoeuvreSpec::ZigZag { rudder_deg, heading_deg, vessel, .. } => {
-                        out.extend(self.observe_zigzag(r, p, s, rudder_deg, heading_deg, &vessel));
-                    }
-                    ManoeuvreSpec::Coastdown { target_speed_kn, .. } => self.observe_coastdown(r, p, s, target_speed_kn),
-                    ManoeuvreSpec::RollDecay { .. } => self.observe_roll(p, s),
-                    ManoeuvreSpec::EscortFailure { .. } => self.observe_escort(world, r, p, s),
+        if let (Some(r), Some(p)) = (self.reference, self.previous)
+            && s.t > r.t
+        {
+            match self.spec.clone() {
+                ManoeuvreSpec::Turning { rudder_deg, .. } => self.observe_turning(r, p, s, rudder_deg),
+                ManoeuvreSpec::ZigZag { rudder_deg, heading_deg, vessel, .. } => {
+                    out.extend(self.observe_zigzag(r, p, s, rudder_deg, heading_deg, &vessel));
                 }
+                ManoeuvreSpec::Coastdown { target_speed_kn, .. } => self.observe_coastdown(r, p, s, target_speed_kn),
+                ManoeuvreSpec::RollDecay { .. } => self.observe_roll(p, s),
+                ManoeuvreSpec::EscortFailure { .. } => self.observe_escort(world, r, p, s),
             }
         }
         self.previous = Some(s);
@@ -362,7 +362,7 @@ impl Manoeuvre {
         let side = if rudder_deg >= 0.0 { 1.0 } else { -1.0 };
         let h = side * (s.psi - r.psi).to_degrees();
         // Phases: 0 = first swing towards +ψ; odd = after a reversal towards −ψ; even ≥ 2 towards +ψ.
-        let towards_positive = self.phase % 2 == 0;
+        let towards_positive = self.phase.is_multiple_of(2);
         if self.phase > 0 {
             // Track the extreme heading of the swing that follows each reversal.
             self.extreme = if towards_positive { self.extreme.min(h) } else { self.extreme.max(h) };
@@ -409,11 +409,11 @@ impl Manoeuvre {
         let cross = |target: f64| {
             if p.speed >= target && s.speed < target { Some(lerp(p.t, s.t, (p.speed - target) / (p.speed - s.speed)) - r.t) } else { None }
         };
-        if e.time_to_1kn.is_none() {
-            if let Some(t) = cross(crate::units::kn_to_m_s(1.0)) {
-                e.time_to_1kn = Some(t);
-                e.heading_change_at_1kn = Some((s.psi - r.psi).to_degrees());
-            }
+        if e.time_to_1kn.is_none()
+            && let Some(t) = cross(crate::units::kn_to_m_s(1.0))
+        {
+            e.time_to_1kn = Some(t);
+            e.heading_change_at_1kn = Some((s.psi - r.psi).to_degrees());
         }
         if e.time_to_half_kn.is_none() {
             e.time_to_half_kn = cross(crate::units::kn_to_m_s(0.5));

@@ -81,7 +81,7 @@ impl Run {
 
     /// True when an output row is due at the current step.
     pub fn output_due(&self) -> bool {
-        self.world.step_index() % self.output_every == 0
+        self.world.step_index().is_multiple_of(self.output_every)
     }
 
     /// The run summary: general keys, then the manoeuvre's quantities.

@@ -14,7 +14,20 @@ fn is_png(path: &std::path::Path) -> bool {
 #[test]
 fn polar_outputs_agree_with_each_other() {
     let dir = scratch("escort-polar");
-    let o = run(&["escort", "polar", "--tug", TUG, "--speed-kn", "10", "--azimuths", "45,60,90,120,150", "--rpm", "150,213", "--out", dir.to_str().unwrap()]);
+    let o = run(&[
+        "escort",
+        "polar",
+        "--tug",
+        TUG,
+        "--speed-kn",
+        "10",
+        "--azimuths",
+        "45,60,90,120,150",
+        "--rpm",
+        "150,213",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", text(&o));
     let csv = std::fs::read_to_string(dir.join("polar.csv")).expect("polar.csv");
     let mut lines = csv.lines();
@@ -45,7 +58,19 @@ fn polar_outputs_agree_with_each_other() {
 fn envelope_against_speed() {
     let dir = scratch("escort-speeds");
     let o = run(&[
-        "escort", "polar", "--tug", TUG, "--speed-kn", "10", "--speeds", "12", "--azimuths", "20,30,40,50,60", "--rpm", "180,213", "--out",
+        "escort",
+        "polar",
+        "--tug",
+        TUG,
+        "--speed-kn",
+        "10",
+        "--speeds",
+        "12",
+        "--azimuths",
+        "20,30,40,50,60",
+        "--rpm",
+        "180,213",
+        "--out",
         dir.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", text(&o));

@@ -80,9 +80,9 @@ fn towline_cases_file_solves_good_rows_and_reports_bad_ones() {
     let col = |name: &str| h.iter().position(|x| x == name).expect("column");
     assert_eq!(&rows[0][col("converged")], "true");
     assert_eq!(&rows[4][col("converged")], "true");
-    for bad in 1..4 {
-        assert_eq!(&rows[bad][col("converged")], "false");
-        assert!(!rows[bad][col("error")].is_empty());
+    for bad in &rows[1..4] {
+        assert_eq!(&bad[col("converged")], "false");
+        assert!(!bad[col("error")].is_empty());
     }
     assert_eq!(&rows[0][col("note")], "first", "other columns pass through");
 }

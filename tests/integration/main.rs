@@ -1,8 +1,11 @@
 //! Integration tests of the `tugsim` binary: command-line contracts, bad input, determinism,
 //! streaming outputs and memory.
 
+#![allow(clippy::expect_used, clippy::unwrap_used)] // a failed expectation is the test failing
+
 mod cli_core;
 mod cli_escort;
 mod cli_tug_towline;
 mod support;
 mod telemetry;
+mod trainer;

@@ -55,6 +55,9 @@ pub struct Marcher {
     trim: f64,
 }
 
+/// One sample of the steadiness window: relative x, y [m], yaw rate [rad/s], tension [N].
+type SteadySample = (f64, f64, f64, f64);
+
 const SHIP: usize = 0;
 const TUG: usize = 1;
 
@@ -128,7 +131,7 @@ impl Marcher {
         let steps_ramp = (o.ramp_s / o.dt_s).round() as usize;
         let per_sample = (1.0 / o.dt_s).round().max(1.0) as usize;
         let window = (o.window_s).round() as usize;
-        let mut samples: std::collections::VecDeque<(f64, f64, f64, f64)> = std::collections::VecDeque::with_capacity(window + 2);
+        let mut samples: std::collections::VecDeque<SteadySample> = std::collections::VecDeque::with_capacity(window + 2);
         let max_steps = (o.max_s / o.dt_s).round() as usize;
         let mut converged = false;
         for k in 0..max_steps {
@@ -136,12 +139,13 @@ impl Marcher {
                 break;
             }
             let f = if k < steps_ramp { (k as f64 + 1.0) / steps_ramp as f64 } else { 1.0 };
-            if let Some(tt) = trim {
-                if k >= steps_ramp && tt.slope.abs() > 1e-3 {
-                    let (eta, _) = self.relative();
-                    self.trim += o.trim_bandwidth_rad_s * (tt.heading_rad - eta[5]) / tt.slope * o.dt_s;
-                    self.trim = self.trim.clamp(-0.5, 0.5);
-                }
+            if let Some(tt) = trim
+                && k >= steps_ramp
+                && tt.slope.abs() > 1e-3
+            {
+                let (eta, _) = self.relative();
+                self.trim += o.trim_bandwidth_rad_s * (tt.heading_rad - eta[5]) / tt.slope * o.dt_s;
+                self.trim = self.trim.clamp(-0.5, 0.5);
             }
             let az = az0 + (cmd.azimuth_rad + self.trim - az0) * f;
             let lever = lever0 + (lever1 - lever0) * f;
@@ -155,7 +159,7 @@ impl Marcher {
                     samples.pop_front();
                 }
                 if samples.len() == window {
-                    let range = |g: &dyn Fn(&(f64, f64, f64, f64)) -> f64| {
+                    let range = |g: &dyn Fn(&SteadySample) -> f64| {
                         let (lo, hi) = samples.iter().map(g).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
                         hi - lo
                     };

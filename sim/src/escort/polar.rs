@@ -142,10 +142,10 @@ pub fn direct_point(rig: &EscortRig, cmd: &MimicCommand, guesses: &[[f64; 6]]) -
         tried.extend(fallback_guesses(rig, cmd).into_iter().map(|g| (g, short)));
     }
     for (g, opts) in tried {
-        if let Ok(eq) = solve_equilibrium(rig, cmd, g, &opts) {
-            if let Some(p) = accept(rig, cmd, &eq.eta, &eq.line) {
-                return (p, Some(eq.eta));
-            }
+        if let Ok(eq) = solve_equilibrium(rig, cmd, g, &opts)
+            && let Some(p) = accept(rig, cmd, &eq.eta, &eq.line)
+        {
+            return (p, Some(eq.eta));
         }
     }
     (EscortPoint::none(cmd, Method::Direct), None)
@@ -245,40 +245,41 @@ pub fn direct_polar(rig: &EscortRig, spec: &PolarSpec, progress: &mut dyn FnMut(
         let mut row: Vec<Option<Seed>> = vec![None; n_az];
         let mut points: Vec<EscortPoint> = (0..n_az).map(|k| EscortPoint::none(&cmd(k), Method::Direct)).collect();
         // `neighbour` and `second` are the solutions one and two sweep steps away.
-        let solve_at = |k: usize, neighbour: Option<Seed>, second: Option<Seed>, row: &mut Vec<Option<Seed>>, points: &mut Vec<EscortPoint>| {
-            if row[k].is_some() {
-                return;
-            }
-            let target = cmd(k);
-            let mut found: Option<EscortPoint> = None;
-            let mut eta_found = None;
-            // Secant predictor: a single solve from the extrapolated pose.
-            if let (Some((_, a)), Some((_, b))) = (neighbour, second) {
-                let predicted: [f64; 6] = std::array::from_fn(|i| 2.0 * a[i] - b[i]);
-                if let (p, Some(eta)) = direct_point(rig, &target, &[predicted]) {
-                    (found, eta_found) = (Some(p), Some(eta));
+        let solve_at =
+            |k: usize, neighbour: Option<Seed>, second: Option<Seed>, row: &mut Vec<Option<Seed>>, points: &mut Vec<EscortPoint>| {
+                if row[k].is_some() {
+                    return;
                 }
-            }
-            let mut seeds: Vec<Seed> = [neighbour, previous_row[k]].into_iter().flatten().collect();
-            if seeds.is_empty() {
-                seeds.extend([nearest_solved(row, k), nearest_solved(&previous_row, k)].into_iter().flatten());
-            }
-            if seeds.is_empty() {
-                seeds.extend(anchor);
-            }
-            for seed in &seeds {
-                if found.is_some() {
-                    break;
+                let target = cmd(k);
+                let mut found: Option<EscortPoint> = None;
+                let mut eta_found = None;
+                // Secant predictor: a single solve from the extrapolated pose.
+                if let (Some((_, a)), Some((_, b))) = (neighbour, second) {
+                    let predicted: [f64; 6] = std::array::from_fn(|i| 2.0 * a[i] - b[i]);
+                    if let (p, Some(eta)) = direct_point(rig, &target, &[predicted]) {
+                        (found, eta_found) = (Some(p), Some(eta));
+                    }
                 }
-                if let Some((p, eta)) = continue_to(rig, seed, &target) {
-                    (found, eta_found) = (Some(p), Some(eta));
+                let mut seeds: Vec<Seed> = [neighbour, previous_row[k]].into_iter().flatten().collect();
+                if seeds.is_empty() {
+                    seeds.extend([nearest_solved(row, k), nearest_solved(&previous_row, k)].into_iter().flatten());
                 }
-            }
-            if let (Some(p), Some(eta)) = (found, eta_found) {
-                row[k] = Some((target, eta));
-                points[k] = p;
-            }
-        };
+                if seeds.is_empty() {
+                    seeds.extend(anchor);
+                }
+                for seed in &seeds {
+                    if found.is_some() {
+                        break;
+                    }
+                    if let Some((p, eta)) = continue_to(rig, seed, &target) {
+                        (found, eta_found) = (Some(p), Some(eta));
+                    }
+                }
+                if let (Some(p), Some(eta)) = (found, eta_found) {
+                    row[k] = Some((target, eta));
+                    points[k] = p;
+                }
+            };
         let sweep = |row: &mut Vec<Option<Seed>>, points: &mut Vec<EscortPoint>| {
             for k in 0..n_az {
                 let neighbour = if k > 0 { row[k - 1] } else { None };

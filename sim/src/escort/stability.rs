@@ -43,10 +43,8 @@ fn rigid_rate(rig: &EscortRig, tug: &Tug, z: &[f64; 12]) -> Option<[f64; 12]> {
     tug.derivative(&x, &tau, &mut dx);
     let ed = eta_dot(&eta, &nu);
     let mut out = [0.0; 12];
-    for i in 0..6 {
-        out[i] = ed[i];
-        out[6 + i] = dx[6 + i];
-    }
+    out[..6].copy_from_slice(&ed);
+    out[6..].copy_from_slice(&dx[6..12]);
     out[0] -= rig.speed_m_s;
     Some(out)
 }

@@ -68,10 +68,10 @@ pub fn read_controller(t: &Table<'_>, vessels: &[VesselSpec], lines: &[TowlineSp
             t.report(key, format!("no vessel named \"{name}\" in this scenario"));
         }
     }
-    if let Some(v) = vessels.iter().find(|v| v.vessel.name == tug) {
-        if v.vessel.kind() != "tug" {
-            t.report("tug", format!("{tug} is a {}, not a tug", v.vessel.kind()));
-        }
+    if let Some(v) = vessels.iter().find(|v| v.vessel.name == tug)
+        && v.vessel.kind() != "tug"
+    {
+        t.report("tug", format!("{tug} is a {}, not a tug", v.vessel.kind()));
     }
     if !lines.iter().any(|l| l.name == line) {
         t.report("line", format!("no towline named \"{line}\" in this scenario"));

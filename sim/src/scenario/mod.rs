@@ -138,7 +138,7 @@ pub fn read_scenario(path: &Path) -> Result<Scenario, Problems> {
     let scenario = read(&root);
     root.finish();
     let scenario = diag.finish(scenario)?;
-    scenario.ok_or_else(|| Problems::single(&doc.label().to_string(), "", "the scenario could not be read"))
+    scenario.ok_or_else(|| Problems::single(doc.label(), "", "the scenario could not be read"))
 }
 
 fn read(root: &Table<'_>) -> Option<Scenario> {
@@ -151,10 +151,10 @@ fn read(root: &Table<'_>) -> Option<Scenario> {
             let duration = s.number("duration_s", Check::Positive);
             let dt = s.number("dt_s", Check::Range(1e-5, 1.0));
             let out_dt = s.number_or("output_interval_s", 1.0, Check::Positive);
-            if let (Some(d), Some(dt)) = (duration, dt) {
-                if dt > d {
-                    s.report("dt_s", format!("the step ({dt} s) is longer than the run ({d} s)"));
-                }
+            if let (Some(d), Some(dt)) = (duration, dt)
+                && dt > d
+            {
+                s.report("dt_s", format!("the step ({dt} s) is longer than the run ({d} s)"));
             }
             (name, duration, dt, out_dt)
         }

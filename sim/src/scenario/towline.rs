@@ -153,10 +153,10 @@ pub fn read_towline(t: &Table<'_>, vessels: &[VesselSpec]) -> Option<TowlineSpec
     if length_m > drum && winch {
         t.report("length_m", format!("{length_m} m exceeds the drum capacity {drum} m"));
     }
-    if let (Some(EndSpec::Vessel { vessel: a, .. }), Some(EndSpec::Vessel { vessel: b, .. })) = (&from, &to) {
-        if a == b {
-            t.report("to", "both ends are on the same vessel");
-        }
+    if let (Some(EndSpec::Vessel { vessel: a, .. }), Some(EndSpec::Vessel { vessel: b, .. })) = (&from, &to)
+        && a == b
+    {
+        t.report("to", "both ends are on the same vessel");
     }
     Some(TowlineSpec { name: name?, props, from: from?, to: to?, length_m, model: model?, weight: weight?, winch, drum_capacity_m: drum })
 }

@@ -115,10 +115,10 @@ pub fn read_tanker(root: &Table<'_>) -> Option<Tanker> {
     let b0 = ls.number("drift_start_deg", Check::Range(0.0, 90.0));
     let b1 = ls.number("drift_end_deg", Check::Range(0.0, 180.0));
     let cd = ls.number("cross_flow_cd", Check::Positive);
-    if let (Some(u1), Some(u2)) = (u1, u2) {
-        if u2 <= u1 {
-            ls.report("u2_m_s", format!("must be greater than u1_m_s = {u1}"));
-        }
+    if let (Some(u1), Some(u2)) = (u1, u2)
+        && u2 <= u1
+    {
+        ls.report("u2_m_s", format!("must be greater than u1_m_s = {u1}"));
     }
     ls.finish();
 

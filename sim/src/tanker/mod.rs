@@ -158,10 +158,10 @@ impl Tanker {
 
     /// Discrete updates after a completed step: a locked shaft stops at zero instead of reversing.
     pub fn after_step(&mut self, x: &mut [f64]) {
-        if let ShaftState::SpinningDown { from_rps } = self.shaft {
-            if x[PROPELLER] * from_rps <= 0.0 {
-                x[PROPELLER] = 0.0;
-            }
+        if let ShaftState::SpinningDown { from_rps } = self.shaft
+            && x[PROPELLER] * from_rps <= 0.0
+        {
+            x[PROPELLER] = 0.0;
         }
     }
 

@@ -180,6 +180,7 @@ pub fn body_wrench(x: &[f64], point_in_body: DVec3, force_ned: DVec3) -> Vec6 {
 
 impl Towline {
     /// A new, intact line.
+    #[allow(clippy::too_many_arguments)] // the eight values that define a line; a builder would only rename them
     pub fn new(
         name: String,
         props: LineProperties,

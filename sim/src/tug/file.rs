@@ -68,20 +68,20 @@ pub fn read_tug(root: &Table<'_>) -> Option<Tug> {
     let t_max = p.number("max_draught_m", Check::Positive);
     let cb = p.number("block_coefficient", Check::Range(0.3, 0.9));
     let rho = p.number_or("rho_kg_m3", crate::units::RHO_SEA_WATER, Check::Range(990.0, 1040.0));
-    if let (Some(a), Some(b)) = (t_h, t_max) {
-        if b < a {
-            p.report("max_draught_m", format!("the draught to the bottom of the skeg ({b} m) is less than the canoe-body draught ({a} m)"));
-        }
+    if let (Some(a), Some(b)) = (t_h, t_max)
+        && b < a
+    {
+        p.report("max_draught_m", format!("the draught to the bottom of the skeg ({b} m) is less than the canoe-body draught ({a} m)"));
     }
-    if let (Some(d), Some(t)) = (depth, t_h) {
-        if d <= t {
-            p.report("depth_m", format!("depth {d} m must exceed the canoe-body draught {t} m (no freeboard)"));
-        }
+    if let (Some(d), Some(t)) = (depth, t_h)
+        && d <= t
+    {
+        p.report("depth_m", format!("depth {d} m must exceed the canoe-body draught {t} m (no freeboard)"));
     }
-    if let (Some(l), Some(o)) = (lwl, loa) {
-        if l > o {
-            p.report("lwl_m", format!("waterline length {l} m exceeds the length overall {o} m"));
-        }
+    if let (Some(l), Some(o)) = (lwl, loa)
+        && l > o
+    {
+        p.report("lwl_m", format!("waterline length {l} m exceeds the length overall {o} m"));
     }
     p.finish();
 
@@ -215,10 +215,10 @@ pub fn read_tug(root: &Table<'_>) -> Option<Tug> {
     let ki = e.number("governor_ki", Check::NonNegative);
     let hi = e.number("high_idle_fraction", Check::Range(1.0, 1.5));
     let gear = e.opt_number("gear_ratio", Check::Positive);
-    if let (Some(a), Some(b)) = (idle_rpm, rated_rpm) {
-        if a >= b {
-            e.report("idle_rpm", format!("idle ({a} rpm) must be below the rated speed ({b} rpm)"));
-        }
+    if let (Some(a), Some(b)) = (idle_rpm, rated_rpm)
+        && a >= b
+    {
+        e.report("idle_rpm", format!("idle ({a} rpm) must be below the rated speed ({b} rpm)"));
     }
     e.finish();
 

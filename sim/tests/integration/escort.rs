@@ -63,7 +63,12 @@ fn direct_solver_and_time_domain_agree_on_a_sample_of_the_sweep() {
         assert!(m.converged, "marching did not settle at az {} rpm {:.0}", d.azimuth_deg, d.propeller_rpm_cmd);
         let line_force = d.steering_t.hypot(d.braking_t);
         let at = format!("az {} rpm {:.0}", d.azimuth_deg, d.propeller_rpm_cmd);
-        assert!((m.x_rel_m - d.x_rel_m).abs() < 0.5 && (m.y_rel_m - d.y_rel_m).abs() < 0.5, "{at}: position {:?} vs {:?}", (m.x_rel_m, m.y_rel_m), (d.x_rel_m, d.y_rel_m));
+        assert!(
+            (m.x_rel_m - d.x_rel_m).abs() < 0.5 && (m.y_rel_m - d.y_rel_m).abs() < 0.5,
+            "{at}: position {:?} vs {:?}",
+            (m.x_rel_m, m.y_rel_m),
+            (d.x_rel_m, d.y_rel_m)
+        );
         assert!((m.steering_t - d.steering_t).abs() < 0.01 * line_force, "{at}: steering {} vs {}", m.steering_t, d.steering_t);
         assert!((m.braking_t - d.braking_t).abs() < 0.01 * line_force, "{at}: braking {} vs {}", m.braking_t, d.braking_t);
     }
@@ -112,7 +117,8 @@ fn equilibrium_balances_forces_and_reports_the_projected_line_force() {
         let a = rig.ship_point_ned();
         let b = tugsim_sim::kinematics::point_in_world(&eq.eta, rig.tug_towing_point);
         let d = b - a;
-        let input = CatenaryInput { span: d.x.hypot(d.y), height: -d.z, length: rig.line_length_m, weight: rig.line_weight_n_m, ea: rig.line.ea_n };
+        let input =
+            CatenaryInput { span: d.x.hypot(d.y), height: -d.z, length: rig.line_length_m, weight: rig.line_weight_n_m, ea: rig.line.ea_n };
         let cat = solve(&input, None).expect("catenary");
         let w_l = rig.line_weight_n_m * rig.line_length_m;
         assert!((cat.vertical_force_a - (cat.vertical_tension_b - w_l)).abs() < 1e-6 * cat.tension_b.max(1.0));
@@ -287,9 +293,15 @@ fn bad_rig_input_gives_clear_errors() {
     }
     let e = rig_at(10.0, Some(2.0)).expect_err("line too short").to_string();
     assert!(e.contains("shorter than the height between the towing points"), "{e}");
-    let e = rig_from_files(&asset("vessels/tugs/rastar_3200w.toml"), &asset("vessels/tugs/rastar_3200w.toml"), &asset("towlines/hmpe_80mm.toml"), 10.0, None)
-        .expect_err("a tug as the ship")
-        .to_string();
+    let e = rig_from_files(
+        &asset("vessels/tugs/rastar_3200w.toml"),
+        &asset("vessels/tugs/rastar_3200w.toml"),
+        &asset("towlines/hmpe_80mm.toml"),
+        10.0,
+        None,
+    )
+    .expect_err("a tug as the ship")
+    .to_string();
     assert!(e.contains("not a ship to escort"), "{e}");
     // An empty sweep yields no points rather than an error inside the solver (the command line
     // refuses it before: see tests/integration of the binary).

@@ -1,5 +1,7 @@
 //! Integration tests of the physics crate (one test binary, several modules).
 
+#![allow(clippy::expect_used, clippy::unwrap_used)] // a failed expectation is the test failing
+
 mod body;
 mod common;
 mod escort;

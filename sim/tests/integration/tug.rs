@@ -262,7 +262,7 @@ fn variant(name: &str, edit: impl Fn(String) -> String) -> std::path::PathBuf {
 }
 
 fn expect_problem(p: &std::path::Path, field: &str, words: &str) {
-    let err = read_vessel_file(p).err().expect("should fail");
+    let err = read_vessel_file(p).expect_err("should fail");
     let text = err.to_string();
     assert!(text.contains(field) && text.contains(words), "expected {field} / {words} in:\n{text}");
     assert!(text.contains("tug.toml:"), "no file:line in {text}");

@@ -1,0 +1,438 @@
+//! The trainer window: an [`eframe::App`] that reads the latest physics snapshot each frame,
+//! maps pad and keys to commands, lays out the console around the 3D view and renders the scene.
+//!
+//! Per frame:
+//! 1. [`eframe::App::logic`]: read the newest [`Snapshot`] (never waits), update the history
+//!    (tracks, trends), build the [`ConsoleView`]; poll the [`Controls`] (gilrs pad and keyboard)
+//!    and send each `ControlEvent::Sim` command to the physics thread stamped [`When::Now`];
+//!    handle `ControlEvent::Ui` actions (camera, pause, time scale, reset, help, instructor).
+//! 2. [`eframe::App::ui`]: [`console_ui`] draws the top bar, bottom strip, right column and the
+//!    instructor station, and returns the free scene rect, the instructor's commands (sent at
+//!    their sim time, or now) and button actions; the scene is rendered by
+//!    [`SceneRenderer`] into its own colour + depth target (a separate submission on egui's
+//!    device and queue, before egui's own), registered once as an egui native texture and shown
+//!    as an image filling the scene rect. Mouse drag and scroll over it steer the orbit and plan
+//!    cameras.
+
+use std::path::PathBuf;
+
+use anyhow::Result;
+use egui_wgpu::wgpu;
+use tugsim_render::SceneRenderer;
+use tugsim_ui::input::gamepad::GilrsSource;
+use tugsim_ui::{ConsoleView, ControlEvent, Controls, KeyState, Mapping, PaletteKind, UiAction, UiState, console_ui, scene_placeholder_ui};
+
+use super::bench::{BenchReport, FrameBench};
+use super::physics::{Pacing, PhysicsConfig, PhysicsHandle, PhysicsReport, When, step_time_scale};
+use super::scene::{CameraMode, OrbitState, scene_frame};
+use super::snapshot::Snapshot;
+use super::view::{History, console_view};
+use crate::headless::TelemetryOptions;
+
+/// Where the input mapping comes from.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub enum MappingSource {
+    /// `input/gamepad.toml` in the assets folder.
+    #[default]
+    Assets,
+    /// This file.
+    File(PathBuf),
+    /// The built-in defaults.
+    Builtin,
+}
+
+/// How to start the trainer app.
+#[derive(Clone, Debug)]
+pub struct AppOptions {
+    /// Scenario file.
+    pub scenario: PathBuf,
+    /// Run folder.
+    pub out_dir: PathBuf,
+    /// Rerun telemetry.
+    pub telemetry: TelemetryOptions,
+    /// Physics pacing.
+    pub pacing: Pacing,
+    /// Initial time scale.
+    pub time_scale: f64,
+    /// Input mapping.
+    pub mapping: MappingSource,
+    /// Read a gamepad through gilrs (false: keyboard only).
+    pub gamepad: bool,
+    /// Close after this many timed frames and print the bench report.
+    pub bench_frames: Option<u32>,
+}
+
+impl AppOptions {
+    /// Real-time, pad and keyboard, mapping from the assets folder, no telemetry.
+    pub fn new(scenario: impl Into<PathBuf>, out_dir: impl Into<PathBuf>) -> Self {
+        Self {
+            scenario: scenario.into(),
+            out_dir: out_dir.into(),
+            telemetry: TelemetryOptions::default(),
+            pacing: Pacing::RealTime,
+            time_scale: 1.0,
+            mapping: MappingSource::Assets,
+            gamepad: true,
+            bench_frames: None,
+        }
+    }
+}
+
+/// Loads the mapping; on any problem the defaults, with the warning to show.
+pub fn load_mapping(source: &MappingSource) -> (Mapping, Option<String>) {
+    let path = match source {
+        MappingSource::Builtin => return (Mapping::default(), None),
+        MappingSource::File(p) => p.clone(),
+        MappingSource::Assets => match crate::assets::assets_dir() {
+            Some(a) => a.join("input/gamepad.toml"),
+            None => return (Mapping::default(), Some("input: no assets folder found; using the default mapping".to_string())),
+        },
+    };
+    match Mapping::load(&path) {
+        Ok(m) => (m, None),
+        Err(e) => (Mapping::default(), Some(format!("input: {e}; using the default mapping"))),
+    }
+}
+
+/// The 3D view's GPU side.
+struct SceneTarget {
+    renderer: SceneRenderer,
+    texture: egui::TextureId,
+}
+
+/// The trainer application.
+pub struct TrainerApp {
+    physics: Option<PhysicsHandle>,
+    render_state: Option<egui_wgpu::RenderState>,
+    scene: Option<SceneTarget>,
+    controls: Controls,
+    ui_state: UiState,
+    history: History,
+    view: ConsoleView,
+    camera: CameraMode,
+    orbit: OrbitState,
+    time_scale: f64,
+    local_events: Vec<(f64, String)>,
+    synced: bool,
+    frames: u64,
+    bench: Option<FrameBench>,
+    bench_report: Option<BenchReport>,
+    scene_px: (u32, u32),
+    report: Option<PhysicsReport>,
+}
+
+impl std::fmt::Debug for TrainerApp {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("TrainerApp").field("frames", &self.frames).field("camera", &self.camera).finish_non_exhaustive()
+    }
+}
+
+impl TrainerApp {
+    /// Starts the physics thread on the scenario and sets up input and the 3D view.
+    pub fn new(cc: &eframe::CreationContext<'_>, options: AppOptions) -> Result<Self> {
+        let mut physics = PhysicsHandle::spawn(PhysicsConfig {
+            scenario: options.scenario.clone(),
+            out_dir: options.out_dir.clone(),
+            telemetry: options.telemetry.clone(),
+            pacing: options.pacing,
+            time_scale: options.time_scale,
+            start_paused: false,
+        })?;
+        let mut local_events = Vec::new();
+        let (mapping, warning) = load_mapping(&options.mapping);
+        if let Some(w) = warning {
+            eprintln!("warning: {w}");
+            local_events.push((0.0, w));
+        }
+        let snap = physics.latest().clone();
+        let history = History::default();
+        let tug = snap.tug_vessel().map(|v| v.name.clone()).unwrap_or_default();
+        let line = snap.line.as_ref().map(|l| l.name.clone()).unwrap_or_default();
+        let controls = if options.gamepad { Controls::new(mapping, &tug, &line) } else { Controls::keyboard_only(mapping, &tug, &line) };
+        if let Some(e) = controls.source.as_ref().and_then(GilrsSource::error) {
+            local_events.push((0.0, format!("{e}; keyboard only")));
+        }
+        let ui_state = UiState { mapping, ..UiState::default() };
+        let view = console_view(&snap, &history, controls.pad_status(), &local_events);
+        Ok(Self {
+            physics: Some(physics),
+            render_state: cc.wgpu_render_state.clone(),
+            scene: None,
+            controls,
+            ui_state,
+            history,
+            view,
+            camera: CameraMode::default(),
+            orbit: OrbitState::default(),
+            time_scale: snap.pacing.time_scale,
+            local_events,
+            synced: false,
+            frames: 0,
+            bench: options.bench_frames.map(FrameBench::new),
+            bench_report: None,
+            scene_px: (0, 0),
+            report: None,
+        })
+    }
+
+    /// The physics thread (tests advance it step by step).
+    pub fn physics(&self) -> Option<&PhysicsHandle> {
+        self.physics.as_ref()
+    }
+
+    /// The snapshot the last frame showed (the newest one read; this does not look for a newer one).
+    pub fn snapshot(&self) -> Option<&Snapshot> {
+        self.physics.as_ref().map(PhysicsHandle::current)
+    }
+
+    /// The console view of the last frame.
+    pub fn view(&self) -> &ConsoleView {
+        &self.view
+    }
+
+    /// The console state (palette, overlays, instructor inputs).
+    pub fn ui_state_mut(&mut self) -> &mut UiState {
+        &mut self.ui_state
+    }
+
+    /// The current camera.
+    pub fn camera(&self) -> CameraMode {
+        self.camera
+    }
+
+    /// The lever set-points and the mapping in use.
+    pub fn controls(&self) -> &Controls {
+        &self.controls
+    }
+
+    /// Frames run so far.
+    pub fn frames(&self) -> u64 {
+        self.frames
+    }
+
+    /// The bench report, once `bench_frames` frames have run.
+    pub fn bench_report(&self) -> Option<&BenchReport> {
+        self.bench_report.as_ref()
+    }
+
+    /// Stops the physics thread (closing the run folder) and returns its report.
+    pub fn shutdown(&mut self) -> Option<&PhysicsReport> {
+        if let Some(p) = self.physics.take() {
+            match p.shutdown() {
+                Ok(r) => self.report = Some(r),
+                Err(e) => eprintln!("physics: {e:#}"),
+            }
+        }
+        self.report.as_ref()
+    }
+
+    /// Handles a UI action from a key, a pad button or a console button.
+    pub fn handle_action(&mut self, action: UiAction) {
+        if self.ui_state.apply(action) {
+            return;
+        }
+        let Some(p) = &self.physics else { return };
+        match action {
+            UiAction::CycleCamera => self.camera = self.camera.next(),
+            UiAction::TogglePause => p.toggle_pause(),
+            UiAction::TimeScaleUp | UiAction::TimeScaleDown => {
+                self.time_scale = step_time_scale(self.time_scale, action == UiAction::TimeScaleUp);
+                p.set_time_scale(self.time_scale);
+            }
+            UiAction::Reset => {
+                p.reset();
+                self.synced = false;
+            }
+            UiAction::SwitchPadMode(mode) => {
+                let t = self.view.sim_time_s;
+                self.local_events.push((t, format!("pad mode: {}", mode.label())));
+            }
+            UiAction::ToggleHelp | UiAction::ToggleInstructor | UiAction::CyclePalette | UiAction::ToggleMapOrientation => {}
+        }
+    }
+
+    /// Sends input events: commands to the physics thread (now), actions to [`Self::handle_action`].
+    pub fn handle_events(&mut self, events: Vec<ControlEvent>) {
+        for e in events {
+            match e {
+                ControlEvent::Sim(cmd) => {
+                    if let Some(p) = &self.physics {
+                        p.send(When::Now, cmd);
+                    }
+                }
+                ControlEvent::Ui(a) => self.handle_action(a),
+            }
+        }
+    }
+
+    /// Reads the newest snapshot and rebuilds the view.
+    fn refresh(&mut self) {
+        let Some(p) = &mut self.physics else { return };
+        let snap = p.latest();
+        if self.history.observe(snap) {
+            self.synced = false;
+            self.local_events.retain(|(t, _)| *t <= snap.time_s);
+        }
+        self.time_scale = snap.pacing.time_scale;
+        self.view = console_view(snap, &self.history, self.controls.pad_status(), &self.local_events);
+        if !self.synced {
+            self.controls.levers.sync_from_view(&self.view);
+            self.synced = true;
+        }
+    }
+
+    fn render_scene(&mut self, ui: &mut egui::Ui, rect: egui::Rect) {
+        let ppp = ui.ctx().pixels_per_point();
+        let w = (rect.width() * ppp).round().max(0.0) as u32;
+        let h = (rect.height() * ppp).round().max(0.0) as u32;
+        let pal = self.ui_state.pal();
+        let (Some(rs), Some(p)) = (&self.render_state, &self.physics) else {
+            scene_placeholder_ui(ui, rect, &pal);
+            return;
+        };
+        if w < 8 || h < 8 {
+            return;
+        }
+        let snap = p.current();
+        let night = self.ui_state.palette == PaletteKind::Night;
+        let frame = scene_frame(snap, &self.history, self.camera, &self.orbit, night);
+        let target = match &mut self.scene {
+            Some(t) => {
+                if t.renderer.size() != (w, h) {
+                    t.renderer.resize(&rs.device, w, h);
+                    rs.renderer.write().update_egui_texture_from_wgpu_texture(
+                        &rs.device,
+                        t.renderer.color_view(),
+                        wgpu::FilterMode::Linear,
+                        t.texture,
+                    );
+                }
+                t
+            }
+            None => {
+                let renderer = SceneRenderer::new(&rs.device, w, h);
+                let texture = rs.renderer.write().register_native_texture(&rs.device, renderer.color_view(), wgpu::FilterMode::Linear);
+                self.scene.insert(SceneTarget { renderer, texture })
+            }
+        };
+        let mut encoder = rs.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("tugsim scene") });
+        target.renderer.render(&rs.device, &rs.queue, &mut encoder, &frame);
+        rs.queue.submit([encoder.finish()]);
+        self.scene_px = target.renderer.size();
+        let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
+        ui.painter().image(target.texture, rect, uv, egui::Color32::WHITE);
+    }
+
+    /// Labels over the 3D view: camera, and big state words (paused, complete, stopped).
+    fn scene_overlay(&self, ui: &egui::Ui, rect: egui::Rect) {
+        let pal = self.ui_state.pal();
+        let painter = ui.painter_at(rect);
+        let text = format!("CAMERA  {}   (C: next)", self.camera.label());
+        let font = egui::FontId::proportional(13.0);
+        let galley = painter.layout_no_wrap(text, font, pal.regular);
+        let at = rect.left_top() + egui::vec2(10.0, 8.0);
+        painter.rect_filled(egui::Rect::from_min_size(at, galley.size()).expand(4.0), 3.0, pal.background.gamma_multiply(0.75));
+        painter.galley(at, galley, pal.regular);
+        let legend = [
+            ("LINE PULL", super::scene::LINE_FORCE_COLOUR),
+            ("THRUST", super::scene::THRUST_COLOUR),
+            ("HULL FORCE", super::scene::HULL_FORCE_COLOUR),
+        ];
+        let mut x = rect.right() - 10.0;
+        for (name, c) in legend.iter().rev() {
+            let colour = egui::Color32::from_rgb((c[0] * 255.0) as u8, (c[1] * 255.0) as u8, (c[2] * 255.0) as u8);
+            let g = painter.layout_no_wrap((*name).to_string(), egui::FontId::proportional(12.0), pal.regular);
+            let swatch = 10.0;
+            x -= g.size().x + swatch + 4.0;
+            let pos = egui::pos2(x, rect.top() + 8.0);
+            let bg = egui::Rect::from_min_size(pos, egui::vec2(swatch + 4.0 + g.size().x, g.size().y)).expand(3.0);
+            painter.rect_filled(bg, 3.0, pal.background.gamma_multiply(0.75));
+            let sw = egui::Rect::from_center_size(egui::pos2(pos.x + swatch / 2.0, pos.y + g.size().y / 2.0), egui::vec2(swatch, swatch));
+            painter.rect_filled(sw, 2.0, colour);
+            painter.galley(egui::pos2(pos.x + swatch + 4.0, pos.y), g, pal.regular);
+            x -= 12.0;
+        }
+        let banner = match self.snapshot() {
+            Some(s) if s.failure.is_some() => Some(("SIMULATION STOPPED", pal.alarm)),
+            Some(s) if s.finished => Some(("EXERCISE COMPLETE", pal.caution)),
+            Some(s) if s.paused => Some(("PAUSED", pal.regular)),
+            _ => None,
+        };
+        if let Some((word, colour)) = banner {
+            let g = painter.layout_no_wrap(word.to_string(), egui::FontId::proportional(28.0), colour);
+            let pos = rect.center_top() + egui::vec2(-g.size().x / 2.0, 40.0);
+            painter.rect_filled(egui::Rect::from_min_size(pos, g.size()).expand(8.0), 4.0, pal.background.gamma_multiply(0.8));
+            painter.galley(pos, g, colour);
+        }
+    }
+}
+
+impl eframe::App for TrainerApp {
+    fn logic(&mut self, ctx: &egui::Context, _frame: &mut eframe::Frame) {
+        self.refresh();
+        let dt = ctx.input(|i| i.stable_dt).clamp(0.0, 0.1);
+        let keys = KeyState::from_ctx(ctx);
+        let events = self.controls.update(&keys, dt);
+        self.handle_events(events);
+        ctx.request_repaint();
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        self.frames += 1;
+        let out = console_ui(ui, &self.view, &mut self.ui_state);
+        if let Some(p) = &self.physics {
+            for (at, cmd) in out.commands {
+                p.send(at.map_or(When::Now, When::AtTime), cmd);
+            }
+        }
+        for a in out.actions {
+            self.handle_action(a);
+        }
+        let rect = out.scene_rect;
+        if rect.is_positive() {
+            let response = ui.interact(rect, ui.make_persistent_id("tugsim_scene"), egui::Sense::click_and_drag());
+            response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, "3D view"));
+            if response.dragged() {
+                let d = response.drag_delta();
+                if self.camera != CameraMode::Orbit && d.length() > 2.0 && self.camera != CameraMode::TopDown {
+                    self.camera = CameraMode::Orbit;
+                }
+                self.orbit.drag(d.x, d.y);
+            }
+            if response.hovered() {
+                let scroll = ui.input(|i| i.smooth_scroll_delta.y);
+                if scroll != 0.0 {
+                    self.orbit.zoom(self.camera, scroll);
+                }
+            }
+            self.render_scene(ui, rect);
+            self.scene_overlay(ui, rect);
+        }
+        if let Some(b) = &mut self.bench
+            && b.frame()
+            && self.bench_report.is_none()
+        {
+            let pacing = self.physics.as_ref().map(|p| p.current().pacing).unwrap_or_default();
+            let report = b.report(pacing, self.scene_px);
+            println!("{report}");
+            self.bench_report = Some(report);
+            ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
+        }
+    }
+
+    fn on_exit(&mut self) {
+        if let Some(r) = self.shutdown() {
+            for d in &r.run_dirs {
+                println!("trainer: outputs in {}", d.display());
+            }
+        }
+    }
+}
+
+impl Drop for TrainerApp {
+    fn drop(&mut self) {
+        if let (Some(rs), Some(t)) = (&self.render_state, &self.scene) {
+            rs.renderer.write().free_texture(&t.texture);
+        }
+    }
+}

@@ -1,0 +1,431 @@
+//! The physics snapshot: plain data copied out of the [`World`] by the physics thread and read
+//! by the UI thread through a triple buffer (latest wins, neither side waits).
+//!
+//! Everything is in SI and the model's conventions (NED earth frame, body x forward, y starboard,
+//! z down, zyx Euler angles, rad, m/s, N), except where a field name carries another unit. The UI
+//! converts to sailor's units in [`super::view`]. [`Snapshot::fill`] overwrites every field and
+//! reuses the vectors' storage, so publishing does not allocate once the buffers have grown.
+
+use std::f64::consts::TAU;
+
+use tugsim_sim::tanker::{PROPELLER, RUDDER, ShaftState};
+use tugsim_sim::towline::coupling::LineEnd;
+use tugsim_sim::towline::winch::WinchMode;
+use tugsim_sim::tug::Tug;
+use tugsim_sim::tug::asd::{AZIMUTH, ENGINE, SHAFT};
+use tugsim_sim::vessel::VesselModel;
+use tugsim_sim::world::World;
+
+/// Number of points along the towline's drawn shape.
+pub const LINE_SHAPE_POINTS: usize = 24;
+/// Number of event-log lines kept in a snapshot.
+pub const EVENT_TAIL: usize = 120;
+
+/// What kind of vessel a snapshot entry is.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum VesselKind {
+    /// The escorted ship (MMG tanker model).
+    #[default]
+    Tanker,
+    /// An ASD tug.
+    Tug,
+}
+
+/// One vessel's rigid-body state.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct VesselSnap {
+    /// Name in the scenario.
+    pub name: String,
+    /// Model family.
+    pub kind: VesselKind,
+    /// η = [x, y, z, φ, θ, ψ]: NED position of the body origin [m] and zyx Euler angles [rad].
+    pub eta: [f64; 6],
+    /// ν = [u, v, w, p, q, r]: body-frame velocities [m/s, rad/s].
+    pub nu: [f64; 6],
+    /// Principal dimensions for drawing: (length overall, beam, depth, draught) [m].
+    pub dims_m: [f64; 4],
+}
+
+/// One azimuth stern drive and its engine.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct UnitSnap {
+    /// Unit name in the tug file.
+    pub name: String,
+    /// Actual azimuth [rad] (direction of the thrust on the hull, 0 = ahead, + = to starboard).
+    pub azimuth_rad: f64,
+    /// Commanded azimuth [rad].
+    pub azimuth_cmd_rad: f64,
+    /// Actual propeller speed [rpm].
+    pub prop_rpm: f64,
+    /// Propeller speed the engine set-point leads to while clutched [rpm].
+    pub prop_rpm_cmd: f64,
+    /// Propeller speed at rated engine speed [rpm].
+    pub prop_rpm_max: f64,
+    /// Actual engine speed [rpm].
+    pub engine_rpm: f64,
+    /// Engine speed set-point from the throttle [rpm].
+    pub engine_rpm_cmd: f64,
+    /// Rated engine speed [rpm].
+    pub engine_rpm_rated: f64,
+    /// Brake power as a percentage of rated power [%].
+    pub engine_load_pct: f64,
+    /// Throttle lever in the model, 0 … 1.
+    pub throttle: f64,
+    /// Clutch engaged.
+    pub clutched: bool,
+    /// Engine running.
+    pub engine_running: bool,
+    /// Position of the unit in NED [m].
+    pub position_ned_m: [f64; 3],
+    /// Force of the unit on the hull in NED [N].
+    pub force_ned_n: [f64; 3],
+}
+
+/// The tug.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct TugSnap {
+    /// Index into [`Snapshot::vessels`].
+    pub vessel: usize,
+    /// Drives, in the tug file's order (0 = port, 1 = starboard).
+    pub units: Vec<UnitSnap>,
+    /// Heel at which the deck edge immerses [rad].
+    pub deck_edge_rad: f64,
+    /// Escort heel limit [rad].
+    pub heel_limit_rad: f64,
+    /// Hull force in NED (planar) [N].
+    pub hull_force_ned_n: [f64; 3],
+    /// Wheelhouse eye point in the body frame [m] (for the wheelhouse camera).
+    pub wheelhouse_in_body_m: [f64; 3],
+}
+
+/// The escorted ship's steering and propulsion.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TankerSnap {
+    /// Index into [`Snapshot::vessels`].
+    pub vessel: usize,
+    /// Actual rudder angle [rad], positive to starboard.
+    pub rudder_rad: f64,
+    /// Ordered rudder angle [rad].
+    pub rudder_cmd_rad: f64,
+    /// Rudder limit [rad].
+    pub rudder_max_rad: f64,
+    /// Rudder jammed (steering failure).
+    pub rudder_jammed: bool,
+    /// Propeller speed [rpm].
+    pub prop_rpm: f64,
+    /// Ordered propeller speed [rpm].
+    pub prop_rpm_cmd: f64,
+    /// Shaft state.
+    pub shaft: ShaftState,
+}
+
+/// The towing winch.
+#[derive(Clone, Debug, PartialEq)]
+pub struct WinchSnap {
+    /// Deployed (unstretched) line length [m].
+    pub line_out_m: f64,
+    /// Effective mode.
+    pub mode: WinchMode,
+    /// Brake applied.
+    pub brake_on: bool,
+    /// Brake failure active.
+    pub brake_failed: bool,
+    /// Brake slipping now.
+    pub brake_slipping: bool,
+    /// Line speed [m/s], positive paying out.
+    pub speed_m_s: f64,
+    /// Largest pay-out speed [m/s].
+    pub max_speed_m_s: f64,
+}
+
+/// The towline.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct LineSnap {
+    /// Name in the scenario.
+    pub name: String,
+    /// Tension at end A (ship) [N].
+    pub tension_a_n: f64,
+    /// Tension at end B (tug, winch) [N].
+    pub tension_b_n: f64,
+    /// Larger of the two [N].
+    pub tension_max_n: f64,
+    /// Minimum breaking load [N].
+    pub mbl_n: f64,
+    /// Safe working load [N].
+    pub swl_n: f64,
+    /// The line has parted.
+    pub broken: bool,
+    /// Points along the line in NED from A to B [m]; empty when parted or released.
+    pub shape_ned_m: Vec<[f64; 3]>,
+    /// Force of the line on the vessel at A, in NED [N].
+    pub force_a_ned_n: [f64; 3],
+    /// Position of end A in NED [m].
+    pub a_ned_m: [f64; 3],
+    /// Position of end B in NED [m].
+    pub b_ned_m: [f64; 3],
+    /// Vessel at end A, if any (index into [`Snapshot::vessels`]).
+    pub a_vessel: Option<usize>,
+    /// Steering force on the vessel at A, in its axes (F_y) [N].
+    pub steering_n: f64,
+    /// Braking force on the vessel at A (−F_x) [N].
+    pub braking_n: f64,
+    /// The winch, if the line has one.
+    pub winch: Option<WinchSnap>,
+}
+
+/// Pacing statistics of the physics thread.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PacingStats {
+    /// Requested time scale (1 = real time).
+    pub time_scale: f64,
+    /// Achieved sim speed over requested, over the last few wall seconds (1 = keeping up).
+    pub speed_ratio: f64,
+    /// Median wake-up lateness of the paced loop [ms].
+    pub jitter_p50_ms: f64,
+    /// 99th-percentile wake-up lateness [ms].
+    pub jitter_p99_ms: f64,
+    /// Number of lateness samples behind the percentiles.
+    pub jitter_samples: usize,
+    /// Steps dropped because the catch-up bound was hit (since start).
+    pub dropped_steps: u64,
+    /// Paced to wall time (false: unpaced or stepped by hand, where "slow" means nothing).
+    pub paced: bool,
+}
+
+impl PacingStats {
+    /// The achieved/requested ratio when the paced loop cannot keep up, for the UI.
+    pub fn running_slow(&self) -> Option<f32> {
+        (self.paced && self.speed_ratio < super::physics::SLOW_RATIO).then_some(self.speed_ratio as f32)
+    }
+}
+
+/// Everything the UI reads from the physics thread in one frame.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Snapshot {
+    /// Publication counter (increases with every snapshot published).
+    pub seq: u64,
+    /// Exercise counter: 0 at start, +1 at every reset.
+    pub attempt: u32,
+    /// Scenario name.
+    pub scenario: String,
+    /// Index of the next step to integrate.
+    pub step: u64,
+    /// Simulated time [s].
+    pub time_s: f64,
+    /// Step size [s].
+    pub dt_s: f64,
+    /// Number of steps of the whole scenario.
+    pub total_steps: u64,
+    /// Paused.
+    pub paused: bool,
+    /// The scenario's duration has been simulated (the run is complete).
+    pub finished: bool,
+    /// Why the simulation stopped, if it failed.
+    pub failure: Option<String>,
+    /// Pacing.
+    pub pacing: PacingStats,
+    /// Vessels in scenario order.
+    pub vessels: Vec<VesselSnap>,
+    /// The first tug, if any.
+    pub tug: Option<TugSnap>,
+    /// The first tanker, if any.
+    pub tanker: Option<TankerSnap>,
+    /// The first towline, if any.
+    pub line: Option<LineSnap>,
+    /// Number of commands in the journal.
+    pub journal_len: usize,
+    /// Latest event-log lines (sim time [s], text), oldest first.
+    pub events: Vec<(f64, String)>,
+    /// Number of events logged in this attempt (the tail's end).
+    pub events_total: u64,
+    /// Where this attempt's run folder is.
+    pub out_dir: std::path::PathBuf,
+}
+
+fn rpm(rad_s: f64) -> f64 {
+    rad_s * 60.0 / TAU
+}
+
+/// NED position of a body-frame point of a vessel at pose `eta` (zyx Euler angles).
+pub fn body_to_ned(eta: &[f64; 6], p: [f64; 3]) -> [f64; 3] {
+    let (sf, cf) = eta[3].sin_cos();
+    let (st, ct) = eta[4].sin_cos();
+    let (sp, cp) = eta[5].sin_cos();
+    let r = [
+        [cp * ct, -sp * cf + cp * st * sf, sp * sf + cp * cf * st],
+        [sp * ct, cp * cf + sf * st * sp, -cp * sf + st * sp * cf],
+        [-st, ct * sf, ct * cf],
+    ];
+    let mut out = [eta[0], eta[1], eta[2]];
+    for (i, row) in r.iter().enumerate() {
+        out[i] += row[0] * p[0] + row[1] * p[1] + row[2] * p[2];
+    }
+    out
+}
+
+impl Snapshot {
+    /// Overwrites the world-derived fields from `world`, keeping the vectors' storage. The
+    /// thread-side fields (counters, pacing, pause, events, folder) are set by the caller.
+    pub fn fill(&mut self, world: &World) {
+        self.step = world.step_index();
+        self.time_s = world.time_s();
+        self.dt_s = world.dt_s();
+        self.journal_len = world.journal().len();
+        let n = world.vessels().len();
+        self.vessels.resize_with(n, VesselSnap::default);
+        let mut tug = None;
+        let mut tanker = None;
+        for (i, v) in world.vessels().iter().enumerate() {
+            let x = world.vessel_state(i);
+            let s = &mut self.vessels[i];
+            s.name.clone_from(&v.name);
+            s.eta.copy_from_slice(&x[0..6]);
+            s.nu.copy_from_slice(&x[6..12]);
+            let (l, b, d, t) = v.dimensions();
+            s.dims_m = [l, b, d, t];
+            match &v.model {
+                VesselModel::Tanker(tk) => {
+                    s.kind = VesselKind::Tanker;
+                    if tanker.is_none() {
+                        tanker = Some(TankerSnap {
+                            vessel: i,
+                            rudder_rad: x[RUDDER],
+                            rudder_cmd_rad: tk.rudder_cmd_rad,
+                            rudder_max_rad: tk.steering.limit_rad,
+                            rudder_jammed: tk.rudder_jammed,
+                            prop_rpm: x[PROPELLER] * 60.0,
+                            prop_rpm_cmd: tk.rps_cmd * 60.0,
+                            shaft: tk.shaft,
+                        });
+                    }
+                }
+                VesselModel::Tug(tg) => {
+                    s.kind = VesselKind::Tug;
+                    if tug.is_none() {
+                        tug = Some(i);
+                        self.fill_tug(world, i, tg);
+                    }
+                }
+            }
+        }
+        if tug.is_none() {
+            self.tug = None;
+        }
+        self.tanker = tanker;
+        self.fill_line(world);
+    }
+
+    fn fill_tug(&mut self, world: &World, i: usize, t: &Tug) {
+        let x = world.vessel_state(i);
+        let loads = t.loads(x, &[0.0; 6]);
+        let forces = world.propulsor_forces_ned(i);
+        let snap = self.tug.get_or_insert_with(TugSnap::default);
+        snap.vessel = i;
+        snap.deck_edge_rad = t.particulars.deck_edge_rad;
+        snap.heel_limit_rad = t.particulars.heel_limit_rad;
+        snap.hull_force_ned_n = world.hull_force_ned(i).to_array();
+        // Eye height: the wheelhouse deck some 6 m above the main deck, a little forward of midships.
+        let deck_z = -(t.particulars.depth_m - t.particulars.draught_m);
+        snap.wheelhouse_in_body_m = [0.12 * t.particulars.loa_m, 0.0, deck_z - 6.0];
+        snap.units.resize_with(t.units.len(), UnitSnap::default);
+        for (k, ((unit, ctl), u)) in t.units.iter().zip(&t.controls).zip(snap.units.iter_mut()).enumerate() {
+            let ux = &x[Tug::unit_range(k)];
+            let gear = unit.shaft.gear_ratio.max(f64::EPSILON);
+            let e = &unit.engine;
+            u.name.clone_from(&unit.name);
+            u.azimuth_rad = ux[AZIMUTH];
+            u.azimuth_cmd_rad = ctl.azimuth_cmd_rad;
+            u.prop_rpm = rpm(ux[SHAFT]);
+            u.engine_rpm = rpm(ux[ENGINE]);
+            u.engine_rpm_cmd = if ctl.engine_running { rpm(e.set_point_rad_s(ctl.throttle)) } else { 0.0 };
+            u.engine_rpm_rated = rpm(e.rated_rad_s);
+            u.prop_rpm_cmd = if ctl.clutched { u.engine_rpm_cmd / gear } else { 0.0 };
+            u.prop_rpm_max = u.engine_rpm_rated / gear;
+            let torque = loads.units.get(k).map_or(0.0, |l| l.engine_torque_nm);
+            u.engine_load_pct = if e.rated_power_w > 0.0 { 100.0 * torque * ux[ENGINE] / e.rated_power_w } else { 0.0 };
+            u.throttle = ctl.throttle;
+            u.clutched = ctl.clutched;
+            u.engine_running = ctl.engine_running;
+            match forces.get(k) {
+                Some((_, at, f)) => {
+                    u.position_ned_m = at.to_array();
+                    u.force_ned_n = f.to_array();
+                }
+                None => {
+                    u.position_ned_m = [x[0], x[1], x[2]];
+                    u.force_ned_n = [0.0; 3];
+                }
+            }
+        }
+    }
+
+    fn fill_line(&mut self, world: &World) {
+        let Some((line, st)) = world.towlines().first().zip(world.line_states().first()) else {
+            self.line = None;
+            return;
+        };
+        let s = self.line.get_or_insert_with(LineSnap::default);
+        s.name.clone_from(&line.name);
+        s.tension_a_n = st.tension_a_n;
+        s.tension_b_n = st.tension_b_n;
+        s.tension_max_n = st.max_tension_n();
+        s.mbl_n = line.props.mbl_n;
+        s.swl_n = line.props.swl_n;
+        s.broken = line.broken;
+        s.force_a_ned_n = st.force_a_ned.to_array();
+        s.shape_ned_m.clear();
+        s.shape_ned_m.extend(world.line_shape_ned(0, LINE_SHAPE_POINTS).iter().map(|p| p.to_array()));
+        let end = |e: &LineEnd| -> ([f64; 3], Option<usize>) {
+            match e {
+                LineEnd::Vessel { index, point_in_body } => {
+                    let x = world.vessel_state(*index);
+                    let eta = [x[0], x[1], x[2], x[3], x[4], x[5]];
+                    (body_to_ned(&eta, point_in_body.to_array()), Some(*index))
+                }
+                LineEnd::Fixed { point_ned } => (point_ned.to_array(), None),
+            }
+        };
+        let (a, a_vessel) = end(&line.a);
+        s.a_ned_m = a;
+        s.a_vessel = a_vessel;
+        s.b_ned_m = end(&line.b).0;
+        let (steer, brake) = world.steering_braking_n(0);
+        s.steering_n = steer;
+        s.braking_n = brake;
+        s.winch = line.winch.as_ref().map(|w| WinchSnap {
+            line_out_m: w.length(),
+            mode: w.mode(),
+            brake_on: w.brake_engaged(),
+            brake_failed: w.brake_failed(),
+            brake_slipping: w.brake_slipping(),
+            speed_m_s: w.speed(),
+            max_speed_m_s: w.params().max_pay_out_speed,
+        });
+    }
+
+    /// The tug's vessel entry.
+    pub fn tug_vessel(&self) -> Option<&VesselSnap> {
+        self.tug.as_ref().and_then(|t| self.vessels.get(t.vessel))
+    }
+
+    /// The tanker's vessel entry.
+    pub fn tanker_vessel(&self) -> Option<&VesselSnap> {
+        self.tanker.as_ref().and_then(|t| self.vessels.get(t.vessel))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn body_to_ned_rotates_by_heading() {
+        let eta = [10.0, 20.0, 0.0, 0.0, 0.0, std::f64::consts::FRAC_PI_2];
+        let p = body_to_ned(&eta, [1.0, 0.0, 0.0]);
+        assert!((p[0] - 10.0).abs() < 1e-12 && (p[1] - 21.0).abs() < 1e-12, "{p:?}");
+        let eta = [0.0, 0.0, 0.0, 0.3, 0.0, 0.0];
+        let p = body_to_ned(&eta, [0.0, 0.0, -1.0]);
+        // Heel to starboard moves a point above the deck to starboard.
+        assert!(p[1] > 0.0 && p[2] < 0.0, "{p:?}");
+    }
+}

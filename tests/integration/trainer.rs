@@ -1,0 +1,395 @@
+//! The trainer: the physics thread (stamping, latest-wins snapshots, replay of a trainer run)
+//! and the whole app driven headless by egui_kittest on the software rasterizer. Time is driven
+//! by steps (manual pacing) or runs unpaced; nothing here asserts wall-clock timing. Timeouts
+//! only guard against a hung thread.
+
+// Test helpers outside `#[test]` functions may unwrap too.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use tugsim::trainer::{AppOptions, MappingSource, Pacing, PhysicsConfig, PhysicsHandle, TrainerApp, When};
+use tugsim_sim::command::Command;
+
+use crate::support;
+
+/// Guard against a hung physics thread (never a timing assertion).
+const SYNC: Duration = Duration::from_secs(300);
+
+/// The escort stand-by scenario, shortened to `duration_s`, with absolute asset paths.
+fn standby(dir: &Path, duration_s: f64) -> PathBuf {
+    let text = std::fs::read_to_string(support::asset("scenarios/escort_standby_10kn.toml")).unwrap();
+    let text = text
+        .replace("../vessels/", "@VESSELS@/")
+        .replace("../towlines/", "@VESSELS@/../towlines/")
+        .replace("duration_s = 3600.0", &format!("duration_s = {duration_s:.1}"));
+    support::write_scenario(dir, "standby_short.toml", &text)
+}
+
+fn manual(scenario: &Path, out: &Path) -> PhysicsHandle {
+    PhysicsHandle::spawn(PhysicsConfig { pacing: Pacing::Manual, ..PhysicsConfig::new(scenario, out) }).unwrap()
+}
+
+fn throttle(unit: usize, frac: f64) -> Command {
+    Command::SetThrottle { vessel: "tug".into(), unit, frac }
+}
+
+fn journal(run_dir: &Path) -> Vec<(u64, Command)> {
+    let v = support::json(&run_dir.join("run.json"));
+    v["journal"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| (e["step"].as_u64().unwrap(), serde_json::from_value(e["command"].clone()).unwrap()))
+        .collect()
+}
+
+#[test]
+fn commands_apply_at_their_stamped_step() {
+    let dir = support::scratch("trainer-stamp");
+    let scenario = standby(&dir, 60.0);
+    let out = dir.join("run");
+    let mut p = manual(&scenario, &out);
+    assert_eq!(p.latest().step, 0);
+    p.send(When::AtStep(100), throttle(0, 0.8));
+    p.send(When::AtTime(3.0), Command::SetAzimuth { vessel: "tug".into(), unit: 1, deg: 30.0 });
+    p.advance(10);
+    // "Now" is the step about to be integrated: 10.
+    p.send(When::Now, throttle(1, 0.5));
+    // A step in the past means now (step 20 after the next advance).
+    p.advance(10);
+    p.send(When::AtStep(5), Command::SetClutch { vessel: "tug".into(), unit: 1, engaged: true });
+    p.advance(200);
+    assert!(p.sync(SYNC));
+    let s = p.latest().clone();
+    assert_eq!(s.step, 220);
+    assert_eq!(s.journal_len, 4, "{:?}", s.events);
+    let tug = s.tug.as_ref().unwrap();
+    assert_eq!(tug.units[0].throttle, 0.8);
+    assert_eq!(tug.units[1].throttle, 0.5);
+    assert!((tug.units[1].azimuth_cmd_rad.to_degrees() - 30.0).abs() < 1e-9);
+    let report = p.shutdown().unwrap();
+    assert_eq!(report.steps, 220);
+    let j = journal(&out);
+    let expected = vec![
+        (10, throttle(1, 0.5)),
+        (20, Command::SetClutch { vessel: "tug".into(), unit: 1, engaged: true }),
+        (100, throttle(0, 0.8)),
+        (150, Command::SetAzimuth { vessel: "tug".into(), unit: 1, deg: 30.0 }),
+    ];
+    assert_eq!(j, expected);
+    // The run folder is complete even though the run was stopped early, and its replay stops
+    // at the same step with the same outputs.
+    let summary = support::json(&out.join("summary.json"));
+    assert_eq!(summary["completed"], false);
+    assert_eq!(summary["steps"], 220.0);
+    let replay = dir.join("replayed");
+    let o = support::run(&["replay", out.to_str().unwrap(), "--out", replay.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", support::text(&o));
+    for file in ["timeseries.csv", "events.log", "summary.json"] {
+        let a = std::fs::read(out.join(file)).unwrap();
+        let b = std::fs::read(replay.join(file)).unwrap();
+        assert!(a == b, "{file} differs between the stopped run and its replay ({} vs {} bytes)", a.len(), b.len());
+    }
+}
+
+#[test]
+fn snapshots_are_latest_wins() {
+    let dir = support::scratch("trainer-latest");
+    let scenario = standby(&dir, 60.0);
+    let mut p = manual(&scenario, &dir.join("run"));
+    let first = p.latest().seq;
+    // Ten publications while the reader looks away.
+    for _ in 0..10 {
+        p.advance(1);
+    }
+    assert!(p.sync(SYNC));
+    assert!(p.updated());
+    let s = p.latest();
+    assert_eq!(s.step, 10, "the reader sees the newest state only");
+    assert!(s.seq >= first + 10, "ten snapshots were published: seq {} -> {}", first, s.seq);
+    let seq = s.seq;
+    // Nothing new: reading again gives the same snapshot, and never waits.
+    assert!(!p.updated());
+    assert_eq!(p.latest().seq, seq);
+    assert_eq!(p.current().step, 10);
+}
+
+#[test]
+fn trainer_run_replays_bit_identically() {
+    let dir = support::scratch("trainer-replay");
+    let scenario = standby(&dir, 40.0);
+    let out = dir.join("run");
+    let mut p = PhysicsHandle::spawn(PhysicsConfig { pacing: Pacing::Manual, ..PhysicsConfig::new(&scenario, &out) }).unwrap();
+    // Lever, winch and instructor commands at chosen steps, as the UI sends them.
+    p.send(When::AtStep(150), throttle(0, 0.9));
+    p.send(When::AtStep(150), throttle(1, 0.9));
+    p.send(When::AtStep(400), Command::SetAzimuth { vessel: "tug".into(), unit: 0, deg: -35.0 });
+    p.send(
+        When::AtTime(12.0),
+        Command::Winch { line: "towline".into(), action: tugsim_sim::command::WinchAction::PayOut { speed_m_s: 0.5 } },
+    );
+    p.send(When::AtTime(16.0), Command::Winch { line: "towline".into(), action: tugsim_sim::command::WinchAction::Hold });
+    p.advance(900);
+    p.send(
+        When::Now,
+        Command::Fail {
+            fault: tugsim_sim::command::Fault::TankerPropulsion {
+                vessel: "tanker".into(),
+                mode: tugsim_sim::tanker::ShaftFailureMode::Locked,
+            },
+        },
+    );
+    // Then run the rest unpaced-fast: one big advance to the end of the scenario.
+    p.advance(10_000);
+    assert!(p.sync(SYNC));
+    let s = p.latest().clone();
+    assert!(s.finished, "the scenario ran to its end: step {} of {}", s.step, s.total_steps);
+    assert_eq!(s.step, 2000);
+    assert!(s.failure.is_none(), "{:?}", s.failure);
+    p.shutdown().unwrap();
+    assert_eq!(journal(&out).len(), 6);
+
+    let replay = dir.join("replayed");
+    let o = support::run(&["replay", out.to_str().unwrap(), "--out", replay.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", support::text(&o));
+    for file in ["timeseries.csv", "events.log", "summary.json"] {
+        let a = std::fs::read(out.join(file)).unwrap();
+        let b = std::fs::read(replay.join(file)).unwrap();
+        assert!(a == b, "{file} differs between the trainer run and its replay ({} vs {} bytes)", a.len(), b.len());
+    }
+    let rows = std::fs::read_to_string(out.join("timeseries.csv")).unwrap().lines().count();
+    assert_eq!(rows, 1 + 41, "header and one row per second from 0 to 40 s");
+}
+
+#[test]
+fn unpaced_thread_runs_the_scenario_to_its_end_and_resets() {
+    let dir = support::scratch("trainer-unpaced");
+    let scenario = standby(&dir, 20.0);
+    let out = dir.join("run");
+    let mut p =
+        PhysicsHandle::spawn(PhysicsConfig { pacing: Pacing::Unpaced, start_paused: true, ..PhysicsConfig::new(&scenario, &out) }).unwrap();
+    assert!(p.latest().paused);
+    p.send(When::AtStep(50), throttle(0, 1.0));
+    p.set_paused(false);
+    let mut finished = false;
+    for _ in 0..10_000 {
+        assert!(p.sync(SYNC));
+        if p.latest().finished {
+            finished = true;
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    assert!(finished);
+    assert!(out.join("summary.json").exists());
+    assert_eq!(support::json(&out.join("summary.json"))["completed"], true);
+    // The journal has the step the command took effect at, and the free-running run replays.
+    let j = journal(&out);
+    assert_eq!(j, vec![(50, throttle(0, 1.0))]);
+    let replay = dir.join("replayed");
+    let o = support::run(&["replay", out.to_str().unwrap(), "--out", replay.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", support::text(&o));
+    assert!(std::fs::read(out.join("timeseries.csv")).unwrap() == std::fs::read(replay.join("timeseries.csv")).unwrap());
+    // Reset (paused, so the new attempt stays at its start): a fresh attempt in its own folder,
+    // with an empty journal.
+    p.set_paused(true);
+    p.reset();
+    assert!(p.sync(SYNC));
+    let s = p.latest().clone();
+    assert_eq!(s.attempt, 1);
+    assert_eq!(s.step, 0);
+    assert!(s.paused && !s.finished);
+    assert!(s.out_dir.ends_with("run-2"), "{}", s.out_dir.display());
+    let report = p.shutdown().unwrap();
+    assert_eq!(report.run_dirs, vec![out.clone(), dir.join("run-2")]);
+    assert!(journal(&dir.join("run-2")).is_empty());
+}
+
+/// The whole app in a kittest harness at 1280 × 720, physics stepped by hand.
+fn harness(scenario: &Path, out: &Path, mapping: MappingSource, gamepad: bool) -> Harness<'static, TrainerApp> {
+    let options = AppOptions { pacing: Pacing::Manual, mapping, gamepad, ..AppOptions::new(scenario.to_path_buf(), out.to_path_buf()) };
+    Harness::builder()
+        .with_size(egui::vec2(1280.0, 720.0))
+        .with_step_dt(1.0 / 20.0)
+        .with_render_cursor(false)
+        .wgpu()
+        .build_eframe(move |cc| TrainerApp::new(cc, options).expect("trainer app"))
+}
+
+/// Advances the physics by `steps` and lets the app read the result.
+fn advance(h: &mut Harness<'static, TrainerApp>, steps: u64) {
+    let p = h.state().physics().unwrap();
+    p.advance(steps);
+    assert!(p.sync(SYNC));
+    h.step();
+}
+
+fn distinct_colours(img: &[u8]) -> usize {
+    let mut set = std::collections::HashSet::new();
+    for px in img.chunks_exact(4) {
+        set.insert([px[0], px[1], px[2]]);
+    }
+    set.len()
+}
+
+fn save_png(path: &Path, w: u32, h: u32, rgba: &[u8]) {
+    let file = std::fs::File::create(path).unwrap();
+    let mut enc = png::Encoder::new(std::io::BufWriter::new(file), w, h);
+    enc.set_color(png::ColorType::Rgba);
+    enc.set_depth(png::BitDepth::Eight);
+    enc.write_header().unwrap().write_image_data(rgba).unwrap();
+}
+
+#[test]
+fn app_runs_headless_throttle_and_instructor_fault() {
+    let dir = support::scratch("trainer-app");
+    let scenario = support::asset("scenarios/escort_standby_10kn.toml");
+    let out = dir.join("run");
+    let mut h = harness(&scenario, &out, MappingSource::Builtin, false);
+    // 200 frames, 5 steps each (20 s of sim).
+    let frames0 = h.state().frames();
+    for _ in 0..200 {
+        h.state().physics().unwrap().advance(5);
+        h.step();
+    }
+    assert!(h.state().physics().unwrap().sync(SYNC));
+    h.step();
+    assert_eq!(h.state().frames(), frames0 + 201);
+    let s = h.state().snapshot().unwrap().clone();
+    assert_eq!(s.step, 1000);
+    assert!(s.failure.is_none());
+    let rpm0 = s.tug.as_ref().unwrap().units[0].prop_rpm;
+    let lever0 = h.state().controls().levers.units[0].throttle;
+
+    // Port throttle up: W held, the same path a key press takes (KeyState → levers → command).
+    h.key_down(egui::Key::W);
+    for _ in 0..60 {
+        h.step();
+    }
+    h.key_up(egui::Key::W);
+    h.step();
+    let lever1 = h.state().controls().levers.units[0].throttle;
+    assert!(lever1 > lever0 + 0.2 || lever1 == 1.0, "lever {lever0} -> {lever1}");
+    advance(&mut h, 750);
+    let s = h.state().snapshot().unwrap().clone();
+    let u = &s.tug.as_ref().unwrap().units[0];
+    assert!((u.throttle - lever1).abs() < 1e-12, "model throttle {} vs lever {lever1}", u.throttle);
+    assert!(u.prop_rpm > rpm0 + 20.0, "port propeller {rpm0:.1} -> {:.1} rpm", u.prop_rpm);
+    assert!(s.journal_len >= 1);
+    assert!(h.state().view().units[0].prop_rpm > rpm0 + 20.0);
+
+    // Instructor station (F2), then the fault button by its accessibility label.
+    h.key_press(egui::Key::F2);
+    h.step();
+    assert!(h.state().view().ship.propulsion_ok);
+    let rpm_ship = s.tanker.as_ref().unwrap().prop_rpm;
+    assert!(rpm_ship > 10.0, "tanker propeller running at {rpm_ship:.1} rpm");
+    h.get_by_label("Tanker propulsion failure").click();
+    h.step();
+    h.step();
+    // Spin-down of a locked shaft: 30 s (1500 steps); give it 40 s.
+    advance(&mut h, 2000);
+    let s = h.state().snapshot().unwrap().clone();
+    let t = s.tanker.as_ref().unwrap();
+    assert_eq!(t.prop_rpm, 0.0, "tanker propeller stopped");
+    assert!(!matches!(t.shaft, tugsim_sim::tanker::ShaftState::Driven));
+    assert!(!h.state().view().ship.propulsion_ok);
+    assert!(h.state().view().alerts.iter().any(|a| a.text == "TANKER PROPULSION LOST"));
+    assert!(s.events.iter().any(|(_, e)| e.contains("propulsion lost")), "{:?}", s.events);
+
+    // The whole window: instruments, the 3D view and the instructor station.
+    h.step();
+    let img = h.render().expect("render");
+    let (w, hgt) = (img.width(), img.height());
+    assert_eq!((w, hgt), (1280, 720));
+    let rgba = img.as_raw();
+    let colours = distinct_colours(rgba);
+    // The README's screenshots are refreshed with TUGSIM_UPDATE_SCREENSHOTS=1; otherwise they
+    // go to the build folder, so that a test run leaves the tree as it was.
+    let docs = if std::env::var_os("TUGSIM_UPDATE_SCREENSHOTS").is_some() {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("docs")
+    } else {
+        Path::new(env!("CARGO_TARGET_TMPDIR")).join("screenshots")
+    };
+    std::fs::create_dir_all(&docs).unwrap();
+    save_png(&docs.join("trainer_instructor.png"), w, hgt, rgba);
+    assert!(colours > 1000, "only {colours} distinct colours");
+    // The 3D view's centre region is a picture, not a flat fill.
+    let mut centre = Vec::new();
+    for y in 200..300 {
+        for x in 600..800 {
+            let i = ((y * w + x) * 4) as usize;
+            centre.extend_from_slice(&rgba[i..i + 4]);
+        }
+    }
+    assert!(distinct_colours(&centre) > 50, "3D view looks empty");
+
+    // Without the instructor, in the default chase camera, then the plan view.
+    h.key_press(egui::Key::F2);
+    h.step();
+    h.step();
+    let img = h.render().expect("render");
+    save_png(&docs.join("trainer_window.png"), img.width(), img.height(), img.as_raw());
+    h.key_press(egui::Key::C);
+    h.step();
+    assert_eq!(h.state().camera(), tugsim::trainer::scene::CameraMode::Wheelhouse);
+    h.step();
+    let img = h.render().expect("render");
+    save_png(&docs.join("trainer_wheelhouse.png"), img.width(), img.height(), img.as_raw());
+    for _ in 0..2 {
+        h.key_press(egui::Key::C);
+        h.step();
+    }
+    assert_eq!(h.state().camera(), tugsim::trainer::scene::CameraMode::TopDown);
+    h.step();
+    let img = h.render().expect("render");
+    save_png(&docs.join("trainer_plan.png"), img.width(), img.height(), img.as_raw());
+
+    // The day palette, orbit camera from the tug's starboard quarter.
+    h.state_mut().ui_state_mut().palette = tugsim_ui::PaletteKind::Day;
+    h.key_press(egui::Key::C);
+    h.step();
+    assert_eq!(h.state().camera(), tugsim::trainer::scene::CameraMode::Chase);
+    h.step();
+    let img = h.render().expect("render");
+    save_png(&docs.join("trainer_day.png"), img.width(), img.height(), img.as_raw());
+    for _ in 0..2 {
+        h.key_press(egui::Key::C);
+        h.step();
+    }
+    assert_eq!(h.state().camera(), tugsim::trainer::scene::CameraMode::Orbit);
+    h.step();
+    let img = h.render().expect("render");
+    save_png(&docs.join("trainer_orbit.png"), img.width(), img.height(), img.as_raw());
+
+    // Closing writes the summary.
+    let report = h.state_mut().shutdown().cloned().unwrap();
+    assert_eq!(report.run_dirs, vec![out.clone()]);
+    assert_eq!(support::json(&out.join("summary.json"))["completed"], false);
+}
+
+#[test]
+fn app_survives_missing_mapping_file_and_gamepad() {
+    let dir = support::scratch("trainer-nomap");
+    let scenario = support::asset("scenarios/escort_standby_10kn.toml");
+    let missing = dir.join("no_such_mapping.toml");
+    let mut h = harness(&scenario, &dir.join("run"), MappingSource::File(missing), true);
+    for _ in 0..5 {
+        advance(&mut h, 2);
+    }
+    let app = h.state();
+    assert_eq!(app.controls().mapping, tugsim_ui::Mapping::default());
+    let warned = app.view().events.iter().any(|(_, e)| e.contains("no_such_mapping.toml") && e.contains("default mapping"));
+    assert!(warned, "{:?}", app.view().events);
+    assert!(!app.view().pad.connected);
+    // Pause from the keyboard reaches the physics thread.
+    h.key_press(egui::Key::Space);
+    h.step();
+    assert!(h.state().physics().unwrap().sync(SYNC));
+    h.step();
+    assert!(h.state().snapshot().unwrap().paused);
+}
