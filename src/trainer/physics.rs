@@ -497,6 +497,18 @@ impl PhysicsThread {
         self.scenario.dt_s
     }
 
+    fn pacing_stats(&self) -> PacingStats {
+        PacingStats {
+            time_scale: self.scale,
+            speed_ratio: self.ratio,
+            jitter_p50_ms: self.jitter.p50,
+            jitter_p99_ms: self.jitter.p99,
+            jitter_samples: self.jitter.samples.len(),
+            dropped_steps: self.dropped,
+            paced: self.config.pacing == Pacing::RealTime,
+        }
+    }
+
     fn running(&self) -> bool {
         !self.paused && !self.attempt.stopped()
     }
@@ -598,6 +610,7 @@ impl PhysicsThread {
     fn publish(&mut self) {
         self.seq += 1;
         self.jitter.update(false);
+        let pacing = self.pacing_stats();
         let snap = self.out.input_buffer_mut();
         snap.fill(&self.attempt.run.world);
         snap.seq = self.seq;
@@ -607,15 +620,7 @@ impl PhysicsThread {
         snap.paused = self.paused;
         snap.finished = self.attempt.run.done();
         snap.failure.clone_from(&self.attempt.failure);
-        snap.pacing = PacingStats {
-            time_scale: self.scale,
-            speed_ratio: self.ratio,
-            jitter_p50_ms: self.jitter.p50,
-            jitter_p99_ms: self.jitter.p99,
-            jitter_samples: self.jitter.samples.len(),
-            dropped_steps: self.dropped,
-            paced: self.config.pacing == Pacing::RealTime,
-        };
+        snap.pacing = pacing;
         if snap.events_total != self.tail.total || snap.events.len() != self.tail.lines.len() {
             snap.events.clear();
             snap.events.extend(self.tail.lines.iter().cloned());
@@ -640,19 +645,7 @@ impl PhysicsThread {
         result?;
         closed?;
         self.jitter.update(true);
-        Ok(PhysicsReport {
-            pacing: PacingStats {
-                time_scale: self.scale,
-                speed_ratio: self.ratio,
-                jitter_p50_ms: self.jitter.p50,
-                jitter_p99_ms: self.jitter.p99,
-                jitter_samples: self.jitter.samples.len(),
-                dropped_steps: self.dropped,
-                paced: self.config.pacing == Pacing::RealTime,
-            },
-            steps: self.steps,
-            run_dirs: self.run_dirs,
-        })
+        Ok(PhysicsReport { pacing: self.pacing_stats(), steps: self.steps, run_dirs: self.run_dirs })
     }
 
     fn run_loop(&mut self, replies: &mut Vec<Sender<()>>) -> Result<()> {

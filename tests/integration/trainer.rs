@@ -11,6 +11,7 @@ use std::time::Duration;
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
+use tugsim::trainer::scene::CameraMode;
 use tugsim::trainer::{AppOptions, MappingSource, Pacing, PhysicsConfig, PhysicsHandle, TrainerApp, When};
 use tugsim_sim::command::Command;
 
@@ -328,43 +329,28 @@ fn app_runs_headless_throttle_and_instructor_fault() {
     }
     assert!(distinct_colours(&centre) > 50, "3D view looks empty");
 
-    // Without the instructor, in the default chase camera, then the plan view.
+    // Without the instructor, in the default chase camera, then each camera by C.
     h.key_press(egui::Key::F2);
     h.step();
     h.step();
     let img = h.render().expect("render");
     save_png(&docs.join("trainer_window.png"), img.width(), img.height(), img.as_raw());
-    h.key_press(egui::Key::C);
-    h.step();
-    assert_eq!(h.state().camera(), tugsim::trainer::scene::CameraMode::Wheelhouse);
-    h.step();
-    let img = h.render().expect("render");
-    save_png(&docs.join("trainer_wheelhouse.png"), img.width(), img.height(), img.as_raw());
-    for _ in 0..2 {
-        h.key_press(egui::Key::C);
+    let next_camera = |h: &mut Harness<'static, TrainerApp>, presses: usize, expected: CameraMode, png: &str| {
+        for _ in 0..presses {
+            h.key_press(egui::Key::C);
+            h.step();
+        }
+        assert_eq!(h.state().camera(), expected);
         h.step();
-    }
-    assert_eq!(h.state().camera(), tugsim::trainer::scene::CameraMode::TopDown);
-    h.step();
-    let img = h.render().expect("render");
-    save_png(&docs.join("trainer_plan.png"), img.width(), img.height(), img.as_raw());
-
-    // The day palette, orbit camera from the tug's starboard quarter.
+        let img = h.render().expect("render");
+        save_png(&docs.join(png), img.width(), img.height(), img.as_raw());
+    };
+    next_camera(&mut h, 1, CameraMode::Wheelhouse, "trainer_wheelhouse.png");
+    next_camera(&mut h, 2, CameraMode::TopDown, "trainer_plan.png");
+    // The day palette: chase, then the orbit camera from the tug's starboard quarter.
     h.state_mut().ui_state_mut().palette = tugsim_ui::PaletteKind::Day;
-    h.key_press(egui::Key::C);
-    h.step();
-    assert_eq!(h.state().camera(), tugsim::trainer::scene::CameraMode::Chase);
-    h.step();
-    let img = h.render().expect("render");
-    save_png(&docs.join("trainer_day.png"), img.width(), img.height(), img.as_raw());
-    for _ in 0..2 {
-        h.key_press(egui::Key::C);
-        h.step();
-    }
-    assert_eq!(h.state().camera(), tugsim::trainer::scene::CameraMode::Orbit);
-    h.step();
-    let img = h.render().expect("render");
-    save_png(&docs.join("trainer_orbit.png"), img.width(), img.height(), img.as_raw());
+    next_camera(&mut h, 1, CameraMode::Chase, "trainer_day.png");
+    next_camera(&mut h, 2, CameraMode::Orbit, "trainer_orbit.png");
 
     // Closing writes the summary.
     let report = h.state_mut().shutdown().cloned().unwrap();
