@@ -164,20 +164,17 @@ fn memory_stays_flat_with_duration() {
     assert!(long < short + 4096, "peak RSS {long} kB for 6 h vs {short} kB for 10 min");
 }
 
-/// A run killed midway leaves a valid CSV: every line complete, with the header's column count.
-#[test]
-fn killed_run_leaves_a_valid_csv() {
-    let dir = scratch("killed");
-    let p = long_scenario(&dir, 48.0 * 3600.0);
-    let out = dir.join("out");
-    let mut child =
-        bin().args(["run", p.to_str().expect("path"), "--headless", "--out", out.to_str().expect("path")]).spawn().expect("spawn");
-    std::thread::sleep(std::time::Duration::from_millis(1500));
-    child.kill().expect("kill");
-    let _ = child.wait();
-    let csv = std::fs::read_to_string(out.join("timeseries.csv")).expect("csv");
-    assert!(csv.ends_with('\n'), "last line incomplete");
-    let mut lines = csv.lines();
+/// Checks a CSV written by a run that was stopped: a header, then rows of the header's width
+/// with numbers only. With `cut_last_line_allowed`, a last line without its newline (a write
+/// cut by SIGKILL) must be the beginning of such a row. Returns the number of complete rows.
+fn check_stopped_csv(csv: &str, cut_last_line_allowed: bool) -> usize {
+    let complete = match csv.rfind('\n') {
+        Some(i) => &csv[..=i],
+        None => panic!("not even a header line"),
+    };
+    let tail = &csv[complete.len()..];
+    assert!(tail.is_empty() || cut_last_line_allowed, "last line incomplete: {tail:?}");
+    let mut lines = complete.lines();
     let n = lines.next().expect("header").split(',').count();
     let mut rows = 0;
     for l in lines {
@@ -185,5 +182,47 @@ fn killed_run_leaves_a_valid_csv() {
         assert!(l.split(',').all(|v| v.parse::<f64>().is_ok()), "bad value in {l}");
         rows += 1;
     }
+    let fields: Vec<&str> = tail.split(',').collect();
+    assert!(fields.len() <= n, "the cut line has more fields than the header");
+    // Every field but the one the cut went through is a whole number.
+    assert!(fields.iter().rev().skip(1).all(|v| v.parse::<f64>().is_ok()), "bad value in the cut line {tail:?}");
+    rows
+}
+
+fn start_long_run(name: &str) -> (std::process::Child, std::path::PathBuf) {
+    let dir = scratch(name);
+    let p = long_scenario(&dir, 48.0 * 3600.0);
+    let out = dir.join("out");
+    let child = bin().args(["run", p.to_str().expect("path"), "--headless", "--out", out.to_str().expect("path")]).spawn().expect("spawn");
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    (child, out)
+}
+
+/// A run terminated midway (SIGTERM, as `kill` or a closing session sends; Ctrl-C is the same)
+/// stops cleanly: every line of the CSV complete, the summary written with `completed: false`.
+#[test]
+fn terminated_run_leaves_a_valid_csv_and_summary() {
+    let (mut child, out) = start_long_run("terminated");
+    let sent = std::process::Command::new("kill").args(["-TERM", &child.id().to_string()]).status().expect("kill");
+    assert!(sent.success());
+    let status = child.wait().expect("wait");
+    assert_eq!(status.code(), Some(130), "exit code after SIGTERM");
+    let csv = std::fs::read_to_string(out.join("timeseries.csv")).expect("csv");
+    let rows = check_stopped_csv(&csv, false);
+    assert!(rows > 100, "only {rows} rows written before the stop");
+    let summary = json(&out.join("summary.json"));
+    assert_eq!(summary["completed"], false);
+}
+
+/// A run killed outright (SIGKILL: no chance to clean up) still leaves a readable CSV: every
+/// complete line is a valid row. The kernel may cut a write in progress at a page boundary, so
+/// the very last line can be incomplete; readers drop a last line without its newline.
+#[test]
+fn killed_run_leaves_a_valid_csv() {
+    let (mut child, out) = start_long_run("killed");
+    child.kill().expect("kill");
+    let _ = child.wait();
+    let csv = std::fs::read_to_string(out.join("timeseries.csv")).expect("csv");
+    let rows = check_stopped_csv(&csv, true);
     assert!(rows > 100, "only {rows} rows written before the kill");
 }
