@@ -3,7 +3,7 @@
 //! Folder contents: `timeseries.csv` (one row per output interval, header with units in the
 //! names), `summary.json` (run and manoeuvre quantities), `run.json` (scenario and command
 //! journal, rewritten whenever a command is applied, for `tugsim replay`), `events.log`.
-//! Ctrl-C stops the run cleanly: everything written so far is kept and the summary says
+//! Ctrl-C (or SIGTERM) stops the run cleanly: everything written so far is kept and the summary says
 //! `"completed": false`.
 
 use std::path::{Path, PathBuf};
