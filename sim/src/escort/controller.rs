@@ -15,7 +15,8 @@
 //! Braking: below `braking_speed_kn` the tug turns its bow to the ship's towing point with the
 //! units turned aft (δ_ff → 180°), idles until aligned, then takes up the pull slowly, the winch
 //! in render/recover at 30 % of the line's design force so that slack is recovered and snatch
-//! loads are rendered; the pull eases off as the ship stops.
+//! loads are rendered; once the pull is established the winch goes back on the brake (the line
+//! keeps its length), and the pull eases off as the ship stops.
 //! All gains and thresholds are project choices [A], tuned on the default escort set-up; they
 //! live in the scenario file.
 
@@ -140,13 +141,22 @@ pub struct EscortController {
     lever: f64,
     braking_aligned: bool,
     was_braking: bool,
+    pull_established: bool,
 }
 
 impl EscortController {
     /// A controller, off until enabled.
     pub fn new(params: EscortControllerParams) -> Self {
         let h = params.side * params.heading_deg.to_radians();
-        Self { params, enabled: false, heading_target_rad: h, lever: 0.0, braking_aligned: false, was_braking: false }
+        Self {
+            params,
+            enabled: false,
+            heading_target_rad: h,
+            lever: 0.0,
+            braking_aligned: false,
+            was_braking: false,
+            pull_established: false,
+        }
     }
 
     /// Starts from the current lever position (no jump when the controller takes over).
@@ -230,11 +240,17 @@ impl EscortController {
         // master does not slam the throttles open, but eases off quickly).
         let step = lever - self.lever;
         self.lever += step.clamp(-2.0 * lever_rate * dt, lever_rate * dt);
+        // The winch renders and recovers while the tug turns and takes up the pull (slack
+        // recovered, snatch loads rendered); once the pull is established it goes back on the
+        // brake, so that the line is not hove in as the pull eases off with the ship's speed.
+        let established = braking && self.braking_aligned && lever > 0.2 && (lever - self.lever).abs() < 0.02;
         let winch = match (braking, self.was_braking) {
             (true, false) => Some(WinchRequest::Render { set_n: 0.3 * i.design_force_n, band_n: 0.05 * i.design_force_n }),
             (false, true) => Some(WinchRequest::Hold),
+            (true, true) if established && !self.pull_established => Some(WinchRequest::Hold),
             _ => None,
         };
+        self.pull_established = braking && (self.pull_established || established);
         self.was_braking = braking;
         EscortOutputs { azimuth_rad: azimuth, lever: self.lever, winch }
     }

@@ -247,6 +247,11 @@ fn full_dof_failure_energy_budget_and_outcome() {
     let heel_limit = tug.particulars.heel_limit_rad.to_degrees();
     let heel = summary_number(&run, "max_tug_heel_deg");
     assert!(heel < heel_limit, "tug heel {heel}° beyond its limit {heel_limit}°");
+    // The winch went back on the brake once the braking pull was established: the tug is still
+    // well astern of the ship, not hove in under its stern as the pull eased off.
+    let line = &run.world.towlines()[0];
+    assert!(line.length_m() > 0.5 * 80.0, "line hove in to {} m", line.length_m());
+    assert!(run.world.line_states()[0].span_m > 0.5 * 80.0, "tug {} m from the ship's towing point", run.world.line_states()[0].span_m);
 }
 
 /// A towline break mid-manoeuvre leaves the tanker coasting: from the break on no line force
