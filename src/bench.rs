@@ -21,6 +21,7 @@ use tugsim_sim::escort::rig_from_files;
 use tugsim_sim::run::Run;
 use tugsim_sim::scenario::read_scenario;
 use tugsim_sim::towline::catenary::{CatenaryInput, solve};
+use tugsim_sim::towline::random_cases::{SplitMix64, property_case};
 
 use crate::headless::{TelemetryOptions, run_scenario_quietly};
 
@@ -54,26 +55,9 @@ fn recording_times(path: &Path) -> Result<(f64, f64)> {
 }
 
 fn catenary_times() -> (f64, f64, f64) {
-    // A fixed pseudo-random set over the property-test ranges (splitmix64).
-    let mut state = 0x9E37_79B9_7F4A_7C15_u64;
-    let mut rnd = || {
-        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let cases: Vec<CatenaryInput> = (0..20_000)
-        .map(|_| {
-            let l = 10.0 + 290.0 * rnd();
-            let chord = l * (0.1 + 1.1 * rnd());
-            let h = (rnd() - 0.5) * chord.min(l);
-            let span = (chord * chord - h * h).max(0.0).sqrt();
-            let w = (5.0 * (100.0f64).powf(rnd())) * if rnd() < 0.5 { -1.0 } else { 1.0 };
-            let ea = 1e6 * 1e4f64.powf(rnd());
-            CatenaryInput { span, height: h, length: l, weight: w, ea }
-        })
-        .collect();
+    // A fixed pseudo-random set over the solver's specified domain (the property test's).
+    let mut rng = SplitMix64(0x9E37_79B9_7F4A_7C15);
+    let cases: Vec<CatenaryInput> = (0..20_000).map(|_| property_case(&mut rng)).collect();
     let t0 = Instant::now();
     let mut iters = 0u64;
     let mut sols = Vec::with_capacity(cases.len());

@@ -19,51 +19,14 @@ use std::time::Instant;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use tugsim_sim::towline::catenary::{CatenaryInput, CatenarySolution, solve};
+use tugsim_sim::towline::random_cases::{SplitMix64 as Rng, case_from_chord, property_case};
 
 /// Cases per set.
 const N_CASES: usize = 1000;
 
-/// Small deterministic generator (splitmix64).
-struct Rng(u64);
-
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-    fn log_range(&mut self, lo: f64, hi: f64) -> f64 {
-        (lo.ln() + (hi.ln() - lo.ln()) * self.unit()).exp()
-    }
-}
-
-fn case(span_from_chord: (f64, f64), length: f64, weight: f64, ea: f64) -> CatenaryInput {
-    let (chord, height) = span_from_chord;
-    CatenaryInput { span: (chord * chord - height * height).max(0.0).sqrt(), height, length, weight, ea }
-}
-
 fn random_set(seed: u64) -> Vec<CatenaryInput> {
     let mut rng = Rng(seed);
-    (0..N_CASES)
-        .map(|_| {
-            let length = rng.range(10.0, 300.0);
-            let chord = rng.range(0.1, 1.2) * length;
-            let hmax = (0.5 * length).min(chord);
-            let height = rng.range(-hmax, hmax);
-            let sign = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
-            let weight = sign * rng.log_range(5.0, 500.0);
-            let ea = rng.log_range(1e6, 1e10);
-            case((chord, height), length, weight, ea)
-        })
-        .collect()
+    (0..N_CASES).map(|_| property_case(&mut rng)).collect()
 }
 
 fn escort_set(seed: u64) -> Vec<CatenaryInput> {
@@ -74,7 +37,7 @@ fn escort_set(seed: u64) -> Vec<CatenaryInput> {
             let chord = rng.range(0.95, 1.005) * length;
             let height = rng.range(-15.0, 5.0).clamp(-chord, chord);
             let weight = if rng.unit() < 0.5 { 31.1 } else { -1.60 };
-            case((chord, height), length, weight, 2.265e8)
+            case_from_chord(chord, height, length, weight, 2.265e8)
         })
         .collect()
 }

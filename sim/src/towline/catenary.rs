@@ -892,39 +892,7 @@ mod tests {
         solve(i, None).expect("valid input")
     }
 
-    /// Small deterministic generator (splitmix64).
-    struct Rng(u64);
-    impl Rng {
-        fn next_u64(&mut self) -> u64 {
-            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = self.0;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            z ^ (z >> 31)
-        }
-        fn unit(&mut self) -> f64 {
-            (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-        }
-        fn range(&mut self, lo: f64, hi: f64) -> f64 {
-            lo + (hi - lo) * self.unit()
-        }
-        fn log_range(&mut self, lo: f64, hi: f64) -> f64 {
-            (lo.ln() + (hi.ln() - lo.ln()) * self.unit()).exp()
-        }
-    }
-
-    /// Random case over the property-test ranges.
-    fn random_case(rng: &mut Rng) -> CatenaryInput {
-        let length = rng.range(10.0, 300.0);
-        let chord = rng.range(0.1, 1.2) * length;
-        let hmax = (0.5 * length).min(chord);
-        let height = rng.range(-hmax, hmax);
-        let span = (chord * chord - height * height).max(0.0).sqrt();
-        let sign = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
-        let weight = sign * rng.log_range(5.0, 500.0);
-        let ea = rng.log_range(1e6, 1e10);
-        inp(span, height, length, weight, ea)
-    }
+    use crate::towline::random_cases::{SplitMix64 as Rng, property_case as random_case};
 
     /// Independent residual of eq. 2: asinh(a) - asinh(b) = asinh(a S_b - b S_a) (std asinh),
     /// written as delta (a+b)/(a S_b + b S_a) when a and b have the same sign.

@@ -5,4 +5,5 @@ pub mod catenary;
 pub mod coupling;
 pub mod lumped;
 pub mod properties;
+pub mod random_cases;
 pub mod winch;
