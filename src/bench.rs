@@ -26,11 +26,17 @@ use tugsim_sim::towline::random_cases::{SplitMix64, property_case};
 use crate::headless::{TelemetryOptions, run_scenario_quietly};
 
 fn run_rtf(path: &Path, seconds: Option<f64>) -> Result<(f64, f64)> {
+    run_rtf_with(path, seconds, true)
+}
+
+/// Real-time factor and wall time per step of a scenario, with hull contact checking on or off.
+fn run_rtf_with(path: &Path, seconds: Option<f64>, contact: bool) -> Result<(f64, f64)> {
     let mut scenario = read_scenario(path).map_err(|p| anyhow::anyhow!("{p}"))?;
     if let Some(s) = seconds {
         scenario.duration_s = s;
     }
     let mut run = Run::new(&scenario).map_err(|e| anyhow::anyhow!("{e}"))?;
+    run.world.set_contact_enabled(contact);
     let t0 = Instant::now();
     while !run.done() {
         run.step().map_err(|e| anyhow::anyhow!("{e}"))?;
@@ -83,6 +89,10 @@ fn catenary_times() -> (f64, f64, f64) {
 pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
     let coupled = assets.join("scenarios/escort_standby_10kn.toml");
     let (rtf, step_coupled) = run_rtf(&coupled, Some(600.0)).context("coupled scenario")?;
+    let (rtf_no_contact, _) = run_rtf_with(&coupled, Some(600.0), false).context("coupled scenario without contact")?;
+    let pushing = assets.join("scenarios/ship_assist_push.toml");
+    let (rtf_push, _) = run_rtf_with(&pushing, Some(120.0), true).context("pushing scenario")?;
+    let (rtf_push_off, _) = run_rtf_with(&pushing, Some(120.0), false).context("pushing scenario without contact")?;
     let (plain_s, recorded_s) = recording_times(&coupled).context("recording overhead")?;
     let (rtf_tanker, step_tanker) = run_rtf(&assets.join("scenarios/kvlcc2_turning_stbd35.toml"), None).context("tanker scenario")?;
     // The tug alone, free running for 600 s: full power, both units at 20° (a steady turn).
@@ -125,6 +135,11 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
     let marching_s = t0.elapsed().as_secs_f64();
     let value = json!({
         "realtime_factor": rtf,
+        "realtime_factor_no_contact": rtf_no_contact,
+        "contact_cost_apart": rtf_no_contact / rtf - 1.0,
+        "pushing_realtime_factor": rtf_push,
+        "pushing_realtime_factor_no_contact": rtf_push_off,
+        "contact_cost_in_contact": rtf_push_off / rtf_push - 1.0,
         "coupled_step_us": step_coupled * 1e6,
         "recording_slowdown": recorded_s / plain_s,
         "tanker_realtime_factor": rtf_tanker,
@@ -147,6 +162,14 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
         println!(
             "coupled escort stand-by (KVLCC2 + RAstar 3200-W + HMPE line, dt 0.02 s): {rtf:.0}x real time ({:.2} µs per step)",
             step_coupled * 1e6
+        );
+        println!(
+            "  the same without hull contact checking: {rtf_no_contact:.0}x (contact costs {:+.1} % with the vessels apart)",
+            100.0 * (rtf_no_contact / rtf - 1.0)
+        );
+        println!(
+            "ship assist, tug pushing on the tanker (in contact): {rtf_push:.0}x real time, {rtf_push_off:.0}x without contact checking ({:+.1} %)",
+            100.0 * (rtf_push_off / rtf_push - 1.0)
         );
         println!(
             "headless run of it (1 h, CSV etc.) with a Rerun .rrd recording:           {:.2}x the time without ({plain_s:.2} s vs {recorded_s:.2} s)",

@@ -8,7 +8,7 @@ use std::path::Path;
 
 use anyhow::{Context, Result};
 use serde::Serialize;
-use tugsim_sim::manoeuvre::{Summary, SummaryValue};
+use tugsim_sim::manoeuvre::Summary;
 use tugsim_sim::world::StampedCommand;
 
 /// A CSV time series written in complete lines.
@@ -78,7 +78,7 @@ pub fn write_summary(path: &Path, summary: &Summary) -> Result<()> {
 
 /// Looks a number up in a summary.
 pub fn summary_number(summary: &Summary, key: &str) -> Option<f64> {
-    summary.iter().find(|(k, _)| k == key).and_then(|(_, v)| if let SummaryValue::Number(x) = v { Some(*x) } else { None })
+    summary.iter().find(|(k, _)| k == key).and_then(|(_, v)| v.as_f64())
 }
 
 /// What a run directory records so it can be replayed: the scenario and the command journal.

@@ -14,6 +14,7 @@ pub mod blend;
 pub mod body;
 pub mod command;
 pub mod config;
+pub mod contact;
 pub mod escort;
 pub mod hydrostatics;
 pub mod integrator;

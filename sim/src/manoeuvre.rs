@@ -31,6 +31,8 @@ use crate::world::World;
 pub enum SummaryValue {
     /// A number.
     Number(f64),
+    /// A count (written as a JSON integer).
+    Integer(u64),
     /// A flag.
     Bool(bool),
     /// Text.
@@ -48,6 +50,17 @@ impl From<f64> for SummaryValue {
 impl From<Option<f64>> for SummaryValue {
     fn from(x: Option<f64>) -> Self {
         x.map_or(SummaryValue::Null, SummaryValue::from)
+    }
+}
+
+impl SummaryValue {
+    /// The value as a number (counts included).
+    pub fn as_f64(&self) -> Option<f64> {
+        match self {
+            SummaryValue::Number(x) => Some(*x),
+            SummaryValue::Integer(n) => Some(*n as f64),
+            _ => None,
+        }
     }
 }
 

@@ -84,16 +84,37 @@ impl Run {
         self.world.step_index().is_multiple_of(self.output_every)
     }
 
-    /// The run summary: general keys, then the manoeuvre's quantities.
+    /// The run summary: general keys (every run has them), then the manoeuvre's quantities. A
+    /// manoeuvre key that is also a general key replaces the general value in place.
     pub fn summary(&self) -> Summary {
+        let w = &self.world;
+        let stats = w.run_stats();
+        let contact = w.contact_stats();
+        let t = crate::units::n_to_tonnes;
+        // Simulated time as the decimal the step count means (735 × 0.02 s is 14.7 s, not
+        // 14.700000000000001): rounded to the nanosecond.
+        let simulated_s = (w.time_s() * 1e9).round() / 1e9;
         let mut s: Summary = vec![
             ("scenario".into(), SummaryValue::Text(self.scenario_name.clone())),
-            ("simulated_s".into(), self.world.time_s().into()),
-            ("steps".into(), (self.world.step_index() as f64).into()),
+            ("simulated_s".into(), simulated_s.into()),
+            ("steps".into(), SummaryValue::Integer(w.step_index())),
             ("completed".into(), SummaryValue::Bool(self.done())),
+            ("max_tension_t".into(), t(stats.max_tension_n).into()),
+            ("max_tension_pct_mbl".into(), (100.0 * stats.max_tension_frac_mbl).into()),
+            ("max_tug_heel_deg".into(), stats.max_tug_heel_rad.to_degrees().into()),
+            ("line_broken".into(), SummaryValue::Bool(stats.line_broken)),
+            ("contacts".into(), SummaryValue::Integer(contact.contacts)),
+            ("collisions".into(), SummaryValue::Integer(contact.collisions)),
+            ("max_contact_force_t".into(), t(contact.max_force_n).into()),
+            ("max_closing_speed_m_s".into(), contact.max_closing_speed_m_s.into()),
         ];
         if let Some(m) = &self.manoeuvre {
-            s.extend(m.summary());
+            for (k, v) in m.summary() {
+                match s.iter_mut().find(|(key, _)| *key == k) {
+                    Some(slot) => slot.1 = v,
+                    None => s.push((k, v)),
+                }
+            }
         }
         s
     }

@@ -9,6 +9,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::command::{Command, Fault, WinchAction};
+use crate::contact::{ContactHull, PairContact, monitor::ContactMonitor};
 use crate::integrator::{OdeSystem, Rk4};
 use crate::linalg::Vec6;
 use crate::towline::coupling::{LineState, Towline};
@@ -108,6 +109,34 @@ pub struct World {
     pending: Vec<StampedCommand>,
     journal: Vec<StampedCommand>,
     events: Vec<WorldEvent>,
+    hulls: Vec<Option<ContactHull>>,
+    contact_enabled: bool,
+    contact_monitor: ContactMonitor,
+    stats: RunStats,
+}
+
+/// Manoeuvre-independent extremes of a run, updated after every step (summary keys).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct RunStats {
+    /// Largest tension in any towline [N].
+    pub max_tension_n: f64,
+    /// Largest tension as a fraction of that line's MBL.
+    pub max_tension_frac_mbl: f64,
+    /// Largest |heel| of any tug [rad].
+    pub max_tug_heel_rad: f64,
+    /// A towline has parted.
+    pub line_broken: bool,
+}
+
+/// A vessel's nearest other hull at the current state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Proximity {
+    /// Index of the other vessel.
+    pub other: usize,
+    /// Closest distance between the outlines [m]; negative while a fender is compressed.
+    pub clearance_m: f64,
+    /// Speed at which that distance shrinks [m/s] (positive closing).
+    pub closing_speed_m_s: f64,
 }
 
 struct Dynamics<'a> {
@@ -116,6 +145,39 @@ struct Dynamics<'a> {
     offsets: &'a [usize],
     towlines: &'a mut [Towline],
     ext: &'a mut [Vec6],
+    hulls: &'a [Option<ContactHull>],
+    contact_enabled: bool,
+}
+
+/// Broad-phase margin: pairs whose bounding circles are farther apart than this are skipped [m].
+const CONTACT_MARGIN_M: f64 = 1.0;
+
+/// Calls `f(i, j, contact)` for every pair (i < j) whose bounding circles meet, with the
+/// contact of the tested direction already mapped to (wrench on i, wrench on j).
+fn for_each_contact(
+    hulls: &[Option<ContactHull>],
+    x: &[f64],
+    offsets: &[usize],
+    mut f: impl FnMut(usize, usize, &PairContact, Vec6, Vec6),
+) {
+    for i in 0..hulls.len() {
+        let Some(a) = &hulls[i] else { continue };
+        let xa = &x[offsets[i]..offsets[i + 1]];
+        for j in i + 1..hulls.len() {
+            let Some(b) = &hulls[j] else { continue };
+            let xb = &x[offsets[j]..offsets[j + 1]];
+            if !crate::contact::near(a, xa, b, xb, CONTACT_MARGIN_M) {
+                continue;
+            }
+            if crate::contact::points_of_first(a, b) {
+                let c = a.against(xa, b, xb);
+                f(i, j, &c, c.on_points, c.on_outline);
+            } else {
+                let c = b.against(xb, a, xa);
+                f(i, j, &c, c.on_outline, c.on_points);
+            }
+        }
+    }
 }
 
 impl OdeSystem for Dynamics<'_> {
@@ -127,6 +189,15 @@ impl OdeSystem for Dynamics<'_> {
             let ends = line.ends(x, self.offsets);
             let state = line.evaluate(&ends, true);
             line.add_wrenches(&state, x, self.offsets, self.ext);
+        }
+        if self.contact_enabled {
+            let ext = &mut *self.ext;
+            for_each_contact(self.hulls, x, self.offsets, |i, j, _, wi, wj| {
+                for k in 0..6 {
+                    ext[i][k] += wi[k];
+                    ext[j][k] += wj[k];
+                }
+            });
         }
         for (i, v) in self.vessels.iter().enumerate() {
             let (a, b) = (self.offsets[i], self.offsets[i + 1]);
@@ -159,6 +230,7 @@ impl World {
         let motions = vec![Motion::Free; vs.len()];
         let ext = vec![[0.0; 6]; vs.len()];
         let line_states = vec![LineState::zero(); towlines.len()];
+        let hulls = vec![None; vs.len()];
         let mut w = Self {
             time_s: 0.0,
             step_index: 0,
@@ -176,9 +248,105 @@ impl World {
             pending: Vec::new(),
             journal: Vec::new(),
             events: Vec::new(),
+            hulls,
+            contact_enabled: true,
+            contact_monitor: ContactMonitor::default(),
+            stats: RunStats::default(),
         };
         w.refresh_line_states();
         w
+    }
+
+    /// Gives vessel `i` a hull for contact with the others (without one it touches nothing).
+    pub fn set_contact_hull(&mut self, i: usize, hull: ContactHull) {
+        self.hulls[i] = Some(hull);
+    }
+
+    /// Vessel `i`'s contact hull, if it has one.
+    pub fn contact_hull(&self, i: usize) -> Option<&ContactHull> {
+        self.hulls.get(i).and_then(Option::as_ref)
+    }
+
+    /// Switches contact forces on or off (benchmarks compare the two; on by default).
+    pub fn set_contact_enabled(&mut self, on: bool) {
+        self.contact_enabled = on;
+    }
+
+    /// Contact statistics so far.
+    pub fn contact_stats(&self) -> crate::contact::monitor::ContactStats {
+        self.contact_monitor.stats
+    }
+
+    /// Manoeuvre-independent extremes so far.
+    pub fn run_stats(&self) -> RunStats {
+        self.stats
+    }
+
+    /// Sum of the contact normal forces on vessel `i` at the current state [N].
+    pub fn contact_force_n(&self, i: usize) -> f64 {
+        let mut total = 0.0;
+        if self.contact_enabled {
+            for_each_contact(&self.hulls, &self.state, &self.offsets, |a, b, c, _, _| {
+                if a == i || b == i {
+                    total += c.normal_force_n;
+                }
+            });
+        }
+        total
+    }
+
+    /// Vessel `i`'s nearest other hull: clearance and closing speed (None without hulls).
+    pub fn proximity(&self, i: usize) -> Option<Proximity> {
+        let a = self.contact_hull(i)?;
+        let xa = self.vessel_state(i);
+        let mut best: Option<Proximity> = None;
+        for (j, b) in self.hulls.iter().enumerate() {
+            let Some(b) = b else { continue };
+            if j == i {
+                continue;
+            }
+            let xb = self.vessel_state(j);
+            let (clearance_m, closing_speed_m_s) = a.clearance_and_closing(xa, b, xb);
+            if best.is_none_or(|p| clearance_m < p.clearance_m) {
+                best = Some(Proximity { other: j, clearance_m, closing_speed_m_s });
+            }
+        }
+        best
+    }
+
+    /// After a step: contact episodes and events, and the run's extremes.
+    fn observe_step(&mut self) {
+        if self.contact_enabled {
+            for i in 0..self.hulls.len() {
+                for j in i + 1..self.hulls.len() {
+                    let (Some(a), Some(b)) = (&self.hulls[i], &self.hulls[j]) else { continue };
+                    let (xa, xb) = (&self.state[self.offsets[i]..self.offsets[i + 1]], &self.state[self.offsets[j]..self.offsets[j + 1]]);
+                    let c = if !crate::contact::near(a, xa, b, xb, CONTACT_MARGIN_M) {
+                        PairContact::default()
+                    } else if crate::contact::points_of_first(a, b) {
+                        a.against(xa, b, xb)
+                    } else {
+                        b.against(xb, a, xa)
+                    };
+                    let names = (self.vessels[i].name.as_str(), self.vessels[j].name.as_str());
+                    for m in self.contact_monitor.observe((i, j), names, &c) {
+                        self.events.push(WorldEvent { time_s: self.time_s, message: m });
+                    }
+                }
+            }
+        }
+        for (k, line) in self.towlines.iter().enumerate() {
+            let t = self.line_states[k].max_tension_n();
+            self.stats.max_tension_n = self.stats.max_tension_n.max(t);
+            self.stats.max_tension_frac_mbl = self.stats.max_tension_frac_mbl.max(t / line.props.mbl_n);
+            self.stats.line_broken |= line.broken;
+        }
+        for (i, v) in self.vessels.iter().enumerate() {
+            if matches!(v.model, crate::vessel::VesselModel::Tug(_)) {
+                let heel = self.state[self.offsets[i] + 3].abs();
+                self.stats.max_tug_heel_rad = self.stats.max_tug_heel_rad.max(heel);
+            }
+        }
     }
 
     /// Re-evaluates every towline at the current state (and keeps the warm starts).
@@ -357,6 +525,14 @@ impl World {
         for (line, state) in self.towlines.iter().zip(&self.line_states) {
             line.add_wrenches(state, &self.state, &self.offsets, &mut ext);
         }
+        if self.contact_enabled {
+            for_each_contact(&self.hulls, &self.state, &self.offsets, |a, b, _, wa, wb| {
+                for k in 0..6 {
+                    ext[a][k] += wa[k];
+                    ext[b][k] += wb[k];
+                }
+            });
+        }
         ext[i]
     }
 
@@ -446,7 +622,10 @@ impl World {
                 line.winch.as_mut().ok_or_else(|| CommandError::BadValue(format!("towline {name} has no winch")))?.restore_brake();
             }
             Command::Fail { fault: Fault::TowlineBreak { .. } } => line.part(),
-            Command::Restore { fault: Fault::TowlineBreak { .. } } => line.reconnect(),
+            Command::Restore { fault: Fault::TowlineBreak { .. } } => {
+                let ends = line.ends(&self.state, &self.offsets);
+                line.reconnect_safely(&ends).map_err(CommandError::BadValue)?;
+            }
             _ => return Err(CommandError::BadValue(format!("{} does not apply to a towline", command.describe()))),
         }
         Ok(())
@@ -479,6 +658,8 @@ impl World {
             offsets: &self.offsets,
             towlines: &mut self.towlines,
             ext: &mut self.ext,
+            hulls: &self.hulls,
+            contact_enabled: self.contact_enabled,
         };
         self.rk.step(&mut dynamics, self.time_s, self.dt_s, &mut self.state);
         for (i, v) in self.vessels.iter_mut().enumerate() {
@@ -518,6 +699,7 @@ impl World {
                 self.line_states[k] = LineState::zero();
             }
         }
+        self.observe_step();
         Ok(())
     }
 
@@ -534,7 +716,23 @@ impl World {
                 names.push(format!("{}_{c}", l.name));
             }
         }
+        for (v, _) in self.fendered_vessels() {
+            for c in PROXIMITY_CHANNELS {
+                names.push(format!("{}_{c}", v.name));
+            }
+        }
         names
+    }
+
+    /// The vessels with fendered hulls (tugs), with their indices.
+    /// (Only in a world with another hull to be near to.)
+    fn fendered_vessels(&self) -> impl Iterator<Item = (&Vessel, usize)> {
+        let others = self.hulls.iter().filter(|h| h.is_some()).count() >= 2;
+        self.vessels
+            .iter()
+            .enumerate()
+            .filter(move |(i, _)| others && self.hulls[*i].as_ref().is_some_and(|h| h.fendered))
+            .map(|(i, v)| (v, i))
     }
 
     /// Steering and braking force of line `k` on the vessel at its end A, in that vessel's axes:
@@ -584,10 +782,19 @@ impl World {
                 l.winch.as_ref().map_or(0.0, crate::towline::winch::Winch::speed),
                 if l.broken { 1.0 } else { 0.0 },
                 f64::from(st.iterations),
+                crate::units::wrap_to_pi(std::f64::consts::PI - (st.alpha_h_rad - heading_a)).to_degrees(),
             ]);
+        }
+        for (_, i) in self.fendered_vessels() {
+            let p = self.proximity(i).unwrap_or(Proximity { other: i, clearance_m: 0.0, closing_speed_m_s: 0.0 });
+            out.extend_from_slice(&[p.clearance_m, p.closing_speed_m_s, self.contact_force_n(i)]);
         }
     }
 }
+
+/// Output channels of a vessel with fenders (after its name): the clearance to the nearest other
+/// hull (negative while a fender is compressed), the closing speed, the contact normal force.
+pub const PROXIMITY_CHANNELS: &[&str] = &["clearance_m", "closing_speed_m_s", "contact_force_N"];
 
 /// Output channels of a towline (after its name).
 pub const LINE_CHANNELS: &[&str] = &[
@@ -609,4 +816,5 @@ pub const LINE_CHANNELS: &[&str] = &[
     "winch_speed_m_s",
     "broken",
     "iterations",
+    "angle_off_stern_deg",
 ];

@@ -201,6 +201,9 @@ impl Scenario {
             list.push((vessel, x));
         }
         let mut world = World::with_towlines(self.dt_s, list, lines);
+        for (i, v) in self.vessels.iter().enumerate() {
+            world.set_contact_hull(i, v.contact.clone());
+        }
         for c in &self.controllers {
             let (Some(tug), Some(ship), Some(line)) =
                 (self.vessel_index(&c.tug), self.vessel_index(&c.ship), self.towlines.iter().position(|l| l.name == c.line))

@@ -95,6 +95,8 @@ pub struct VesselSpec {
     pub vessel: Vessel,
     /// Initial conditions.
     pub initial: InitialState,
+    /// Its hull for contact with other vessels.
+    pub contact: crate::contact::ContactHull,
 }
 
 /// A scripted command at a time.
@@ -275,18 +277,49 @@ fn read_vessel(vt: &Table<'_>) -> Option<VesselSpec> {
         vt.report("file", format!("cannot read the vessel file {} (looked for {})", file, path.display()));
         return None;
     }
-    let model = match read_vessel_file(&path) {
-        Ok(m) => Some(m),
+    let (model, contact) = match read_vessel_and_contact(&path) {
+        Ok((m, c)) => (Some(m), Some(c)),
         Err(p) => {
             vt.diagnostics().extend(p);
-            None
+            (None, None)
         }
     };
-    Some(VesselSpec { vessel: Vessel { name: name?.to_string(), model: model? }, initial: initial? })
+    Some(VesselSpec { vessel: Vessel { name: name?.to_string(), model: model? }, initial: initial?, contact: contact? })
 }
 
 /// Reads a vessel file (tanker or tug) on its own, reporting every problem.
 pub fn read_vessel_file(path: &Path) -> Result<VesselModel, Problems> {
+    read_vessel_and_contact(path).map(|(m, _)| m)
+}
+
+/// The contact defaults of a vessel model: length, beam, freeboard and draught.
+fn contact_defaults(model: &VesselModel) -> crate::contact::HullDefaults {
+    match model {
+        VesselModel::Tanker(t) => {
+            let p = &t.particulars;
+            crate::contact::HullDefaults {
+                length_m: p.lpp_m * 1.03,
+                beam_m: p.beam_m,
+                freeboard_m: p.depth_m - p.draught_m,
+                draught_m: p.draught_m,
+                tug: false,
+            }
+        }
+        VesselModel::Tug(t) => {
+            let p = &t.particulars;
+            crate::contact::HullDefaults {
+                length_m: p.loa_m,
+                beam_m: p.beam_m,
+                freeboard_m: p.depth_m - p.draught_m,
+                draught_m: p.max_draught_m,
+                tug: true,
+            }
+        }
+    }
+}
+
+/// Reads a vessel file with its `[contact]` hull (outline, band, fenders).
+pub fn read_vessel_and_contact(path: &Path) -> Result<(VesselModel, crate::contact::ContactHull), Problems> {
     let doc = Document::read(path)?;
     let tree = doc.parse()?;
     let diag = Diagnostics::new();
@@ -300,9 +333,13 @@ pub fn read_vessel_file(path: &Path) -> Result<VesselModel, Problems> {
             None
         }
     };
+    let contact = model.as_ref().and_then(|m| crate::contact::read_contact(&root, contact_defaults(m)));
     root.finish();
-    let model = diag.finish(model)?;
-    model.ok_or_else(|| Problems::single(doc.label(), "", "the vessel file could not be read"))
+    let (model, contact) = diag.finish((model, contact))?;
+    match (model, contact) {
+        (Some(m), Some(c)) => Ok((m, c)),
+        _ => Err(Problems::single(doc.label(), "", "the vessel file could not be read")),
+    }
 }
 
 fn read_initial(t: &Table<'_>) -> Option<InitialState> {

@@ -22,6 +22,11 @@ use super::winch::Winch;
 use crate::kinematics::{point_in_world, point_velocity_in_world, world_from_body};
 use crate::linalg::Vec6;
 
+/// Slack given to a line reconnected across a chord longer than its length: the winch pays out
+/// to chord × (1 + this) so that the line is made fast hanging, not taut (1 % leaves an 80 m HMPE
+/// line sagging about 5 m at about 0.5 t) [A].
+pub const RECONNECT_SLACK: f64 = 0.01;
+
 /// Where an end of the line is attached.
 #[derive(Clone, Debug, PartialEq)]
 pub enum LineEnd {
@@ -354,6 +359,44 @@ impl Towline {
     }
 
     /// Reconnects a parted line (instructor restore).
+    /// Reconnects the line at the present end positions without a tension spike (the trainer's
+    /// "Restore towline"): when the ends are farther apart than the line's length, a line on a
+    /// winch is paid out to the chord plus [`RECONNECT_SLACK`] first; a line without a winch, or
+    /// a winch whose drum is too short, is refused with the distance and the length.
+    pub fn reconnect_safely(&mut self, ends: &EndKinematics) -> Result<(), String> {
+        let chord = (ends.b - ends.a).length();
+        let length = self.length_m();
+        let needed = chord * (1.0 + RECONNECT_SLACK);
+        let new_length = if chord <= length { length } else { needed };
+        if new_length > length {
+            let Some(w) = self.winch.as_mut() else {
+                return Err(format!(
+                    "cannot reconnect {}: the towing points are {chord:.1} m apart and the line is {length:.1} m long with no winch to pay out; close to within {length:.0} m first",
+                    self.name
+                ));
+            };
+            if let Err(e) = w.reattach_at(new_length) {
+                return Err(format!(
+                    "cannot reconnect {}: the towing points are {chord:.1} m apart and the line is {length:.1} m long; the winch cannot pay out to {new_length:.1} m ({e}); close in first",
+                    self.name
+                ));
+            }
+        } else if let Some(w) = &mut self.winch {
+            w.reattach();
+        }
+        if let LineModel::Lumped(line) = &mut self.model {
+            // The chain is laid anew between the present ends (its nodes stayed where it parted).
+            let fresh = LumpedLine::new(line.params().clone(), new_length, ends.a, ends.b)
+                .map_err(|e| format!("cannot reconnect {}: {e}", self.name))?;
+            **line = fresh;
+        }
+        self.fixed_length_m = if self.winch.is_some() { self.fixed_length_m } else { new_length };
+        self.broken = false;
+        self.warm = None;
+        Ok(())
+    }
+
+    /// Reconnects the line as it is (no length change), for tools that set up trials.
     pub fn reconnect(&mut self) {
         self.broken = false;
         self.warm = None;

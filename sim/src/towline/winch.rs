@@ -338,6 +338,18 @@ impl Winch {
         self.speed = 0.0;
     }
 
+    /// [`Winch::reattach`] with `length` (m) deployed: the crew pays out to the length the new
+    /// connection needs. Fails when the drum cannot hold it.
+    pub fn reattach_at(&mut self, length: f64) -> Result<(), WinchError> {
+        let p = &self.params;
+        if !(length.is_finite() && length >= p.min_length && length <= p.max_length) {
+            return Err(WinchError::Length { value: length, min: p.min_length, max: p.max_length });
+        }
+        self.length = length;
+        self.reattach();
+        Ok(())
+    }
+
     /// Effective brake holding load, N.
     pub fn brake_holding(&self) -> f64 {
         if self.brake_failed { self.params.brake_holding * self.params.brake_failed_fraction } else { self.params.brake_holding }

@@ -4,6 +4,7 @@
 
 mod body;
 mod common;
+mod contact;
 mod escort;
 mod tanker;
 mod towline;

@@ -1,0 +1,257 @@
+//! A hull outline in the horizontal plane of the body frame: a polygon symmetric about the
+//! centreplane, given by its half-breadth b(x) at ascending stations x (x forward, y to
+//! starboard). The first and last stations may have a non-zero half-breadth: a transom or a flat
+//! bow is then the straight end line between (x, −b) and (x, +b).
+//!
+//! The polygon is x-monotone, so a point is inside when x₀ ≤ x ≤ xₙ and |y| < b(x). For an inside
+//! point the closest boundary point lies within the window |x' − x| ≤ b(x) − |y| of the
+//! side chain, or on an end line, so the penetration depth costs a binary search and a few
+//! segment distances rather than a pass over the whole polygon (the contact narrow phase,
+//! `contact/mod.rs`).
+
+use glam::DVec2;
+
+/// A symmetric, x-monotone outline.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Outline {
+    x: Vec<f64>,
+    b: Vec<f64>,
+    radius: f64,
+}
+
+/// Why an outline table is not acceptable.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum OutlineError {
+    /// Fewer than two stations or lengths differ.
+    #[error("expected as many stations as half-breadths, at least two (got {0} and {1})")]
+    Length(usize, usize),
+    /// Stations not strictly ascending.
+    #[error("stations must be strictly ascending (station {0} is not aft of station {1})")]
+    NotAscending(usize, usize),
+    /// A negative or non-finite value.
+    #[error("half-breadth {0} must be a finite number ≥ 0")]
+    Negative(usize),
+    /// Nowhere wider than zero.
+    #[error("the outline encloses no area (every half-breadth is zero)")]
+    Empty,
+}
+
+/// Where a point is relative to an outline.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Penetration {
+    /// Distance from the point to the closest boundary point [m] (the point is inside).
+    pub depth_m: f64,
+    /// Outward unit normal of the boundary at the closest point (body frame, horizontal).
+    pub normal: DVec2,
+}
+
+fn closest_on_segment(p: DVec2, a: DVec2, b: DVec2) -> DVec2 {
+    let d = b - a;
+    let len2 = d.length_squared();
+    if len2 <= 0.0 {
+        return a;
+    }
+    a + d * ((p - a).dot(d) / len2).clamp(0.0, 1.0)
+}
+
+impl Outline {
+    /// An outline from stations x [m] (ascending) and half-breadths b [m].
+    pub fn new(x: Vec<f64>, b: Vec<f64>) -> Result<Self, OutlineError> {
+        if x.len() != b.len() || x.len() < 2 {
+            return Err(OutlineError::Length(x.len(), b.len()));
+        }
+        if let Some(i) = (1..x.len()).find(|&i| !(x[i] > x[i - 1])) {
+            return Err(OutlineError::NotAscending(i, i - 1));
+        }
+        if let Some(i) = b.iter().position(|v| !(v.is_finite() && *v >= 0.0)) {
+            return Err(OutlineError::Negative(i));
+        }
+        if b.iter().all(|v| *v == 0.0) {
+            return Err(OutlineError::Empty);
+        }
+        let radius = x.iter().zip(&b).map(|(x, b)| x.hypot(*b)).fold(0.0, f64::max);
+        Ok(Self { x, b, radius })
+    }
+
+    /// The same outline grown outwards by `offset(x)` [m] along the station-wise normal (a
+    /// fender belt of that thickness round a hull line). Ends grow by their offset in x.
+    pub fn grown(&self, offset: impl Fn(f64) -> f64) -> Self {
+        let n = self.x.len();
+        let mut x = self.x.clone();
+        let mut b = self.b.clone();
+        for i in 0..n {
+            let slope = self.slope_at(i);
+            // Offsetting a line y = b(x) by d along its normal raises it by d·√(1 + b'²).
+            b[i] = self.b[i] + offset(self.x[i]) * (1.0 + slope * slope).sqrt().min(4.0);
+        }
+        x[0] -= offset(self.x[0]);
+        x[n - 1] += offset(self.x[n - 1]);
+        let radius = x.iter().zip(&b).map(|(x, b)| x.hypot(*b)).fold(0.0, f64::max);
+        Self { x, b, radius }
+    }
+
+    fn slope_at(&self, i: usize) -> f64 {
+        let n = self.x.len();
+        let (a, c) = (i.saturating_sub(1), (i + 1).min(n - 1));
+        if c == a { 0.0 } else { (self.b[c] - self.b[a]) / (self.x[c] - self.x[a]) }
+    }
+
+    /// Aftmost station [m].
+    pub fn x_aft(&self) -> f64 {
+        self.x[0]
+    }
+
+    /// Foremost station [m].
+    pub fn x_fwd(&self) -> f64 {
+        self.x[self.x.len() - 1]
+    }
+
+    /// Largest half-breadth [m].
+    pub fn max_half_breadth(&self) -> f64 {
+        self.b.iter().copied().fold(0.0, f64::max)
+    }
+
+    /// Radius of the circle about the body origin that holds the outline [m] (broad phase).
+    pub fn radius_m(&self) -> f64 {
+        self.radius
+    }
+
+    /// Half-breadth b(x) by linear interpolation; 0 outside the outline.
+    pub fn half_breadth(&self, x: f64) -> f64 {
+        let n = self.x.len();
+        if x < self.x[0] || x > self.x[n - 1] {
+            return 0.0;
+        }
+        let i = self.x.partition_point(|&xi| xi <= x).saturating_sub(1).min(n - 2);
+        let (x0, x1) = (self.x[i], self.x[i + 1]);
+        self.b[i] + (self.b[i + 1] - self.b[i]) * (x - x0) / (x1 - x0)
+    }
+
+    /// Area enclosed [m²] (2 ∫ b dx).
+    pub fn area_m2(&self) -> f64 {
+        self.x.windows(2).zip(self.b.windows(2)).map(|(x, b)| (x[1] - x[0]) * (b[0] + b[1])).sum()
+    }
+
+    /// Vertices of the closed polygon, starboard side aft to forward then port side back.
+    pub fn polygon(&self) -> Vec<DVec2> {
+        let stbd = self.x.iter().zip(&self.b).map(|(&x, &b)| DVec2::new(x, b));
+        let port = self.x.iter().zip(&self.b).rev().map(|(&x, &b)| DVec2::new(x, -b));
+        stbd.chain(port).collect()
+    }
+
+    /// Penetration of a point (body frame) into the outline; `None` when outside or on it.
+    pub fn penetration(&self, p: DVec2) -> Option<Penetration> {
+        let n = self.x.len();
+        let q = DVec2::new(p.x, p.y.abs());
+        let hb = self.half_breadth(q.x);
+        if q.x <= self.x[0] || q.x >= self.x[n - 1] || q.y >= hb {
+            return None;
+        }
+        let side = if p.y < 0.0 { -1.0 } else { 1.0 };
+        // End lines (transom aft, flat bow forward) when they have a breadth.
+        let mut best_d = f64::INFINITY;
+        let mut best_n = DVec2::X;
+        if self.b[0] > 0.0 {
+            best_d = q.x - self.x[0];
+            best_n = DVec2::NEG_X;
+        }
+        if self.b[n - 1] > 0.0 && self.x[n - 1] - q.x < best_d {
+            best_d = self.x[n - 1] - q.x;
+            best_n = DVec2::X;
+        }
+        // Side chain inside the window |x' − x| ≤ min(b(x) − |y|, best so far).
+        let window = (hb - q.y).min(best_d);
+        let lo = self.x.partition_point(|&xi| xi < q.x - window).saturating_sub(1);
+        let hi = self.x.partition_point(|&xi| xi <= q.x + window).min(n - 1);
+        for i in lo..hi {
+            let a = DVec2::new(self.x[i], self.b[i]);
+            let b = DVec2::new(self.x[i + 1], self.b[i + 1]);
+            let c = closest_on_segment(q, a, b);
+            let d = (q - c).length();
+            if d < best_d {
+                best_d = d;
+                // Outward normal of the starboard chain segment (aft to forward): (−Δb, Δx).
+                let e = b - a;
+                best_n = DVec2::new(-e.y, e.x).normalize_or(DVec2::Y);
+            }
+        }
+        Some(Penetration { depth_m: best_d, normal: DVec2::new(best_n.x, best_n.y * side) })
+    }
+
+    /// Signed distance of a point (body frame) to the outline [m]: positive outside, negative
+    /// inside. Exact; costs a pass over the polygon (for outputs, not for the derivative).
+    pub fn signed_distance(&self, p: DVec2) -> f64 {
+        self.signed_distance_and_closest(p).0
+    }
+
+    /// [`Outline::signed_distance`] with the closest boundary point.
+    pub fn signed_distance_and_closest(&self, p: DVec2) -> (f64, DVec2) {
+        let poly = self.polygon();
+        let m = poly.len();
+        let mut best = (f64::INFINITY, p);
+        for i in 0..m {
+            let c = closest_on_segment(p, poly[i], poly[(i + 1) % m]);
+            let d = (p - c).length();
+            if d < best.0 {
+                best = (d, c);
+            }
+        }
+        if self.penetration(p).is_some() { (-best.0, best.1) } else { best }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn boxy() -> Outline {
+        // 20 m long, 8 m wide box with a pointed 4 m bow.
+        Outline::new(vec![-10.0, 6.0, 10.0], vec![4.0, 4.0, 0.0]).expect("outline")
+    }
+
+    #[test]
+    fn inside_points_get_depth_and_outward_normal() {
+        let o = boxy();
+        let p = o.penetration(DVec2::new(0.0, 3.5)).expect("inside");
+        assert!((p.depth_m - 0.5).abs() < 1e-12);
+        assert!((p.normal - DVec2::Y).length() < 1e-12);
+        let q = o.penetration(DVec2::new(0.0, -3.0)).expect("inside");
+        assert!((q.depth_m - 1.0).abs() < 1e-12);
+        assert!((q.normal - DVec2::NEG_Y).length() < 1e-12);
+        let t = o.penetration(DVec2::new(-9.7, 0.5)).expect("near the transom");
+        assert!((t.depth_m - 0.3).abs() < 1e-12);
+        assert_eq!(t.normal, DVec2::NEG_X);
+        assert!(o.penetration(DVec2::new(0.0, 4.2)).is_none());
+        assert!(o.penetration(DVec2::new(10.5, 0.0)).is_none());
+    }
+
+    #[test]
+    fn depth_is_the_distance_to_the_closest_boundary_point() {
+        // Against the brute-force polygon distance on a grid of inside points.
+        let o = boxy();
+        let poly = o.polygon();
+        for i in 0..40 {
+            for j in 0..16 {
+                let p = DVec2::new(-9.9 + 0.5 * f64::from(i), -3.9 + 0.5 * f64::from(j));
+                let Some(pen) = o.penetration(p) else { continue };
+                let brute = (0..poly.len())
+                    .map(|k| (p - closest_on_segment(p, poly[k], poly[(k + 1) % poly.len()])).length())
+                    .fold(f64::INFINITY, f64::min);
+                assert!((pen.depth_m - brute).abs() < 1e-9, "{p:?}: {} vs {brute}", pen.depth_m);
+                assert!((o.signed_distance(p) + brute).abs() < 1e-9);
+            }
+        }
+    }
+
+    #[test]
+    fn growing_offsets_the_sides() {
+        let flat = Outline::new(vec![-10.0, 0.0, 6.0, 10.0], vec![4.0, 4.0, 4.0, 0.0]).expect("outline");
+        let o = flat.grown(|_| 0.5);
+        // Where the side is straight the offset is the fender height exactly.
+        assert!((o.half_breadth(-5.0) - 4.5).abs() < 1e-12);
+        assert!((o.x_aft() + 10.5).abs() < 1e-12);
+        assert!((boxy().area_m2() - (16.0 * 8.0 + 4.0 * 4.0)).abs() < 1e-9);
+        assert!(Outline::new(vec![0.0, 0.0], vec![1.0, 1.0]).is_err());
+        assert!(Outline::new(vec![0.0, 1.0], vec![0.0, 0.0]).is_err());
+    }
+}
