@@ -92,7 +92,7 @@ enum EscortAnalysis {
         #[arg(long)]
         tug: PathBuf,
         /// Escort speed [kn].
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         speed_kn: f64,
         /// Ship file (default assets/vessels/kvlcc2.toml).
         #[arg(long)]
@@ -101,16 +101,16 @@ enum EscortAnalysis {
         #[arg(long)]
         line: Option<PathBuf>,
         /// Line length [m] (default: the line file's).
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         line_length_m: Option<f64>,
         /// Azimuths [deg], comma separated (default 0,5,…,180).
         #[arg(long, value_delimiter = ',', allow_hyphen_values = true, num_args = 1)]
         azimuths: Option<Vec<f64>>,
         /// Propeller speeds [rpm], comma separated (default 8 levels from idle to rated).
-        #[arg(long, value_delimiter = ',')]
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true, num_args = 1)]
         rpm: Option<Vec<f64>>,
         /// More speeds [kn] for the envelope-against-speed table, comma separated.
-        #[arg(long, value_delimiter = ',')]
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true, num_args = 1)]
         speeds: Option<Vec<f64>>,
         /// Output folder (default runs/polar_<tug>_<speed>kn).
         #[arg(long)]
@@ -132,13 +132,13 @@ enum TowlineTool {
         #[arg(long, allow_hyphen_values = true)]
         height: Option<f64>,
         /// Unstretched length L [m].
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         length: Option<f64>,
         /// Weight per unit length W [N/m] (> 0 sinks, < 0 buoyant).
         #[arg(long, allow_hyphen_values = true)]
         weight: Option<f64>,
         /// Axial stiffness EA [N].
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         ea: Option<f64>,
         /// A CSV with columns l_m,h_m,L_m,W_N_per_m,EA_N (any order; other columns passed through).
         #[arg(long, conflicts_with_all = ["span", "height", "length", "weight", "ea"])]
@@ -178,7 +178,7 @@ enum Trial {
         #[arg(long)]
         tug: PathBuf,
         /// Speed through the water [kn].
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         speed_kn: f64,
         /// Output folder for drift.csv and drift.png (default runs/drift_<tug>).
         #[arg(long)]
@@ -228,6 +228,11 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         }
         Some(Command::Check { scenario }) => match tugsim_sim::scenario::read_scenario(&scenario) {
             Ok(s) => {
+                if let Err(e) = tugsim_sim::run::Run::preflight(&s) {
+                    println!("{}: {e}", scenario.display());
+                    println!("1 problem(s) found");
+                    return Ok(ExitCode::from(2));
+                }
                 println!(
                     "{}: ok ({}: {} vessel(s), {} event(s), {:.0} s at dt = {} s)",
                     scenario.display(),
@@ -275,8 +280,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
                 rpms: rpm,
                 out,
                 progress: !quiet,
-            })?;
-            Ok(ExitCode::SUCCESS)
+            })
         }
         Some(Command::Bench { json }) => {
             let dir = assets::assets_dir().ok_or_else(|| anyhow::anyhow!("cannot find the assets folder (set TUGSIM_ASSETS)"))?;

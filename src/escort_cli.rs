@@ -118,7 +118,10 @@ pub fn polar_csv(points: &[EscortPoint]) -> String {
             p.beyond_deck_edge
         );
     }
-    s
+    // A point without an equilibrium has no values: empty fields, not NaN.
+    s.lines()
+        .map(|l| l.split(',').map(|f| if matches!(f, "NaN" | "inf" | "-inf") { "" } else { f }).collect::<Vec<_>>().join(",") + "\n")
+        .collect()
 }
 
 fn polar_figure(title: &str, rig: &EscortRig, points: &[EscortPoint], summary: &PolarSummary, speed_kn: f64) -> Figure {
@@ -192,19 +195,36 @@ fn summary_json(s: &PolarSummary, speed_kn: f64) -> serde_json::Value {
 }
 
 /// Runs `escort polar`.
-pub fn polar(args: PolarArgs) -> Result<()> {
-    std::fs::create_dir_all(&args.out).with_context(|| format!("cannot create {}", args.out.display()))?;
+/// Fails with "no equilibrium found" (after writing the files) when no point has one; Ctrl-C
+/// between speeds stops with exit 130 and complete files.
+pub fn polar(args: PolarArgs) -> Result<std::process::ExitCode> {
     let mut speeds = vec![args.speed_kn];
     for s in &args.speeds_kn {
         if !speeds.contains(s) {
             speeds.push(*s);
         }
     }
+    if let Some(bad) = speeds.iter().find(|v| !(v.is_finite() && **v > 0.0 && **v <= 30.0)) {
+        bail!("escort speed {bad} kn: the escort mimic needs a forward speed in (0, 30] kn");
+    }
+    if let Some(l) = args.line_length_m
+        && !(l.is_finite() && l > 0.0)
+    {
+        bail!("--line-length-m {l}: a line length must be > 0 m");
+    }
+    if let Some(r) = args.rpms.as_ref().and_then(|r| r.iter().find(|r| !(r.is_finite() && **r >= 0.0)).copied()) {
+        bail!("--rpm {r}: propeller speeds must be ≥ 0 rpm (the azimuth turns the thrust astern)");
+    }
+    std::fs::create_dir_all(&args.out).with_context(|| format!("cannot create {}", args.out.display()))?;
     let mut table = String::from(
         "speed_kn,bollard_pull_t,max_steering_force_t,azimuth_at_max_steering_deg,max_braking_force_t,azimuth_at_max_braking_deg,capability_points,unstable_equilibria\n",
     );
     let mut main_summary = None;
     for (k, &v) in speeds.iter().enumerate() {
+        if crate::files::interrupted() {
+            eprintln!("interrupted before {v} kn; the files written so far are complete");
+            return Ok(std::process::ExitCode::from(130));
+        }
         let rig = rig_from_files(&args.ship, &args.tug, &args.line, v, args.line_length_m).map_err(|e| anyhow::anyhow!("{e}"))?;
         let spec = default_spec(&rig, args.azimuths_deg.clone(), args.rpms.clone())?;
         let mut bar = progress_bar(format!("escort polar {v} kn"));
@@ -224,7 +244,7 @@ pub fn polar(args: PolarArgs) -> Result<()> {
             summary.unstable
         );
         if k == 0 {
-            std::fs::write(args.out.join("polar.csv"), polar_csv(&points)).context("cannot write polar.csv")?;
+            crate::files::write_atomic(&args.out.join("polar.csv"), polar_csv(&points).as_bytes())?;
             let title = format!("{}: escort mimic at {v} kn", rig.tug.type_name);
             save_png(&polar_figure(&title, &rig, &points, &summary, v), &args.out.join("polar.png"))?;
             main_summary = Some((summary, v));
@@ -233,10 +253,16 @@ pub fn polar(args: PolarArgs) -> Result<()> {
     let Some((summary, v)) = main_summary else { bail!("no speed to compute") };
     let mut j = summary_json(&summary, v);
     if speeds.len() > 1 {
-        std::fs::write(args.out.join("speeds.csv"), &table).context("cannot write speeds.csv")?;
+        crate::files::write_atomic(&args.out.join("speeds.csv"), table.as_bytes())?;
         j["speeds_table"] = json!(args.out.join("speeds.csv").display().to_string());
     }
-    std::fs::write(args.out.join("summary.json"), serde_json::to_string_pretty(&j)? + "\n").context("cannot write summary.json")?;
+    crate::files::write_atomic(&args.out.join("summary.json"), (serde_json::to_string_pretty(&j)? + "\n").as_bytes())?;
+    if summary.converged == 0 {
+        bail!(
+            "no equilibrium found at {v} kn: the tug cannot hold a steady escort position at this speed (files in {})",
+            args.out.display()
+        );
+    }
     println!(
         "escort polar at {v} kn: max steering {:.1} t ({:.2} BP) at {:.0}°, max braking {:.1} t ({:.2} BP) at {:.0}°; {} equilibria in the capability, {} unstable; outputs in {}",
         summary.max_steering_force_t,
@@ -252,7 +278,7 @@ pub fn polar(args: PolarArgs) -> Result<()> {
     if speeds.len() > 1 {
         print!("{table}");
     }
-    Ok(())
+    Ok(std::process::ExitCode::SUCCESS)
 }
 
 /// Default output folder.

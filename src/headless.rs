@@ -1,10 +1,12 @@
 //! The headless runner: a scenario in fast time, outputs streamed to a run folder.
 //!
 //! Folder contents: `timeseries.csv` (one row per output interval, header with units in the
-//! names), `summary.json` (run and manoeuvre quantities), `run.json` (scenario and command
-//! journal, rewritten whenever a command is applied, for `tugsim replay`), `events.log`.
-//! Ctrl-C (or SIGTERM) stops the run cleanly: everything written so far is kept and the summary says
-//! `"completed": false`.
+//! names), `summary.json` (run and manoeuvre quantities), `run.json` (scenario, input files with
+//! their hashes, and on close the command journal, for `tugsim replay`), `journal.jsonl` (the
+//! journal appended as it grows), `events.log`. Ctrl-C (or SIGTERM) stops the run cleanly:
+//! everything written so far is kept and the summary says `"completed": false`. A simulation
+//! error or a write error (a full disk) also closes the folder with what can be kept and an
+//! `error` in the summary.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -52,11 +54,7 @@ pub fn load(path: &Path) -> Result<Scenario> {
 }
 
 fn interrupt_flag() -> Arc<AtomicBool> {
-    let flag = Arc::new(AtomicBool::new(false));
-    let f = flag.clone();
-    // A second handler cannot be installed (e.g. in tests calling twice); then Ctrl-C just kills.
-    let _ = ctrlc::set_handler(move || f.store(true, Ordering::SeqCst));
-    flag
+    crate::files::interrupt_flag()
 }
 
 /// Runs a scenario headless into `out_dir`.
@@ -72,31 +70,56 @@ pub fn run_scenario_quietly(path: &Path, out_dir: &Path, telemetry: &TelemetryOp
 fn start_run(path: &Path, out_dir: &Path, telemetry: &TelemetryOptions, announce: bool) -> Result<ExitCode> {
     let scenario = load(path)?;
     let run = Run::new(&scenario).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
-    let record = RunRecord {
-        format: "tugsim-run-1".into(),
-        scenario: std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf()).display().to_string(),
-        scenario_text: std::fs::read_to_string(path).unwrap_or_default(),
-        journal: Vec::new(),
-        stop_step: None,
-    };
+    let record = RunRecord::for_scenario(path)?;
     drive(run, out_dir, record, &scenario, telemetry, announce)
+}
+
+/// Reads a run folder's record and its journal, refusing what would not replay faithfully: an
+/// unknown format, an input file that changed or is gone, a journal entry out of range.
+pub fn read_record(run_dir: &Path) -> Result<RunRecord> {
+    let rec_path = run_dir.join("run.json");
+    let text = crate::files::read_input(&rec_path)?;
+    let mut record: RunRecord =
+        serde_json::from_str(&text).with_context(|| format!("{} is not a tugsim run record", rec_path.display()))?;
+    if !crate::output::RUN_FORMATS_READ.contains(&record.format.as_str()) {
+        bail!(
+            "{}: format \"{}\" is not one this version reads ({})",
+            rec_path.display(),
+            record.format,
+            crate::output::RUN_FORMATS_READ.join(", ")
+        );
+    }
+    let path = PathBuf::from(&record.scenario);
+    let current = crate::files::read_input(&path).with_context(|| format!("cannot read the run's scenario {}", path.display()))?;
+    if current != record.scenario_text {
+        bail!("the scenario {} changed since the run was recorded; a replay would not be faithful", path.display());
+    }
+    if let Some(why) = crate::provenance::changed_input(&record.inputs) {
+        bail!("{why}; a replay would not be faithful");
+    }
+    let journal_path = run_dir.join("journal.jsonl");
+    if !record.closed && journal_path.exists() {
+        // The run did not close (killed): its journal is what was appended.
+        record.journal = crate::output::JournalLog::read(&journal_path)?;
+    }
+    for (i, c) in record.journal.iter().enumerate() {
+        if let Err(e) = c.command.validate() {
+            bail!("{}: journal entry {} ({}): {e}", rec_path.display(), i + 1, c.command.describe());
+        }
+    }
+    Ok(record)
 }
 
 /// Replays a run folder written by `run`, into `<run>/replay` (or `out_dir`).
 pub fn replay(run_dir: &Path, out_dir: Option<&Path>, telemetry: &TelemetryOptions) -> Result<ExitCode> {
-    let rec_path = run_dir.join("run.json");
-    let text = std::fs::read_to_string(&rec_path).with_context(|| format!("cannot read {}", rec_path.display()))?;
-    let record: RunRecord = serde_json::from_str(&text).with_context(|| format!("{} is not a tugsim run record", rec_path.display()))?;
+    let record = read_record(run_dir)?;
     let path = PathBuf::from(&record.scenario);
-    let current = std::fs::read_to_string(&path).with_context(|| format!("cannot read the run's scenario {}", path.display()))?;
-    if current != record.scenario_text {
-        bail!("the scenario {} changed since the run was recorded; a replay would not be faithful", path.display());
-    }
     let scenario = load(&path)?;
     let run = Run::replay(&scenario, &record.journal).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
     let out = out_dir.map_or_else(|| run_dir.join("replay"), Path::to_path_buf);
     // The replay writes its own record: the same scenario, and the journal as it is applied again.
-    drive(run, &out, RunRecord { journal: Vec::new(), ..record }, &scenario, telemetry, true)
+    let record = RunRecord { journal: Vec::new(), closed: false, format: crate::output::RUN_FORMAT.into(), ..record };
+    drive(run, &out, record, &scenario, telemetry, true)
 }
 
 fn drive(
@@ -117,12 +140,17 @@ fn drive(
             break;
         }
         if let Err(e) = run.step() {
-            failure = Some(e);
+            failure = Some(e.to_string());
             break;
         }
-        folder.after_step(&mut run, &mut rerun, |_, _| {})?;
+        if let Err(e) = folder.after_step(&mut run, &mut rerun, |_, _| {}) {
+            // Keep what can be kept: the rows so far and a summary saying why it stopped.
+            let msg = format!("{e:#}");
+            let _ = folder.close(&run, Some(&msg));
+            return Err(e.context(format!("{}: the run stopped at t = {:.1} s", scenario.name, run.world.time_s())));
+        }
     }
-    folder.close(&run, failure.as_ref().map(ToString::to_string).as_deref())?;
+    folder.close(&run, failure.as_deref())?;
     if let Some(t) = rerun {
         t.finish().map_err(|e| anyhow::anyhow!("{e}"))?;
     }

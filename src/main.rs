@@ -12,6 +12,10 @@ fn main() -> ExitCode {
     let cli = tugsim::cli::Cli::parse();
     match tugsim::cli::dispatch(cli) {
         Ok(code) => code,
+        // The reader of our output went away (`tugsim … | head`): not an error of ours.
+        Err(e) if e.chain().any(|c| c.downcast_ref::<std::io::Error>().is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)) => {
+            ExitCode::SUCCESS
+        }
         Err(e) => {
             eprintln!("error: {e:#}");
             ExitCode::from(1)

@@ -13,6 +13,7 @@ use tugsim_sim::world::StampedCommand;
 
 /// A CSV time series written in complete lines.
 pub struct CsvStream {
+    path: std::path::PathBuf,
     file: File,
     buffer: String,
     columns: usize,
@@ -27,8 +28,14 @@ impl CsvStream {
     /// Creates the file and writes the header row.
     pub fn create(path: &Path, header: &[String], flush_interval_s: f64) -> Result<Self> {
         let file = File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
-        let mut s =
-            Self { file, buffer: String::with_capacity(BUFFER_LIMIT + 4096), columns: header.len(), last_flush_s: 0.0, flush_interval_s };
+        let mut s = Self {
+            path: path.to_path_buf(),
+            file,
+            buffer: String::with_capacity(BUFFER_LIMIT + 4096),
+            columns: header.len(),
+            last_flush_s: 0.0,
+            flush_interval_s,
+        };
         s.buffer.push_str(&header.join(","));
         s.buffer.push('\n');
         s.write_out()?;
@@ -54,8 +61,9 @@ impl CsvStream {
     }
 
     fn write_out(&mut self) -> Result<()> {
-        self.file.write_all(self.buffer.as_bytes()).context("cannot write the time series")?;
-        self.file.flush()?;
+        // Only complete lines are in the buffer; what could not be written stays for a retry.
+        self.file.write_all(self.buffer.as_bytes()).with_context(|| format!("cannot write {}", self.path.display()))?;
+        self.file.flush().with_context(|| format!("cannot write {}", self.path.display()))?;
         self.buffer.clear();
         Ok(())
     }
@@ -66,14 +74,14 @@ impl CsvStream {
     }
 }
 
-/// Writes a summary as a JSON object with keys in order.
+/// Writes a summary as a JSON object with keys in order (through a temporary file and a rename).
 pub fn write_summary(path: &Path, summary: &Summary) -> Result<()> {
     let mut map = serde_json::Map::new();
     for (k, v) in summary {
         map.insert(k.clone(), serde_json::to_value(v)?);
     }
     let text = serde_json::to_string_pretty(&serde_json::Value::Object(map))?;
-    std::fs::write(path, text + "\n").with_context(|| format!("cannot write {}", path.display()))
+    crate::files::write_atomic(path, (text + "\n").as_bytes())
 }
 
 /// Looks a number up in a summary.
@@ -81,7 +89,15 @@ pub fn summary_number(summary: &Summary, key: &str) -> Option<f64> {
     summary.iter().find(|(k, _)| k == key).and_then(|(_, v)| v.as_f64())
 }
 
-/// What a run directory records so it can be replayed: the scenario and the command journal.
+/// Format marker of the run records this version writes.
+pub const RUN_FORMAT: &str = "tugsim-run-2";
+/// Format markers this version can replay (`-1`: journal in run.json only).
+pub const RUN_FORMATS_READ: &[&str] = &["tugsim-run-1", RUN_FORMAT];
+
+/// What a run directory records so it can be replayed: the scenario, the files it read with
+/// their hashes, and the command journal. `run.json` is written whole (temporary file and
+/// rename) when the run starts and when it closes; in between every applied command is appended
+/// to `journal.jsonl`, so a run killed at any moment still replays up to its last command.
 #[derive(Clone, Serialize, serde::Deserialize)]
 pub struct RunRecord {
     /// Format marker.
@@ -96,23 +112,88 @@ pub struct RunRecord {
     /// reset or interrupted); a replay stops there too.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stop_step: Option<u64>,
+    /// Every file the run read (scenario, vessels, towlines, tables) with its SHA-256.
+    #[serde(default)]
+    pub inputs: Vec<crate::provenance::InputFile>,
+    /// True once the run closed: `journal` is then complete; otherwise read `journal.jsonl`.
+    #[serde(default)]
+    pub closed: bool,
+}
+
+impl RunRecord {
+    /// The record of a new run of the scenario at `path` (text and input hashes read now).
+    pub fn for_scenario(path: &Path) -> Result<Self> {
+        let scenario_text = crate::files::read_input(path)?;
+        Ok(Self {
+            format: RUN_FORMAT.into(),
+            scenario: std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf()).display().to_string(),
+            scenario_text,
+            journal: Vec::new(),
+            stop_step: None,
+            inputs: crate::provenance::input_files(path)?,
+            closed: false,
+        })
+    }
+}
+
+/// The command journal appended line by line (`journal.jsonl`, one stamped command per line).
+pub struct JournalLog {
+    path: std::path::PathBuf,
+    out: BufWriter<File>,
+}
+
+impl JournalLog {
+    /// Creates the file.
+    pub fn create(path: &Path) -> Result<Self> {
+        let f = File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
+        Ok(Self { path: path.to_path_buf(), out: BufWriter::new(f) })
+    }
+
+    /// Appends commands (buffered until [`JournalLog::flush`]).
+    pub fn append(&mut self, commands: &[StampedCommand]) -> Result<()> {
+        for c in commands {
+            serde_json::to_writer(&mut self.out, c)?;
+            self.out.write_all(b"\n").with_context(|| format!("cannot write {}", self.path.display()))?;
+        }
+        Ok(())
+    }
+
+    /// Writes what is buffered.
+    pub fn flush(&mut self) -> Result<()> {
+        self.out.flush().with_context(|| format!("cannot write {}", self.path.display()))
+    }
+
+    /// Reads a journal file: every complete line (a last line cut by a kill is dropped).
+    pub fn read(path: &Path) -> Result<Vec<StampedCommand>> {
+        let text = crate::files::read_input(path)?;
+        let complete = match text.rfind('\n') {
+            Some(i) => &text[..=i],
+            None => "",
+        };
+        complete
+            .lines()
+            .enumerate()
+            .map(|(i, l)| serde_json::from_str(l).with_context(|| format!("{}:{}: not a journal entry", path.display(), i + 1)))
+            .collect()
+    }
 }
 
 /// An event log written line by line.
 pub struct EventLog {
+    path: std::path::PathBuf,
     out: BufWriter<File>,
 }
 
 impl EventLog {
     /// Creates the log file.
     pub fn create(path: &Path) -> Result<Self> {
-        Ok(Self { out: BufWriter::new(File::create(path).with_context(|| format!("cannot create {}", path.display()))?) })
+        let out = BufWriter::new(File::create(path).with_context(|| format!("cannot create {}", path.display()))?);
+        Ok(Self { path: path.to_path_buf(), out })
     }
 
     /// One event.
     pub fn line(&mut self, t_s: f64, message: &str) -> Result<()> {
-        writeln!(self.out, "{t_s:10.2} s  {message}")?;
-        self.out.flush()?;
-        Ok(())
+        writeln!(self.out, "{t_s:10.2} s  {message}").with_context(|| format!("cannot write {}", self.path.display()))?;
+        self.out.flush().with_context(|| format!("cannot write {}", self.path.display()))
     }
 }

@@ -1,9 +1,13 @@
 //! A run folder being written, shared by the headless runner and the trainer's physics thread:
 //! `timeseries.csv` (a row at step 0 and at every output interval), `events.log`, `run.json`
-//! (scenario and command journal, rewritten when the journal has grown — at once, or at most
-//! every `journal_interval` — and on close, with the step the run stopped at when it stopped
-//! before the scenario's end), `summary.json` on close, the Fig. 7 plots of an escort
-//! manoeuvre, and the Rerun telemetry of the same rows and events.
+//! (scenario, input files and their hashes; written whole at the start and on close, with the
+//! full journal and the step the run stopped at when it stopped before the scenario's end),
+//! `journal.jsonl` (every applied command appended as it is applied, flushed at once or at most
+//! every `journal_interval`, so a killed run still replays), `summary.json` on close, the Fig. 7
+//! plots of an escort manoeuvre, and the Rerun telemetry of the same rows and events.
+//!
+//! A folder that holds the outputs of an earlier run has those files removed first, so nothing
+//! stale (another manoeuvre's plots) is left beside the new run; other files are left alone.
 
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -13,7 +17,7 @@ use tugsim_sim::manoeuvre::{ManoeuvreSpec, SummaryValue};
 use tugsim_sim::run::Run;
 use tugsim_sim::scenario::Scenario;
 
-use crate::output::{CsvStream, EventLog, RunRecord, write_summary};
+use crate::output::{CsvStream, EventLog, JournalLog, RunRecord, write_summary};
 use crate::telemetry::Telemetry;
 use crate::telemetry_bridge::telemetry_frame;
 
@@ -26,6 +30,7 @@ pub struct RunFolder {
     record: RunRecord,
     csv: Option<CsvStream>,
     log: EventLog,
+    journal: JournalLog,
     values: Vec<f64>,
     journal_written: usize,
     journal_written_at: Instant,
@@ -44,21 +49,24 @@ impl RunFolder {
         telemetry: &mut Option<Telemetry>,
     ) -> Result<Self> {
         std::fs::create_dir_all(out_dir).with_context(|| format!("cannot create {}", out_dir.display()))?;
+        clear_previous_outputs(out_dir)?;
         let header = run.world.channel_names();
         let csv = CsvStream::create(&out_dir.join("timeseries.csv"), &header, FLUSH_INTERVAL_S)?;
         let log = EventLog::create(&out_dir.join("events.log"))?;
+        let journal = JournalLog::create(&out_dir.join("journal.jsonl"))?;
         let mut folder = Self {
             out_dir: out_dir.to_path_buf(),
             record,
             csv: Some(csv),
             log,
+            journal,
             values: Vec::with_capacity(header.len()),
             journal_written: 0,
             journal_written_at: Instant::now(),
             journal_interval,
             manoeuvre: scenario.manoeuvre.clone(),
         };
-        folder.write_record(run)?;
+        folder.write_record(run, false)?;
         folder.write_row(run, telemetry)?;
         Ok(folder)
     }
@@ -73,13 +81,28 @@ impl RunFolder {
         self.csv.is_none()
     }
 
-    fn write_record(&mut self, run: &Run) -> Result<()> {
+    /// Writes `run.json` whole; the journal in it only when `closing` (it is complete then).
+    fn write_record(&mut self, run: &Run, closing: bool) -> Result<()> {
         self.record.journal.clear();
-        self.record.journal.extend_from_slice(run.world.journal());
+        if closing {
+            self.record.journal.extend_from_slice(run.world.journal());
+        }
+        self.record.closed = closing;
         let text = serde_json::to_string_pretty(&self.record)?;
-        std::fs::write(self.out_dir.join("run.json"), text).context("cannot write run.json")?;
-        self.journal_written = self.record.journal.len();
-        self.journal_written_at = Instant::now();
+        crate::files::write_atomic(&self.out_dir.join("run.json"), text.as_bytes())
+    }
+
+    /// Appends the commands applied since the last call to `journal.jsonl`.
+    fn append_journal(&mut self, run: &Run, flush_now: bool) -> Result<()> {
+        let journal = run.world.journal();
+        if journal.len() > self.journal_written {
+            self.journal.append(&journal[self.journal_written..])?;
+            self.journal_written = journal.len();
+        }
+        if flush_now || self.journal_written_at.elapsed() >= self.journal_interval {
+            self.journal.flush()?;
+            self.journal_written_at = Instant::now();
+        }
         Ok(())
     }
 
@@ -107,9 +130,8 @@ impl RunFolder {
             }
             on_event(e.time_s, &e.message);
         }
-        let grown = run.world.journal().len() != self.journal_written;
-        if grown && self.journal_written_at.elapsed() >= self.journal_interval {
-            self.write_record(run)?;
+        if run.world.journal().len() != self.journal_written {
+            self.append_journal(run, false)?;
         }
         if run.output_due() {
             self.write_row(run, telemetry)?;
@@ -122,8 +144,13 @@ impl RunFolder {
     pub fn close(&mut self, run: &Run, error: Option<&str>) -> Result<()> {
         let Some(csv) = self.csv.take() else { return Ok(()) };
         self.record.stop_step = (!run.done()).then(|| run.world.step_index());
-        self.write_record(run)?;
-        csv.finish()?;
+        // Everything that can be kept is written even if one part fails (a full disk).
+        let journal = self.append_journal(run, true);
+        let record = self.write_record(run, true);
+        let rows = csv.finish();
+        journal?;
+        record?;
+        rows?;
         let mut summary = run.summary();
         if let Some(e) = error {
             summary.push(("error".into(), SummaryValue::Text(e.to_string())));
@@ -140,4 +167,24 @@ impl RunFolder {
     pub fn abandon(&mut self) {
         self.csv = None;
     }
+}
+
+/// Files a run writes into its folder (besides the escort plots `fig7*.png` and `replay/`).
+pub const RUN_OUTPUTS: &[&str] = &["timeseries.csv", "summary.json", "run.json", "journal.jsonl", "events.log"];
+
+/// Removes the outputs of an earlier run from `dir` (only when it holds a run record, so an
+/// unrelated folder is never touched beyond the files this run will write anyway).
+fn clear_previous_outputs(dir: &Path) -> Result<()> {
+    if !dir.join("run.json").exists() {
+        return Ok(());
+    }
+    let entries = std::fs::read_dir(dir).with_context(|| format!("cannot read {}", dir.display()))?;
+    for e in entries.flatten() {
+        let name = e.file_name().to_string_lossy().into_owned();
+        let plot = name.starts_with("fig7") && name.ends_with(".png");
+        if RUN_OUTPUTS.contains(&name.as_str()) || plot {
+            std::fs::remove_file(e.path()).with_context(|| format!("cannot remove the earlier run's {}", e.path().display()))?;
+        }
+    }
+    Ok(())
 }

@@ -69,8 +69,14 @@ fn parse_row(record: &csv::StringRecord, idx: &[usize; 5]) -> std::result::Resul
 }
 
 /// A file of cases; writes `out` (or stdout) with the result columns appended.
+/// The output goes through a temporary file renamed into place when complete, and is refused when
+/// it is the input; Ctrl-C stops with exit 130 and leaves no partial output.
 pub fn solve_cases(path: &Path, out: Option<&Path>) -> Result<ExitCode> {
-    let mut reader = csv::ReaderBuilder::new().flexible(true).from_path(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let text = crate::files::read_input(path)?;
+    if let Some(o) = out {
+        crate::files::refuse_overwriting_input(o, &[path])?;
+    }
+    let mut reader = csv::ReaderBuilder::new().flexible(true).from_reader(text.as_bytes());
     let header = reader.headers().with_context(|| format!("{}: no header row", path.display()))?.clone();
     let mut idx = [0usize; 5];
     for (k, name) in INPUT_COLUMNS.iter().enumerate() {
@@ -79,9 +85,10 @@ pub fn solve_cases(path: &Path, out: Option<&Path>) -> Result<ExitCode> {
             None => bail!("{}:1: the header lacks the column `{name}` (needs {})", path.display(), INPUT_COLUMNS.join(",")),
         }
     }
-    let sink: Box<dyn std::io::Write> = match out {
-        Some(p) => Box::new(std::fs::File::create(p).with_context(|| format!("cannot create {}", p.display()))?),
-        None => Box::new(std::io::stdout()),
+    let mut file = out.map(crate::files::AtomicFile::create).transpose()?;
+    let sink: Box<dyn std::io::Write + '_> = match &mut file {
+        Some(f) => Box::new(f),
+        None => Box::new(std::io::stdout().lock()),
     };
     let mut writer = csv::Writer::from_writer(sink);
     let mut head: Vec<String> = header.iter().map(str::to_string).collect();
@@ -90,6 +97,10 @@ pub fn solve_cases(path: &Path, out: Option<&Path>) -> Result<ExitCode> {
     let (mut ok, mut bad) = (0usize, 0usize);
     let mut warm: Option<CatenarySolution> = None;
     for (row, record) in reader.records().enumerate() {
+        if crate::files::interrupted() {
+            eprintln!("interrupted at row {}; no output written", row + 2);
+            return Ok(ExitCode::from(130));
+        }
         let line = row + 2;
         let record = match record {
             Ok(r) => r,
@@ -140,6 +151,10 @@ pub fn solve_cases(path: &Path, out: Option<&Path>) -> Result<ExitCode> {
         writer.write_record(&fields)?;
     }
     writer.flush()?;
+    drop(writer);
+    if let Some(f) = file {
+        f.commit()?;
+    }
     if out.is_some() {
         eprintln!("{ok} case(s) solved, {bad} failed");
     }

@@ -152,6 +152,9 @@ pub fn drift(path: &Path, speed_kn: f64, out: &Path, json_out: bool) -> Result<(
 pub fn crash_stop(path: &Path, json_out: bool) -> Result<()> {
     let tug = load_tug(path)?;
     let c = trials::crash_stop(&tug).context("crash-stop trial")?;
+    if ![c.approach_speed_m_s, c.time_to_stop_s, c.head_reach_m, c.lateral_m, c.heading_change_deg].iter().all(|v| v.is_finite()) {
+        anyhow::bail!("{}: the crash stop did not come to a stop (the tug never reached zero speed within the trial)", path.display());
+    }
     let value = json!({
         "tug": tug.type_name,
         "approach_speed_kn": m_s_to_kn(c.approach_speed_m_s),

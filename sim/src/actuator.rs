@@ -9,7 +9,7 @@
 /// Rate of a first-order, rate-limited actuator for a given error `error` (command − actual),
 /// time constant `time_constant_s` and rate limit `max_rate` (same units per second).
 pub fn rate_limited_lag(error: f64, time_constant_s: f64, max_rate: f64) -> f64 {
-    (error / time_constant_s).clamp(-max_rate, max_rate)
+    crate::units::clamp(error / time_constant_s, -max_rate, max_rate)
 }
 
 #[cfg(test)]

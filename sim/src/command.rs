@@ -151,7 +151,38 @@ pub enum Command {
     },
 }
 
+/// Range check of one command value: finite and within [lo, hi].
+fn in_range(what: &str, v: f64, lo: f64, hi: f64) -> Result<(), String> {
+    if v.is_finite() && (lo..=hi).contains(&v) { Ok(()) } else { Err(format!("{what} must be a number in [{lo}, {hi}], got {v}")) }
+}
+
 impl Command {
+    /// Checks the command's values against the ranges a scenario file accepts for them (the
+    /// same ranges as `[[event]]`), for journals read back from disk.
+    pub fn validate(&self) -> Result<(), String> {
+        let unit = |u: usize| if u <= 7 { Ok(()) } else { Err(format!("unit {u} is not a propulsion unit index (0 … 7)")) };
+        match self {
+            Command::SetRudder { deg, .. } => in_range("rudder angle [deg]", *deg, -90.0, 90.0),
+            Command::SetPropellerRpm { rpm, .. } => in_range("propeller speed [rpm]", *rpm, -3000.0, 3000.0),
+            Command::SetEngineOrder { order, .. } => in_range("engine order", *order, -1.0, 1.0),
+            Command::SetAzimuth { unit: u, deg, .. } => unit(*u).and(in_range("azimuth [deg]", *deg, -720.0, 720.0)),
+            Command::SetThrottle { unit: u, frac, .. } => unit(*u).and(in_range("throttle", *frac, 0.0, 1.0)),
+            Command::SetClutch { unit: u, .. } => unit(*u),
+            Command::Winch { action, .. } => match action {
+                WinchAction::PayOut { speed_m_s } | WinchAction::HeaveIn { speed_m_s } => {
+                    in_range("winch speed [m/s]", *speed_m_s, 0.0, 100.0)
+                }
+                WinchAction::Render { set_tension_t, dead_band_t } => in_range("render set tension [t]", *set_tension_t, 1e-9, 1e4)
+                    .and(in_range("render dead band [t]", *dead_band_t, 0.0, 1e4)),
+                WinchAction::Hold | WinchAction::EmergencyRelease => Ok(()),
+            },
+            Command::Fail { fault: Fault::TugEngine { unit: u, .. } } | Command::Restore { fault: Fault::TugEngine { unit: u, .. } } => {
+                unit(*u)
+            }
+            Command::SetEscortController { .. } | Command::Fail { .. } | Command::Restore { .. } => Ok(()),
+        }
+    }
+
     /// Short human description, for event logs.
     pub fn describe(&self) -> String {
         match self {

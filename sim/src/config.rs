@@ -64,6 +64,9 @@ impl Problems {
     }
 }
 
+/// Largest input file read [bytes] (16 MiB: far above any scenario, vessel or table file).
+pub const MAX_FILE_BYTES: u64 = 16 << 20;
+
 /// The text of one input file and its line index.
 #[derive(Clone, Debug)]
 pub struct Document {
@@ -74,10 +77,19 @@ pub struct Document {
 }
 
 impl Document {
-    /// Reads a file from disk.
+    /// Reads a file from disk: a regular file of at most [`MAX_FILE_BYTES`] (a device such as
+    /// `/dev/zero`, a FIFO or a folder is refused rather than read).
     pub fn read(path: &Path) -> Result<Self, Problems> {
         let label = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| Problems::single(&label, "", format!("cannot read the file: {e}")))?;
+        let fail = |m: String| Problems::single(&label, "", m);
+        let meta = std::fs::metadata(path).map_err(|e| fail(format!("cannot read the file: {e}")))?;
+        if !meta.is_file() {
+            return Err(fail("not a regular file (a device, pipe, socket or folder cannot be read as a file)".into()));
+        }
+        if meta.len() > MAX_FILE_BYTES {
+            return Err(fail(format!("the file is {} bytes; an input file may have at most {MAX_FILE_BYTES}", meta.len())));
+        }
+        let text = std::fs::read_to_string(path).map_err(|e| fail(format!("cannot read the file: {e}")))?;
         Ok(Self::from_text(&label, path, text))
     }
 
@@ -361,6 +373,21 @@ impl<'a> Table<'a> {
         }
     }
 
+    /// A required name that becomes part of output column names and commands: letters, digits
+    /// and `_` or `-`, starting with a letter, at most 40 characters.
+    pub fn name(&self, key: &str) -> Option<&'a str> {
+        let s = self.string(key)?;
+        let ok = s.len() <= 40
+            && s.chars().next().is_some_and(|c| c.is_ascii_alphabetic())
+            && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
+        if ok {
+            Some(s)
+        } else {
+            self.report(key, format!("\"{}\" is not a usable name: use letters, digits, '_' or '-', starting with a letter, at most 40 characters (it names CSV columns and commands)", s.escape_debug()));
+            None
+        }
+    }
+
     fn expect_string(&self, key: &str, v: &'a Spanned<DeValue<'a>>) -> Option<&'a str> {
         match v.get_ref() {
             DeValue::String(s) => Some(s.as_ref()),
@@ -517,6 +544,15 @@ impl<'a> Table<'a> {
     /// All keys of this table, in file order.
     pub fn keys(&self) -> Vec<&'a str> {
         self.entries.iter().map(|(k, _)| k.get_ref().as_ref()).collect()
+    }
+
+    /// [`Table::finish`] after a reader that returned `ok`: a reader that gave up early (it
+    /// reported why) left later keys unread, and those are not unknown, so nothing more is
+    /// reported for the table then (only real problems are).
+    pub fn finish_if_read(self, ok: bool) {
+        if ok {
+            self.finish();
+        }
     }
 
     /// Reports every key that was not read. Call after reading all fields.

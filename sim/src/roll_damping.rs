@@ -342,7 +342,7 @@ fn evaluate(input: &IkedaInput, omega_rad_s: f64, roll_amplitude_rad: f64) -> Re
     let speed = input.speed_m_s;
 
     let (cmid_lo, cmid_hi) = MIDSHIP_COEFFICIENT_RANGE;
-    let cmid = input.midship_coefficient.clamp(cmid_lo, cmid_hi);
+    let cmid = crate::units::clamp(input.midship_coefficient, cmid_lo, cmid_hi);
     if cmid != input.midship_coefficient {
         warnings.push(format!(
             "midship coefficient {} is outside the method's range {cmid_lo}-{cmid_hi}; clamped to {cmid}",

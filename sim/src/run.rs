@@ -5,6 +5,9 @@ use crate::manoeuvre::{Manoeuvre, Summary, SummaryValue};
 use crate::scenario::{BuildError, Scenario};
 use crate::world::{SimError, StampedCommand, World};
 
+/// Simulated time `tugsim check` runs a scenario for [s].
+pub const PREFLIGHT_S: f64 = 10.0;
+
 /// A scenario being run.
 #[derive(Clone, Debug)]
 pub struct Run {
@@ -52,6 +55,19 @@ impl Run {
             drive_manoeuvre: drive,
             scenario_name: scenario.name.clone(),
         }
+    }
+
+    /// What `tugsim check` does beyond reading the files: builds the world (self-propulsion
+    /// search, line placement, lumped-line start) and runs the first [`PREFLIGHT_S`] seconds (or
+    /// the whole run if shorter) on a copy, so that a file whose values read well but make no
+    /// working vessel (a NaN at step 0, a blow-up within seconds) is refused before a run.
+    pub fn preflight(scenario: &Scenario) -> Result<(), String> {
+        let mut run = Self::new(scenario).map_err(|e| e.to_string())?;
+        let steps = run.total_steps().min((PREFLIGHT_S / scenario.dt_s).ceil() as u64);
+        for _ in 0..steps {
+            run.step().map_err(|e| format!("the run fails within its first {PREFLIGHT_S} s: {e}"))?;
+        }
+        Ok(())
     }
 
     /// Advances one step and lets the manoeuvre react.

@@ -46,6 +46,13 @@ pub fn rps_to_rpm(rps: f64) -> f64 {
     rps * 60.0
 }
 
+/// `x` limited to [lo, hi] without ever panicking: NaN in, or an empty range (lo > hi, a
+/// bound NaN), gives NaN out, which the world's state check turns into a `SimError` (the
+/// standard `f64::clamp` panics on those).
+pub fn clamp(x: f64, lo: f64, hi: f64) -> f64 {
+    if x.is_nan() || !(lo <= hi) { f64::NAN } else { x.max(lo).min(hi) }
+}
+
 /// Wraps an angle to (−π, π].
 pub fn wrap_to_pi(angle_rad: f64) -> f64 {
     let two_pi = std::f64::consts::TAU;

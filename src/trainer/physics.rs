@@ -452,13 +452,8 @@ impl PhysicsThread {
         out: triple_buffer::Input<Snapshot>,
     ) -> Result<Self> {
         let path = &config.scenario;
-        let base = RunRecord {
-            format: "tugsim-run-1".into(),
-            scenario: std::fs::canonicalize(path).unwrap_or_else(|_| path.clone()).display().to_string(),
-            scenario_text: text,
-            journal: Vec::new(),
-            stop_step: None,
-        };
+        // The text as read at start (resets rebuild from it), the inputs' hashes as they are now.
+        let base = RunRecord { scenario_text: text, ..RunRecord::for_scenario(path)? };
         let mut tail = EventTail::default();
         let mut telemetry = match config.telemetry.start() {
             Ok(t) => t,

@@ -6,6 +6,8 @@
 mod cli_core;
 mod cli_escort;
 mod cli_tug_towline;
+mod corpus;
+mod reliability;
 mod support;
 mod telemetry;
 mod trainer;

@@ -189,8 +189,11 @@ impl EscortController {
             let err = p.bearing_deg.to_radians() - off_astern;
             // Yawing the tug further into the flow (ψ* further towards the working side) brings
             // the line closer to astern; less yaw lets the hull carry the tug further out.
-            self.heading_target_rad = (self.heading_target_rad - s * p.k_bearing_1_s * err * dt)
-                .clamp(-(p.heading_deg + 20.0).to_radians(), (p.heading_deg + 20.0).to_radians());
+            self.heading_target_rad = crate::units::clamp(
+                self.heading_target_rad - s * p.k_bearing_1_s * err * dt,
+                -(p.heading_deg + 20.0).to_radians(),
+                (p.heading_deg + 20.0).to_radians(),
+            );
             (
                 self.heading_target_rad,
                 p.azimuth_ff_deg.to_radians(),
@@ -203,7 +206,7 @@ impl EscortController {
         // between the indirect (δ < 90°) and the braking (δ ≈ 180°) attitude.
         let effectiveness = ff.cos().signum();
         let delta_mag = -s * effectiveness * (p.k_heading * wrap_to_pi(psi_rel - target_heading) + p.k_rate_s * rate_rel);
-        let azimuth = -s * (ff + delta_mag).clamp(range.0, range.1);
+        let azimuth = -s * crate::units::clamp(ff + delta_mag, range.0, range.1);
         // Power schedule and limits.
         let frac = ((speed_kn - p.braking_speed_kn) / (p.full_power_speed_kn - p.braking_speed_kn)).clamp(0.0, 1.0);
         let mut lever = if braking {
@@ -239,7 +242,7 @@ impl EscortController {
         // The lever is raised at most `lever_rate` per second and lowered at twice that (a tug
         // master does not slam the throttles open, but eases off quickly).
         let step = lever - self.lever;
-        self.lever += step.clamp(-2.0 * lever_rate * dt, lever_rate * dt);
+        self.lever += crate::units::clamp(step, -2.0 * lever_rate * dt, lever_rate * dt);
         // The winch renders and recovers while the tug turns and takes up the pull (slack
         // recovered, snatch loads rendered); once the pull is established it goes back on the
         // brake, so that the line is not hove in as the pull eases off with the ship's speed.

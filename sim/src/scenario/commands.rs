@@ -84,8 +84,46 @@ pub(super) fn check_target(t: &Table<'_>, c: &Command, vessels: &[VesselSpec], l
         },
         Command::Winch { line, .. } => return check_line(t, line, lines),
     };
-    if !vessels.iter().any(|v| &v.vessel.name == name) {
+    let Some(target) = vessels.iter().find(|v| &v.vessel.name == name) else {
         t.report("vessel", format!("no vessel named \"{name}\" in this scenario"));
+        return;
+    };
+    check_applicable(t, c, target);
+}
+
+/// A tanker order to a tug, a drive order to the tanker, or a unit the tug does not have.
+fn check_applicable(t: &Table<'_>, c: &Command, target: &VesselSpec) {
+    use crate::vessel::VesselModel;
+    let for_tanker = matches!(
+        c,
+        Command::SetRudder { .. }
+            | Command::SetPropellerRpm { .. }
+            | Command::SetEngineOrder { .. }
+            | Command::Fail { fault: Fault::TankerPropulsion { .. } | Fault::TankerSteering { .. } }
+            | Command::Restore { fault: Fault::TankerPropulsion { .. } | Fault::TankerSteering { .. } }
+    );
+    let unit = match c {
+        Command::SetAzimuth { unit, .. } | Command::SetThrottle { unit, .. } | Command::SetClutch { unit, .. } => Some(*unit),
+        Command::Fail { fault: Fault::TugEngine { unit, .. } } | Command::Restore { fault: Fault::TugEngine { unit, .. } } => Some(*unit),
+        _ => None,
+    };
+    let for_tug = unit.is_some() || matches!(c, Command::SetEscortController { .. });
+    let name = &target.vessel.name;
+    match &target.vessel.model {
+        VesselModel::Tanker(_) if for_tug => {
+            t.report("type", format!("{name} is a tanker: it has no azimuth drives or escort controller ({})", c.describe()))
+        }
+        VesselModel::Tug(_) if for_tanker => {
+            t.report("type", format!("{name} is a tug: it has no rudder or main engine order ({})", c.describe()))
+        }
+        VesselModel::Tug(tug) => {
+            if let Some(u) = unit
+                && u >= tug.units.len()
+            {
+                t.report("unit", format!("{name} has {} propulsion units (0 … {}), not unit {u}", tug.units.len(), tug.units.len() - 1));
+            }
+        }
+        VesselModel::Tanker(_) => {}
     }
 }
 

@@ -62,6 +62,10 @@ pub fn read_controller(t: &Table<'_>, vessels: &[VesselSpec], lines: &[TowlineSp
         tension_limit_fraction: t.number_or("tension_limit_fraction", d.tension_limit_fraction, Check::Range(0.1, 1.5)),
         heel_limit_fraction: t.number_or("heel_limit_fraction", d.heel_limit_fraction, Check::Range(0.1, 1.5)),
     };
+    let (lo, hi) = params.azimuth_range_deg;
+    if lo > hi {
+        t.report("azimuth_max_deg", format!("the azimuth range is empty: azimuth_min_deg {lo}° is above azimuth_max_deg {hi}°"));
+    }
     let (tug, ship, line) = (tug?, ship?, line?);
     for (key, name) in [("tug", &tug), ("ship", &ship)] {
         if !vessels.iter().any(|v| &v.vessel.name == name) {

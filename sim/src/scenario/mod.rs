@@ -151,12 +151,25 @@ fn read(root: &Table<'_>) -> Option<Scenario> {
             let _ = s.opt_string("description");
             let name = s.string("name");
             let duration = s.number("duration_s", Check::Positive);
-            let dt = s.number("dt_s", Check::Range(1e-5, 1.0));
-            let out_dt = s.number_or("output_interval_s", 1.0, Check::Positive);
+            // Above 0.1 s the tug's azimuth lag (0.5 s) and engine governor are under-resolved by
+            // RK4 (dt 1.0 s stalls the engines without any error).
+            let dt = s.number("dt_s", Check::Range(1e-5, 0.1));
+            let out_dt = s.number_or("output_interval_s", 1.0, Check::Range(1e-5, 86_400.0));
             if let (Some(d), Some(dt)) = (duration, dt)
                 && dt > d
             {
                 s.report("dt_s", format!("the step ({dt} s) is longer than the run ({d} s)"));
+            }
+            if let Some(d) = duration
+                && d > 30.0 * 86_400.0
+            {
+                s.report("duration_s", format!("{d} s is more than 30 days of simulated time"));
+            }
+            if let Some(dt) = dt {
+                let k = (out_dt / dt).round();
+                if k < 1.0 || (k * dt - out_dt).abs() > 1e-9 * out_dt {
+                    s.report("output_interval_s", format!("{out_dt} s is not a whole number of steps of {dt} s"));
+                }
             }
             (name, duration, dt, out_dt)
         }
@@ -172,24 +185,28 @@ fn read(root: &Table<'_>) -> Option<Scenario> {
     }
     let mut vessels = Vec::new();
     for vt in vessel_tables {
-        if let Some(v) = read_vessel(&vt) {
+        let spec = read_vessel(&vt);
+        let ok = spec.is_some();
+        if let Some(v) = spec {
             if vessels.iter().any(|o: &VesselSpec| o.vessel.name == v.vessel.name) {
                 vt.report("name", format!("two vessels are named \"{}\"", v.vessel.name));
             }
             vessels.push(v);
         }
-        vt.finish();
+        vt.finish_if_read(ok);
     }
 
     let mut towlines: Vec<towline::TowlineSpec> = Vec::new();
     for tt in root.tables("towline") {
-        if let Some(l) = towline::read_towline(&tt, &vessels) {
+        let spec = towline::read_towline(&tt, &vessels);
+        let ok = spec.is_some();
+        if let Some(l) = spec {
             if towlines.iter().any(|o| o.name == l.name) {
                 tt.report("name", format!("two towlines are named \"{}\"", l.name));
             }
             towlines.push(l);
         }
-        tt.finish();
+        tt.finish_if_read(ok);
     }
     for v in &vessels {
         if let Some(p) = &v.initial.astern_of {
@@ -242,11 +259,17 @@ fn read(root: &Table<'_>) -> Option<Scenario> {
     for et in root.tables("event") {
         let t = et.number("t_s", Check::NonNegative);
         let c = read_command(&et);
+        if let (Some(t_s), Some(d)) = (t, duration)
+            && t_s > d
+        {
+            et.report("t_s", format!("the event at {t_s} s comes after the end of the run ({d} s): it would never be applied"));
+        }
+        let ok = c.is_some();
         if let (Some(t_s), Some(command)) = (t, c) {
             check_target(&et, &command, &vessels, &towlines);
             events.push(TimedCommand { t_s, command });
         }
-        et.finish();
+        et.finish_if_read(ok);
     }
     events.sort_by(|a, b| a.t_s.total_cmp(&b.t_s));
 
@@ -264,7 +287,7 @@ fn read(root: &Table<'_>) -> Option<Scenario> {
 }
 
 fn read_vessel(vt: &Table<'_>) -> Option<VesselSpec> {
-    let name = vt.string("name");
+    let name = vt.name("name");
     let file = vt.string("file");
     let initial = vt.table("initial").and_then(|it| {
         let i = read_initial(&it);
@@ -334,7 +357,7 @@ pub fn read_vessel_and_contact(path: &Path) -> Result<(VesselModel, crate::conta
         }
     };
     let contact = model.as_ref().and_then(|m| crate::contact::read_contact(&root, contact_defaults(m)));
-    root.finish();
+    root.finish_if_read(model.is_some() && contact.is_some());
     let (model, contact) = diag.finish((model, contact))?;
     match (model, contact) {
         (Some(m), Some(c)) => Ok((m, c)),
@@ -345,7 +368,7 @@ pub fn read_vessel_and_contact(path: &Path) -> Result<(VesselModel, crate::conta
 fn read_initial(t: &Table<'_>) -> Option<InitialState> {
     let astern_of = t.opt_table("astern_of").and_then(|a| {
         let line = a.string("line").map(str::to_string);
-        let ratio = a.number_or("chord_over_length", 0.99, Check::Range(0.1, 1.05));
+        let ratio = a.number_or("chord_over_length", 0.99, Check::Range(0.1, 1.0));
         a.finish();
         Some(Placement { line: line?, chord_over_length: ratio })
     });

@@ -117,7 +117,7 @@ pub fn read_towline_file(path: &std::path::Path) -> Result<LineProperties, crate
 
 /// Reads one `[[towline]]` table.
 pub fn read_towline(t: &Table<'_>, vessels: &[VesselSpec]) -> Option<TowlineSpec> {
-    let name = t.string("name").map(str::to_string);
+    let name = t.name("name").map(str::to_string);
     let file = t.string("file");
     let props = file.and_then(|f| {
         let path = t.document().resolve(f);

@@ -167,12 +167,12 @@ impl Tanker {
 
     /// Orders a rudder angle (clamped to the steering gear's limit).
     pub fn order_rudder(&mut self, deg: f64) {
-        self.rudder_cmd_rad = deg.to_radians().clamp(-self.steering.limit_rad, self.steering.limit_rad);
+        self.rudder_cmd_rad = crate::units::clamp(deg.to_radians(), -self.steering.limit_rad, self.steering.limit_rad);
     }
 
     /// Orders a propeller speed; ignored by the plant while propulsion is lost.
     pub fn order_rps(&mut self, rps: f64) {
-        self.rps_cmd = rps.clamp(-1.05 * self.rated_rps, 1.05 * self.rated_rps);
+        self.rps_cmd = crate::units::clamp(rps, -1.05 * self.rated_rps, 1.05 * self.rated_rps);
     }
 
     /// Total surge force at steady straight motion (v = r = 0, δ = 0) with propeller speed n;

@@ -658,11 +658,13 @@ impl LumpedLine {
             let v_b = if lambda < 1e-8 { height * th / span.max(1e-9) } else { 0.5 * w.abs() * height / lambda.tanh() } + 0.5 * w * len;
             (th, v_b - w * len)
         };
-        // aim at round-off (a stiff last segment turns an end miss of 1e-9 m into EA/l_i 1e-9 N),
-        // accept 1e-9 L
-        let tol = 1e-9 * len.max(1.0);
+        // Aim at round-off (a stiff last segment turns an end miss of 1e-9 m into EA/l_i 1e-9 N);
+        // accept 1e-7 L: the last node is then put on B, a start strain of at most 1e-7 (23 N
+        // on the 80 mm HMPE line), far below any tension of interest. (1e-9 L refused starts
+        // that missed by 6e-8 m at 10 segments.)
+        let tol = 1e-7 * len.max(1.0);
         let target = (span, height);
-        let (t, mut err, mut iterations) = self.shoot_newton(a, e1, SURFACE_BAND, target, seed(w_mean), 1e-3 * tol, 100);
+        let (t, mut err, mut iterations) = self.shoot_newton(a, e1, SURFACE_BAND, target, seed(w_mean), 1e-5 * tol, 100);
         if err < tol {
             // final shot at the solution sets the node positions; close exactly on B
             self.shoot(a, e1, SURFACE_BAND, t.0, t.1);

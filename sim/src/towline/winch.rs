@@ -449,11 +449,11 @@ impl Winch {
             Some(v) => v,
             None => {
                 let dv_max = p.max_acceleration * dt;
-                self.speed + (target - self.speed).clamp(-dv_max, dv_max)
+                self.speed + crate::units::clamp(target - self.speed, -dv_max, dv_max)
             }
         };
         let new_length = self.length + self.speed * dt;
-        let clamped = new_length.clamp(p.min_length, p.max_length);
+        let clamped = crate::units::clamp(new_length, p.min_length, p.max_length);
         let at_limit = clamped != new_length;
         if at_limit {
             self.speed = 0.0;

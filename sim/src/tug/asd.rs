@@ -286,7 +286,7 @@ impl AsdUnit {
             let momentum = -nz.k_n * self.rho * a_d * vd * vt;
             let cap = 0.5 * self.rho * nz.duct_cd * self.diameter_m * nz.duct_length_m * vt * vt;
             capped = momentum.abs() > cap;
-            f_n = momentum.clamp(-cap, cap);
+            f_n = crate::units::clamp(momentum, -cap, cap);
         }
         let force = DVec3::new(t_eff * cd - f_n * sd, t_eff * sd + f_n * cd, 0.0);
         let e_t = DVec3::new(cd, sd, 0.0);
