@@ -54,10 +54,10 @@ pub fn input_files(scenario: &Path) -> Result<Vec<InputFile>> {
         }
         if canon.extension().is_some_and(|e| e == "toml")
             && let Ok(text) = crate::files::read_input(&canon)
-            && let Ok(value) = text.parse::<toml::Value>()
+            && let Ok(table) = toml::from_str::<toml::Table>(&text)
         {
             let mut found = Vec::new();
-            walk(&value, canon.parent().unwrap_or(Path::new(".")), &mut found);
+            walk(&toml::Value::Table(table), canon.parent().unwrap_or(Path::new(".")), &mut found);
             queue.extend(found.into_iter().rev());
         }
         order.push(canon);
