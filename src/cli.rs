@@ -229,7 +229,13 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         Some(Command::Check { scenario }) => match tugsim_sim::scenario::read_scenario(&scenario) {
             Ok(s) => {
                 if let Err(e) = tugsim_sim::run::Run::preflight(&s) {
-                    println!("{}: {e}", scenario.display());
+                    // Located at the vessel's or line's table when the message names one.
+                    let located = e.split(": ").next().is_some_and(|head| head.rsplit(':').take(2).all(|n| n.parse::<usize>().is_ok()));
+                    if located {
+                        println!("{e}")
+                    } else {
+                        println!("{}:1:1: scenario: {e}", scenario.display())
+                    }
                     println!("1 problem(s) found");
                     return Ok(ExitCode::from(2));
                 }

@@ -287,6 +287,12 @@ impl<'a> Table<'a> {
         self.diag.push(Problem { file: self.doc.label.clone(), line, column, field, message });
     }
 
+    /// Where this table is, as a message prefix: `file:line:column: path`.
+    pub fn here(&self) -> String {
+        let (line, column) = self.doc.location(self.span.start);
+        format!("{}:{line}:{column}: {}", self.doc.label, if self.path.is_empty() { "(file)" } else { &self.path })
+    }
+
     /// Reports a problem about `key` (at the key's value if present, else at the table).
     pub fn report(&self, key: &str, message: impl Into<String>) {
         let span = self.raw(key).map_or(self.span.clone(), Spanned::span);

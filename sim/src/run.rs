@@ -61,11 +61,12 @@ impl Run {
     /// search, line placement, lumped-line start) and runs the first [`PREFLIGHT_S`] seconds (or
     /// the whole run if shorter) on a copy, so that a file whose values read well but make no
     /// working vessel (a NaN at step 0, a blow-up within seconds) is refused before a run.
+    /// The message starts with the location of the vessel's or towline's table it names.
     pub fn preflight(scenario: &Scenario) -> Result<(), String> {
-        let mut run = Self::new(scenario).map_err(|e| e.to_string())?;
+        let mut run = Self::new(scenario).map_err(|e| scenario.locate(&e.to_string()))?;
         let steps = run.total_steps().min((PREFLIGHT_S / scenario.dt_s).ceil() as u64);
         for _ in 0..steps {
-            run.step().map_err(|e| format!("the run fails within its first {PREFLIGHT_S} s: {e}"))?;
+            run.step().map_err(|e| scenario.locate(&format!("the run fails within its first {PREFLIGHT_S} s: {e}")))?;
         }
         Ok(())
     }

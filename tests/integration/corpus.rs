@@ -89,7 +89,10 @@ fn mutations(file: &'static str, text: &str) -> Vec<Case> {
 
 /// The four files of the corpus in a scratch folder, nested references made absolute.
 fn base_files(dir: &Path) -> Vec<(&'static str, PathBuf, String)> {
-    let abs = |t: String| t.replace("../../", &format!("{}/", asset("").display()));
+    // Vessel files sit one (ship) or two (tug) folders below assets/: their references are made
+    // absolute so the copies resolve.
+    let abs =
+        |t: String| t.replace("../../", &format!("{}/", asset("").display())).replace("\"../", &format!("\"{}/", asset("").display()));
     let ship = abs(std::fs::read_to_string(asset("vessels/kvlcc2.toml")).expect("ship"));
     let tug = abs(std::fs::read_to_string(asset("vessels/tugs/rastar_3200w.toml")).expect("tug"));
     let line = std::fs::read_to_string(asset("towlines/hmpe_80mm.toml")).expect("line");
@@ -187,6 +190,17 @@ fn every_mutation_of_the_shipped_files_is_refused_with_its_line_or_runs() {
         cases.extend(mutations(name, text));
     }
     let total = cases.len();
+    // The unmutated files check and run: the corpus is not passing vacuously.
+    let base = Case { file: "scenario.toml", label: "the shipped files".into(), text: files[0].2.clone() };
+    let dir = root.join("base");
+    std::fs::create_dir_all(&dir).expect("dir");
+    let base_files: Vec<(&'static str, PathBuf, String)> = files.iter().map(|(n, _, t)| (*n, dir.join(n), t.clone())).collect();
+    for (_, p, t) in &base_files {
+        std::fs::write(p, t).expect("write");
+    }
+    let o = bin().args(["check", dir.join("scenario.toml").to_str().expect("p")]).output().expect("check");
+    assert!(o.status.success(), "the base files must check: {}", String::from_utf8_lossy(&o.stdout));
+    assert!(run_case(&dir, &base_files, &base).is_none());
     let chosen: Vec<Case> = cases.into_iter().enumerate().filter(|(i, _)| full || i % CORPUS_STRIDE == 0).map(|(_, c)| c).collect();
     assert!(total > 500, "the corpus is generated from every field ({total} cases)");
     let workers = 2;

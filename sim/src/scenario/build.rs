@@ -44,6 +44,25 @@ fn line_error(line: &TowlineSpec, reason: impl Into<String>) -> BuildError {
 }
 
 impl Scenario {
+    /// `message` prefixed with the location of the first vessel or towline table it names
+    /// ("vessel tug", "tug:", "towline towline"), so that a problem found only by building or
+    /// running the world still points into the file.
+    pub fn locate(&self, message: &str) -> String {
+        let names_vessel = |n: &str| message.contains(&format!("vessel {n}")) || message.starts_with(&format!("{n}:"));
+        // A vessel named in the message's own words first (the tug that pitched, not the ship).
+        let at = self
+            .vessels
+            .iter()
+            .filter(|v| names_vessel(&v.vessel.name))
+            .min_by_key(|v| message.find(&format!("vessel {}", v.vessel.name)).unwrap_or(usize::MAX))
+            .map(|v| v.defined_at.as_str())
+            .or_else(|| self.towlines.iter().find(|l| message.contains(&format!("towline {}", l.name))).map(|l| l.defined_at.as_str()));
+        match at {
+            Some(loc) => format!("{loc}: {message}"),
+            None => message.to_string(),
+        }
+    }
+
     fn vessel_index(&self, name: &str) -> Option<usize> {
         self.vessels.iter().position(|v| v.vessel.name == name)
     }

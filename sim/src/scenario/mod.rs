@@ -97,6 +97,9 @@ pub struct VesselSpec {
     pub initial: InitialState,
     /// Its hull for contact with other vessels.
     pub contact: crate::contact::ContactHull,
+    /// Where its table is (`file:line:column: vessel[i]`), for problems found only when the
+    /// world is built or run.
+    pub defined_at: String,
 }
 
 /// A scripted command at a time.
@@ -307,7 +310,12 @@ fn read_vessel(vt: &Table<'_>) -> Option<VesselSpec> {
             (None, None)
         }
     };
-    Some(VesselSpec { vessel: Vessel { name: name?.to_string(), model: model? }, initial: initial?, contact: contact? })
+    Some(VesselSpec {
+        vessel: Vessel { name: name?.to_string(), model: model? },
+        initial: initial?,
+        contact: contact?,
+        defined_at: vt.here(),
+    })
 }
 
 /// Reads a vessel file (tanker or tug) on its own, reporting every problem.
@@ -397,6 +405,12 @@ fn read_initial(t: &Table<'_>) -> Option<InitialState> {
         (false, true) => t.number("propeller_rpm", Check::Range(-500.0, 3000.0)).map(PropellerStart::Rpm),
         (false, false) => Some(PropellerStart::Rpm(0.0)),
     };
+    if matches!(propeller, Some(PropellerStart::SelfPropulsion)) && speed.is_some_and(|v| v < 0.0) {
+        t.report(
+            "propeller",
+            "self_propulsion balances the resistance going ahead: give a speed ≥ 0, or propeller_rpm for a vessel going astern",
+        );
+    }
     Some(InitialState {
         position_m: [position.first().copied().unwrap_or(0.0), position.get(1).copied().unwrap_or(0.0)],
         heading_rad: t.number_or("heading_deg", 0.0, Check::Range(-360.0, 360.0)).to_radians(),

@@ -57,6 +57,8 @@ pub enum LineModelSpec {
 pub struct TowlineSpec {
     /// Name used in commands and outputs.
     pub name: String,
+    /// Where its table is (`file:line:column: towline[i]`).
+    pub defined_at: String,
     /// Line properties from its file.
     pub props: LineProperties,
     /// End A.
@@ -135,7 +137,7 @@ pub fn read_towline(t: &Table<'_>, vessels: &[VesselSpec]) -> Option<TowlineSpec
     });
     let from = read_end(t, "from", vessels);
     let to = read_end(t, "to", vessels);
-    let length = t.opt_number("length_m", Check::Positive);
+    let length = t.opt_number("length_m", Check::Range(1.0, 5000.0));
     let model = match t.choice("model", &["catenary", "lumped"], Some("catenary")) {
         Some("lumped") => Some(LineModelSpec::Lumped { segments: t.number_or("segments", 20.0, Check::Range(2.0, 400.0)) as usize }),
         Some(_) => Some(LineModelSpec::Catenary),
@@ -147,7 +149,7 @@ pub fn read_towline(t: &Table<'_>, vessels: &[VesselSpec]) -> Option<TowlineSpec
         None => None,
     };
     let winch = t.bool_or("winch", true);
-    let drum = t.number_or("drum_capacity_m", 300.0, Check::Positive);
+    let drum = t.number_or("drum_capacity_m", 300.0, Check::Range(1.0, 10000.0));
     let props = props?;
     let length_m = length.unwrap_or(props.default_length_m);
     if length_m > drum && winch {
@@ -158,5 +160,16 @@ pub fn read_towline(t: &Table<'_>, vessels: &[VesselSpec]) -> Option<TowlineSpec
     {
         t.report("to", "both ends are on the same vessel");
     }
-    Some(TowlineSpec { name: name?, props, from: from?, to: to?, length_m, model: model?, weight: weight?, winch, drum_capacity_m: drum })
+    Some(TowlineSpec {
+        name: name?,
+        props,
+        from: from?,
+        to: to?,
+        length_m,
+        model: model?,
+        weight: weight?,
+        winch,
+        drum_capacity_m: drum,
+        defined_at: t.here(),
+    })
 }

@@ -36,41 +36,41 @@ pub fn read_tanker(root: &Table<'_>) -> Option<Tanker> {
     }
 
     let p = root.table("principal")?;
-    let lpp = p.number("lpp_m", Check::Positive);
-    let beam = p.number("beam_m", Check::Positive);
-    let depth = p.number("depth_m", Check::Positive);
-    let draught = p.number("draught_m", Check::Positive);
-    let nabla = p.number("displacement_m3", Check::Positive);
+    let lpp = p.number("lpp_m", Check::Range(0.1, 2000.0));
+    let beam = p.number("beam_m", Check::Range(0.01, 500.0));
+    let depth = p.number("depth_m", Check::Range(0.01, 200.0));
+    let draught = p.number("draught_m", Check::Range(0.01, 100.0));
+    let nabla = p.number("displacement_m3", Check::Range(1e-3, 1e7));
     let cb = p.number("block_coefficient", Check::Range(0.3, 1.0));
     let cmid = p.number("midship_coefficient", Check::Range(0.5, 1.0));
     let rho = p.number_or("rho_kg_m3", crate::units::RHO_SEA_WATER, Check::Range(990.0, 1040.0));
     p.allow(&["lwl_m"]);
-    let _ = p.opt_number("lwl_m", Check::Positive);
+    let _ = p.opt_number("lwl_m", Check::Range(0.1, 2000.0));
     p.finish();
 
     let m = root.table("mass")?;
-    let x_g = m.number("x_g_m", Check::Any);
-    let kg = m.number("kg_m", Check::Positive);
-    let kxx = m.number("k_xx_m", Check::Positive);
-    let kyy = m.number("k_yy_m", Check::Positive);
-    let kzz = m.number("k_zz_m", Check::Positive);
+    let x_g = m.number("x_g_m", Check::Range(-1000.0, 1000.0));
+    let kg = m.number("kg_m", Check::Range(1e-3, 200.0));
+    let kxx = m.number("k_xx_m", Check::Range(1e-3, 1000.0));
+    let kyy = m.number("k_yy_m", Check::Range(1e-3, 1000.0));
+    let kzz = m.number("k_zz_m", Check::Range(1e-3, 1000.0));
     m.finish();
 
     let a = root.table("added_mass")?;
-    let mx_p = a.number("m_x_prime", Check::NonNegative);
-    let my_p = a.number("m_y_prime", Check::NonNegative);
-    let jz_p = a.number("j_z_prime", Check::NonNegative);
-    let a33 = a.number("a33_over_mass", Check::NonNegative);
-    let a44 = a.number("a44_over_ixx", Check::NonNegative);
-    let a55 = a.number("a55_over_iyy", Check::NonNegative);
+    let mx_p = a.number("m_x_prime", Check::Range(0.0, 5.0));
+    let my_p = a.number("m_y_prime", Check::Range(0.0, 5.0));
+    let jz_p = a.number("j_z_prime", Check::Range(0.0, 5.0));
+    let a33 = a.number("a33_over_mass", Check::Range(0.0, 10.0));
+    let a44 = a.number("a44_over_ixx", Check::Range(0.0, 10.0));
+    let a55 = a.number("a55_over_iyy", Check::Range(0.0, 10.0));
     a.finish();
 
     let h = root.table("hydrostatics")?;
-    let awp = h.number("waterplane_area_m2", Check::Positive);
-    let lcf = h.number("lcf_m", Check::Any);
-    let gmt = h.number("gm_t_m", Check::Positive);
-    let bmt = h.number("bm_t_m", Check::Positive);
-    let gml = h.number("gm_l_m", Check::Positive);
+    let awp = h.number("waterplane_area_m2", Check::Range(1e-3, 1e6));
+    let lcf = h.number("lcf_m", Check::Range(-1000.0, 1000.0));
+    let gmt = h.number("gm_t_m", Check::Range(1e-3, 100.0));
+    let bmt = h.number("bm_t_m", Check::Range(1e-3, 1000.0));
+    let gml = h.number("gm_l_m", Check::Range(1e-3, 1e5));
     let roll_law = h.choice("roll_restoring", &["linear", "wall_sided"], Some("wall_sided"));
     h.finish();
 
@@ -78,14 +78,14 @@ pub fn read_tanker(root: &Table<'_>) -> Option<Tanker> {
     let zeta3 = d.number("heave_zeta", Check::Range(0.0, 2.0));
     let zeta5 = d.number("pitch_zeta", Check::Range(0.0, 2.0));
     let amps = d.opt_numbers("ikeda_amplitudes_deg", Check::Range(0.1, 45.0));
-    let speed_scale = d.number_or("ikeda_speed_scale", 1.0, Check::NonNegative);
-    let bk_len = d.number_or("bilge_keel_length_m", 0.0, Check::NonNegative);
-    let bk_h = d.number_or("bilge_keel_height_m", 0.0, Check::NonNegative);
-    let max_speed = d.number("roll_damping_table_max_speed_m_s", Check::Positive);
+    let speed_scale = d.number_or("ikeda_speed_scale", 1.0, Check::Range(0.0, 10.0));
+    let bk_len = d.number_or("bilge_keel_length_m", 0.0, Check::Range(0.0, 1000.0));
+    let bk_h = d.number_or("bilge_keel_height_m", 0.0, Check::Range(0.0, 10.0));
+    let max_speed = d.number("roll_damping_table_max_speed_m_s", Check::Range(0.1, 30.0));
     d.finish();
 
     let hull_t = root.table("mmg_hull")?;
-    let get = |k: &str| hull_t.number(k, Check::Any);
+    let get = |k: &str| hull_t.number(k, Check::Range(-10.0, 10.0));
     let derivs = (|| {
         Some(MmgHullDerivatives {
             r0: get("r0_prime")?,
@@ -110,11 +110,11 @@ pub fn read_tanker(root: &Table<'_>) -> Option<Tanker> {
     hull_t.finish();
 
     let ls = root.table("low_speed")?;
-    let u1 = ls.number("u1_m_s", Check::Positive);
-    let u2 = ls.number("u2_m_s", Check::Positive);
+    let u1 = ls.number("u1_m_s", Check::Range(1e-3, 20.0));
+    let u2 = ls.number("u2_m_s", Check::Range(1e-3, 20.0));
     let b0 = ls.number("drift_start_deg", Check::Range(0.0, 90.0));
     let b1 = ls.number("drift_end_deg", Check::Range(0.0, 180.0));
-    let cd = ls.number("cross_flow_cd", Check::Positive);
+    let cd = ls.number("cross_flow_cd", Check::Range(0.01, 5.0));
     if let (Some(u1), Some(u2)) = (u1, u2)
         && u2 <= u1
     {
@@ -123,20 +123,20 @@ pub fn read_tanker(root: &Table<'_>) -> Option<Tanker> {
     ls.finish();
 
     let pr = root.table("propeller")?;
-    let dp = pr.number("diameter_m", Check::Positive);
+    let dp = pr.number("diameter_m", Check::Range(0.01, 20.0));
     let pd = pr.number("pitch_ratio", Check::Range(0.5, 1.4));
     let ear = pr.number("blade_area_ratio", Check::Range(0.3, 1.05));
     let z = pr.number("blades", Check::Range(2.0, 7.0));
     let hand = pr.choice("handedness", &["right", "left"], None);
     let t_p = pr.number("t_p", Check::Range(0.0, 0.6));
     let w_p0 = pr.number("w_p0", Check::Range(0.0, 0.8));
-    let k0 = pr.number("k0", Check::Positive);
-    let k1 = pr.number("k1", Check::Any);
-    let k2 = pr.number("k2", Check::Any);
-    let xp = pr.number("x_p_prime", Check::Any);
-    let c1 = pr.number("wake_c1", Check::NonNegative);
-    let c2p = pr.number("wake_c2_plus", Check::Positive);
-    let c2m = pr.number("wake_c2_minus", Check::Positive);
+    let k0 = pr.number("k0", Check::Range(1e-4, 2.0));
+    let k1 = pr.number("k1", Check::Range(-5.0, 5.0));
+    let k2 = pr.number("k2", Check::Range(-5.0, 5.0));
+    let xp = pr.number("x_p_prime", Check::Range(-1.0, 1.0));
+    let c1 = pr.number("wake_c1", Check::Range(0.0, 10.0));
+    let c2p = pr.number("wake_c2_plus", Check::Range(1e-3, 10.0));
+    let c2m = pr.number("wake_c2_minus", Check::Range(1e-3, 10.0));
     let table_file = pr.string("four_quadrant_table");
     let poly_file = pr.string("bseries_polynomial");
     pr.finish();
@@ -148,38 +148,38 @@ pub fn read_tanker(root: &Table<'_>) -> Option<Tanker> {
     };
 
     let ru = root.table("rudder")?;
-    let area = ru.number("area_m2", Check::Positive);
+    let area = ru.number("area_m2", Check::Range(1e-5, 1e4));
     let t_r = ru.number("t_r", Check::Range(0.0, 1.0));
     let a_h = ru.number("a_h", Check::Range(0.0, 1.0));
     let x_h_p = ru.number("x_h_prime", Check::Range(-1.0, 1.0));
     let x_r_p = ru.number("x_r_prime", Check::Range(-1.0, 1.0));
-    let eps = ru.number("epsilon", Check::Positive);
+    let eps = ru.number("epsilon", Check::Range(0.01, 10.0));
     let kappa = ru.number("kappa", Check::Range(0.0, 2.0));
     let eta = ru.number("eta", Check::Range(0.0, 2.0));
     let l_r = ru.number("l_r_prime", Check::Range(-2.0, 2.0));
     let g_m = ru.number("gamma_r_minus", Check::Range(0.0, 2.0));
     let g_p = ru.number("gamma_r_plus", Check::Range(0.0, 2.0));
-    let f_alpha = ru.number("f_alpha", Check::Positive);
-    let z_h = ru.number("z_h_m", Check::Any);
-    let z_r = ru.number("z_r_m", Check::Any);
+    let f_alpha = ru.number("f_alpha", Check::Range(0.01, 20.0));
+    let z_h = ru.number("z_h_m", Check::Range(-100.0, 100.0));
+    let z_r = ru.number("z_r_m", Check::Range(-100.0, 100.0));
     let stall = ru.number_or("stall_angle_deg", 35.0, Check::Range(5.0, 90.0));
     ru.allow(&["span_m"]);
-    let _ = ru.opt_number("span_m", Check::Positive);
+    let _ = ru.opt_number("span_m", Check::Range(1e-3, 100.0));
     ru.finish();
 
     let sg = root.table("steering_gear")?;
     let limit = sg.number("limit_deg", Check::Range(1.0, 90.0));
-    let rate = sg.number("rate_deg_s", Check::Positive);
-    let tc = sg.number("time_constant_s", Check::Positive);
+    let rate = sg.number("rate_deg_s", Check::Range(0.01, 100.0));
+    let tc = sg.number("time_constant_s", Check::Range(1e-3, 1000.0));
     sg.finish();
 
     let en = root.table("engine")?;
-    let service_kn = en.number("service_speed_kn", Check::Positive);
-    let rps_tc = en.number("rps_time_constant_s", Check::Positive);
-    let full_change = en.number("full_rpm_change_time_s", Check::Positive);
-    let spin_down = en.number("failure_spin_down_s", Check::Positive);
-    let shaft_i = en.number("shaft_inertia_kg_m2", Check::Positive);
-    let shaft_c = en.number("shaft_viscous_nm_s", Check::NonNegative);
+    let service_kn = en.number("service_speed_kn", Check::Range(0.1, 40.0));
+    let rps_tc = en.number("rps_time_constant_s", Check::Range(1e-3, 1000.0));
+    let full_change = en.number("full_rpm_change_time_s", Check::Range(1e-3, 10000.0));
+    let spin_down = en.number("failure_spin_down_s", Check::Range(1e-3, 10000.0));
+    let shaft_i = en.number("shaft_inertia_kg_m2", Check::Range(1e-9, 1e9));
+    let shaft_c = en.number("shaft_viscous_nm_s", Check::Range(0.0, 1e9));
     en.finish();
 
     let tp = root.table("towing_points")?;
@@ -187,6 +187,14 @@ pub fn read_tanker(root: &Table<'_>) -> Option<Tanker> {
     for k in tp.keys() {
         if let Some(pt) = tp.point(k) {
             towing_points.push((k.to_string(), pt));
+        }
+    }
+    if let (Some(l), Some(b), Some(d), Some(t)) = (lpp, beam, depth, draught) {
+        for (k, pt) in &towing_points {
+            let inside = pt.x.abs() <= 0.6 * l && pt.y.abs() <= 0.6 * b && pt.z >= -(d - t) - 0.5 * d && pt.z <= t;
+            if !inside {
+                tp.report(k, format!("the towing point {pt:?} m is not on the hull (|x| ≤ 0.6 L, |y| ≤ 0.6 B, from 1.5 depths above the waterline to the keel)"));
+            }
         }
     }
     tp.finish();

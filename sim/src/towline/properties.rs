@@ -93,26 +93,26 @@ pub fn read_line_properties(root: &Table<'_>) -> Option<LineProperties> {
         let _ = t.opt_string(k);
     }
     let name = t.string("name");
-    let d = t.number("diameter_m", Check::Positive);
-    let m = t.number("mass_per_length_kg_m", Check::Positive);
-    let wa = t.number("weight_in_air_n_m", Check::Positive);
-    let ww = t.number("weight_in_water_n_m", Check::Any);
-    let mbl = t.number("mbl_n", Check::Positive);
-    let ea = t.number("ea_n", Check::Positive);
+    let d = t.number("diameter_m", Check::Range(1e-3, 1.0));
+    let m = t.number("mass_per_length_kg_m", Check::Range(1e-3, 1000.0));
+    let wa = t.number("weight_in_air_n_m", Check::Range(1e-3, 1e4));
+    let ww = t.number("weight_in_water_n_m", Check::Range(-1e4, 1e4));
+    let mbl = t.number("mbl_n", Check::Range(1e3, 1e8));
+    let ea = t.number("ea_n", Check::Range(1e4, 1e12));
     let elong = t.number("max_elongation", Check::Range(0.001, 1.0));
-    let length = t.number("default_length_m", Check::Positive);
+    let length = t.number("default_length_m", Check::Range(1.0, 5000.0));
     t.finish();
     let l = root.table("limits")?;
     let design_frac = l.number("design_force_fraction_of_mbl", Check::Range(0.01, 1.0));
-    let swl = l.opt_number("swl_n", Check::Positive);
+    let swl = l.opt_number("swl_n", Check::Range(1e2, 1e8));
     let warn = l.number("warning_fraction_of_mbl", Check::Range(0.01, 1.0));
     l.finish();
     let h = root.table("hydrodynamics")?;
     let vd = h.number("volumetric_diameter_ratio", Check::Range(0.1, 2.0));
-    let cd = h.number("drag_cd", Check::NonNegative);
-    let cdax = h.number("axial_drag_cd", Check::NonNegative);
-    let ca = h.number("added_mass_ca", Check::NonNegative);
-    let caax = h.number("axial_added_mass_ca", Check::NonNegative);
+    let cd = h.number("drag_cd", Check::Range(0.0, 5.0));
+    let cdax = h.number("axial_drag_cd", Check::Range(0.0, 5.0));
+    let ca = h.number("added_mass_ca", Check::Range(0.0, 5.0));
+    let caax = h.number("axial_added_mass_ca", Check::Range(0.0, 5.0));
     h.finish();
     let design = design_frac? * mbl?;
     Some(LineProperties {
