@@ -50,7 +50,7 @@ pub fn rps_to_rpm(rps: f64) -> f64 {
 /// bound NaN), gives NaN out, which the world's state check turns into a `SimError` (the
 /// standard `f64::clamp` panics on those).
 pub fn clamp(x: f64, lo: f64, hi: f64) -> f64 {
-    if x.is_nan() || !(lo <= hi) { f64::NAN } else { x.max(lo).min(hi) }
+    if x.is_nan() || lo.is_nan() || hi.is_nan() || lo > hi { f64::NAN } else { x.max(lo).min(hi) }
 }
 
 /// Wraps an angle to (−π, π].

@@ -91,7 +91,7 @@ impl Fender {
         if c[0] != 0.0 {
             return Err("the compression table must start at 0".into());
         }
-        if c.windows(2).any(|w| !(w[1] > w[0])) {
+        if c.windows(2).any(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater)) {
             return Err("compressions must be strictly ascending".into());
         }
         if self.reaction_n_m.iter().any(|r| !(r.is_finite() && *r >= 0.0)) {

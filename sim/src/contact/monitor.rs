@@ -5,6 +5,11 @@
 
 use super::PairContact;
 
+/// `CONTACT tanker–tug 1.8 m/s closing, 240 t`.
+fn contact_message(names: (&str, &str), e: &Episode) -> String {
+    format!("CONTACT {}–{} {:.1} m/s closing, {:.0} t", names.0, names.1, e.closing_at_touch_m_s, crate::units::n_to_tonnes(e.peak_force_n))
+}
+
 /// One pair's episode state.
 #[derive(Clone, Debug, Default, PartialEq)]
 struct Episode {
@@ -53,13 +58,7 @@ impl ContactMonitor {
         let tonnes = crate::units::n_to_tonnes;
         if c.points_touching == 0 {
             if e.touching && !e.reported {
-                events.push(format!(
-                    "CONTACT {}–{} {:.1} m/s closing, {:.0} t",
-                    names.0,
-                    names.1,
-                    e.closing_at_touch_m_s,
-                    tonnes(e.peak_force_n)
-                ));
+                events.push(contact_message(names, e));
             }
             *e = Episode::default();
             return events;
@@ -77,13 +76,7 @@ impl ContactMonitor {
         // The impact peaks when the compression stops growing.
         if !e.reported && c.closing_speed_m_s <= 0.0 {
             e.reported = true;
-            events.push(format!(
-                "CONTACT {}–{} {:.1} m/s closing, {:.0} t",
-                names.0,
-                names.1,
-                e.closing_at_touch_m_s,
-                tonnes(e.peak_force_n)
-            ));
+            events.push(contact_message(names, e));
         }
         if !e.collision_reported && c.max_limit_fraction > 1.0 {
             e.collision_reported = true;

@@ -60,7 +60,7 @@ impl Outline {
         if x.len() != b.len() || x.len() < 2 {
             return Err(OutlineError::Length(x.len(), b.len()));
         }
-        if let Some(i) = (1..x.len()).find(|&i| !(x[i] > x[i - 1])) {
+        if let Some(i) = (1..x.len()).find(|&i| x[i].partial_cmp(&x[i - 1]) != Some(std::cmp::Ordering::Greater)) {
             return Err(OutlineError::NotAscending(i, i - 1));
         }
         if let Some(i) = b.iter().position(|v| !(v.is_finite() && *v >= 0.0)) {
@@ -79,10 +79,10 @@ impl Outline {
         let n = self.x.len();
         let mut x = self.x.clone();
         let mut b = self.b.clone();
-        for i in 0..n {
+        for (i, bi) in b.iter_mut().enumerate() {
             let slope = self.slope_at(i);
             // Offsetting a line y = b(x) by d along its normal raises it by d·√(1 + b'²).
-            b[i] = self.b[i] + offset(self.x[i]) * (1.0 + slope * slope).sqrt().min(4.0);
+            *bi = self.b[i] + offset(self.x[i]) * (1.0 + slope * slope).sqrt().min(4.0);
         }
         x[0] -= offset(self.x[0]);
         x[n - 1] += offset(self.x[n - 1]);

@@ -166,7 +166,7 @@ pub fn read_contact(root: &Table<'_>, d: HullDefaults) -> Option<ContactHull> {
     // Points on the outer face: the hull line offset by the fender height along its normal.
     let poly = hull_line.polygon();
     let perimeter: f64 = (0..poly.len()).map(|i| (poly[(i + 1) % poly.len()] - poly[i]).length()).sum();
-    if !(perimeter / spacing <= 100_000.0) {
+    if perimeter.is_nan() || perimeter / spacing > 100_000.0 {
         let msg = format!("{perimeter:.3e} m of outline at {spacing} m spacing would need more than 100 000 contact points");
         root.report("contact", msg);
         return None;

@@ -386,8 +386,8 @@ impl Towline {
         }
         if let LineModel::Lumped(line) = &mut self.model {
             // The chain is laid anew between the present ends (its nodes stayed where it parted).
-            let fresh = LumpedLine::new(line.params().clone(), new_length, ends.a, ends.b)
-                .map_err(|e| format!("cannot reconnect {}: {e}", self.name))?;
+            let fresh =
+                LumpedLine::new(*line.params(), new_length, ends.a, ends.b).map_err(|e| format!("cannot reconnect {}: {e}", self.name))?;
             **line = fresh;
         }
         self.fixed_length_m = if self.winch.is_some() { self.fixed_length_m } else { new_length };
