@@ -5,7 +5,9 @@
 //! * the slowdown of its headless run (`tugsim run --headless`, all outputs) when it also records
 //!   Rerun telemetry to an `.rrd` file;
 //! * the tanker alone (the full-scale turning test) and one tug step / a 600 s free-running tug;
-//! * cold and warm-started catenary solves over a fixed random set;
+//! * catenary solves over a fixed random set, the solve alone (inputs and seeds prepared before the
+//!   timed loop), cold, warm-started from the previous (H, V) and from its first-order prediction,
+//!   with the Newton iterations per solve;
 //! * one 36-azimuth × 8-rpm escort polar at 10 kn by the direct solver and by time-domain
 //!   marching, and their ratio.
 
@@ -20,7 +22,7 @@ use tugsim_sim::escort::polar::{PolarSpec, direct_polar};
 use tugsim_sim::escort::rig_from_files;
 use tugsim_sim::run::Run;
 use tugsim_sim::scenario::read_scenario;
-use tugsim_sim::towline::catenary::{CatenaryInput, solve};
+use tugsim_sim::towline::catenary::{CatenaryInput, CatenarySolution, solve};
 use tugsim_sim::towline::random_cases::{SplitMix64, property_case};
 
 use crate::headless::{TelemetryOptions, run_scenario_quietly};
@@ -54,29 +56,74 @@ fn recording_times(path: &Path) -> Result<(f64, f64)> {
     Ok((times[0], times[1]))
 }
 
-fn catenary_times() -> (f64, f64, f64) {
+/// Catenary timings: ns per solve (median over passes) and mean Newton iterations per solve.
+struct CatenaryTimes {
+    cold_ns: f64,
+    warm_ns: f64,
+    predicted_ns: f64,
+    cold_iterations: f64,
+    warm_iterations: f64,
+    predicted_iterations: f64,
+    not_converged: usize,
+}
+
+/// The timed loop: the solves alone (inputs and seeds prepared before), each result consumed by
+/// `black_box` and dropped.
+#[inline(never)]
+fn solve_all(cases: &[CatenaryInput], seeds: &[Option<(f64, f64)>]) {
+    for (c, w) in cases.iter().zip(seeds) {
+        let _ = black_box(solve(black_box(c), black_box(*w)));
+    }
+}
+
+/// Median over passes of the time per solve, s.
+fn time_per_solve(cases: &[CatenaryInput], seeds: &[Option<(f64, f64)>]) -> f64 {
+    let mut t: Vec<f64> = (0..21)
+        .map(|_| {
+            let t0 = Instant::now();
+            solve_all(cases, seeds);
+            t0.elapsed().as_secs_f64() / cases.len() as f64
+        })
+        .collect();
+    t.sort_by(f64::total_cmp);
+    t[t.len() / 2]
+}
+
+fn catenary_times() -> CatenaryTimes {
     // A fixed pseudo-random set over the solver's specified domain (the property test's).
     let mut rng = SplitMix64(0x9E37_79B9_7F4A_7C15);
-    let cases: Vec<CatenaryInput> = (0..20_000).map(|_| property_case(&mut rng)).collect();
-    let t0 = Instant::now();
-    let mut iters = 0u64;
-    let mut sols = Vec::with_capacity(cases.len());
-    for c in &cases {
-        let s = solve(black_box(c), None);
-        if let Ok(s) = s {
-            iters += u64::from(s.iterations);
-            sols.push(s);
+    let previous: Vec<CatenaryInput> = (0..20_000).map(|_| property_case(&mut rng)).collect();
+    // Each case is re-solved after a 1 cm move of B, seeded by the previous solution (warm) or by
+    // its first-order prediction (predicted); the seeds are computed before the timing.
+    let prev: Vec<_> = previous.iter().map(|c| solve(c, None).ok()).collect();
+    let moved: Vec<CatenaryInput> = previous.iter().map(|c| CatenaryInput { span: c.span + 0.01, ..*c }).collect();
+    let cold: Vec<Option<(f64, f64)>> = vec![None; moved.len()];
+    let warm: Vec<_> = prev.iter().map(|s| s.as_ref().and_then(CatenarySolution::warm_start)).collect();
+    let predicted: Vec<_> = prev.iter().zip(&moved).map(|(s, c)| s.as_ref().and_then(|s| s.predict_warm_start(c))).collect();
+    let mut not_converged = 0;
+    let mut iterations = |seeds: &[Option<(f64, f64)>]| {
+        let mut n = 0u64;
+        for (c, w) in moved.iter().zip(seeds) {
+            match solve(c, *w) {
+                Ok(s) => {
+                    n += u64::from(s.iterations);
+                    not_converged += usize::from(!s.converged);
+                }
+                Err(_) => not_converged += 1,
+            }
         }
+        n as f64 / moved.len() as f64
+    };
+    let (cold_iterations, warm_iterations, predicted_iterations) = (iterations(&cold), iterations(&warm), iterations(&predicted));
+    CatenaryTimes {
+        cold_ns: time_per_solve(&moved, &cold) * 1e9,
+        warm_ns: time_per_solve(&moved, &warm) * 1e9,
+        predicted_ns: time_per_solve(&moved, &predicted) * 1e9,
+        cold_iterations,
+        warm_iterations,
+        predicted_iterations,
+        not_converged,
     }
-    let cold = t0.elapsed().as_secs_f64() / cases.len() as f64;
-    // Warm: each case re-solved after a 1 cm move of B, seeded by the previous solution.
-    let moved: Vec<CatenaryInput> = cases.iter().map(|c| CatenaryInput { span: c.span + 0.01, ..*c }).collect();
-    let t0 = Instant::now();
-    for (c, s) in moved.iter().zip(&sols) {
-        let _ = black_box(solve(black_box(c), s.predict_warm_start(c)));
-    }
-    let warm = t0.elapsed().as_secs_f64() / moved.len() as f64;
-    (cold, warm, iters as f64 / cases.len() as f64)
 }
 
 /// Runs the benchmarks; prints text or one JSON object.
@@ -102,7 +149,7 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
         world.step().map_err(|e| anyhow::anyhow!("{e}"))?;
     }
     let tug_wall = t0.elapsed().as_secs_f64();
-    let (cold, warm, iters) = catenary_times();
+    let cat = catenary_times();
     let rig = rig_from_files(
         &assets.join("vessels/kvlcc2.toml"),
         &assets.join("vessels/tugs/rastar_3200w.toml"),
@@ -131,9 +178,14 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
         "tanker_step_us": step_tanker * 1e6,
         "tug_realtime_factor": 600.0 / tug_wall,
         "tug_step_us": tug_wall / 30_000.0 * 1e6,
-        "catenary_cold_ns": cold * 1e9,
-        "catenary_warm_ns": warm * 1e9,
-        "catenary_iterations_cold": iters,
+        "catenary_cold_ns": cat.cold_ns,
+        "catenary_warm_ns": cat.warm_ns,
+        "catenary_predicted_ns": cat.predicted_ns,
+        "catenary_cold_iterations": cat.cold_iterations,
+        "catenary_warm_iterations": cat.warm_iterations,
+        "catenary_predicted_iterations": cat.predicted_iterations,
+        "catenary_iterations_cold": cat.cold_iterations,
+        "catenary_not_converged": cat.not_converged,
         "polar_points": spec.azimuths_deg.len() * spec.propeller_rpms.len(),
         "polar_direct_s": direct_s,
         "polar_marching_s": marching_s,
@@ -161,7 +213,16 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
             600.0 / tug_wall,
             tug_wall / 30_000.0 * 1e6
         );
-        println!("catenary: {:.0} ns cold ({iters:.2} iterations), {:.0} ns warm-started", cold * 1e9, warm * 1e9);
+        println!(
+            "catenary solve alone, 20 000 random cases: {:.0} ns cold ({:.2} iterations), {:.0} ns warm-started ({:.2}), {:.0} ns from the prediction ({:.2}), {} not converged",
+            cat.cold_ns,
+            cat.cold_iterations,
+            cat.warm_ns,
+            cat.warm_iterations,
+            cat.predicted_ns,
+            cat.predicted_iterations,
+            cat.not_converged
+        );
         println!(
             "escort polar 36 x 8 at 10 kn: direct {direct_s:.2} s, marching {marching_s:.1} s: direct solver {:.0}x faster",
             marching_s / direct_s

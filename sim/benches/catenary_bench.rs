@@ -1,16 +1,17 @@
 //! Elastic catenary solver timing (models.md 6.4): time per solve, cold (Peyrot-Goulois seed),
 //! warm-started from the previous time step's (H, V) (a neighbour perturbed by up to 0.02 m in
 //! span, height and length), and warm-started from the first-order prediction of
-//! `CatenarySolution::predict_warm_start` (prediction included in the time), over two fixed seeded
-//! sets:
+//! `CatenarySolution::predict_warm_start`, over two fixed seeded sets. The seeds are prepared before
+//! the timed loop, which holds the solves alone (each result consumed by `black_box`, not stored):
 //!
 //! * `random`: the property-test ranges (L 10-300 m, chord 0.1-1.2 L, h within +-0.5 L and |h| <= chord,
 //!   |W| 5-500 N/m log-uniform with random sign, EA 1e6-1e10 N log-uniform);
 //! * `escort`: 80 mm HMPE (W = 31.1 N/m in air or -1.60 N/m in water, EA = 2.265e8 N),
 //!   L 40-120 m, chord 0.95-1.005 L, h -15 to +5 m.
 //!
-//! Before the criterion groups it prints, per set and mode, the median (and minimum) over repeated
-//! passes of the time per solve and the mean Newton iterations per solve.
+//! Before the criterion groups it runs the property test at 10^6 cases (random and extended sets,
+//! not in CI) and prints, per set and mode, the median (and minimum) over repeated passes of the
+//! time per solve and the mean Newton iterations per solve.
 
 #![allow(clippy::expect_used, clippy::unwrap_used)] // a benchmark that cannot set up is a failed run
 
@@ -18,8 +19,8 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use tugsim_sim::towline::catenary::{CatenaryInput, CatenarySolution, solve};
-use tugsim_sim::towline::random_cases::{SplitMix64 as Rng, case_from_chord, property_case};
+use tugsim_sim::towline::catenary::{CatenaryInput, CatenarySolution, jacobian, residual, solve};
+use tugsim_sim::towline::random_cases::{SplitMix64 as Rng, case_from_chord, extended_case, property_case};
 
 /// Cases per set.
 const N_CASES: usize = 1000;
@@ -68,40 +69,50 @@ enum Mode {
     Cold,
     /// The previous step's (H, V).
     Warm,
-    /// The previous step's (H, V) plus the first-order prediction (computed inside the timing).
+    /// The previous step's (H, V) plus the first-order prediction (prepared before the timing).
     Predicted,
 }
 
-#[inline(always)]
-fn solve_mode(c: &CatenaryInput, prev: &Option<CatenarySolution>, mode: Mode) -> Option<CatenarySolution> {
-    let warm = match mode {
-        Mode::Cold => None,
-        Mode::Warm => prev.as_ref().and_then(|p| p.warm_start()),
-        Mode::Predicted => prev.as_ref().and_then(|p| p.predict_warm_start(c)),
-    };
-    solve(c, warm).ok()
+/// The seeds of one mode, prepared before any timing.
+fn seeds(cases: &[CatenaryInput], prev: &[Option<CatenarySolution>], mode: Mode) -> Vec<Option<(f64, f64)>> {
+    cases
+        .iter()
+        .zip(prev)
+        .map(|(c, p)| match mode {
+            Mode::Cold => None,
+            Mode::Warm => p.as_ref().and_then(CatenarySolution::warm_start),
+            Mode::Predicted => p.as_ref().and_then(|p| p.predict_warm_start(c)),
+        })
+        .collect()
 }
 
-/// Median and minimum over passes of the time per solve (ns), and mean iterations per solve.
-fn median_ns(cases: &[CatenaryInput], prev: &[Option<CatenarySolution>], mode: Mode) -> (f64, f64, f64, usize) {
+/// The timed loop: the solves alone, each result consumed by `black_box` and dropped.
+#[inline(never)]
+fn solve_all(cases: &[CatenaryInput], seeds: &[Option<(f64, f64)>]) {
+    for (c, w) in cases.iter().zip(seeds) {
+        let _ = black_box(solve(black_box(c), black_box(*w)));
+    }
+}
+
+/// Median and minimum over passes of the time per solve (ns), mean iterations per solve and the
+/// number of solves not converged (counted in a separate, untimed pass).
+fn median_ns(cases: &[CatenaryInput], seeds: &[Option<(f64, f64)>]) -> (f64, f64, f64, usize) {
     let mut iterations = 0u64;
     let mut failures = 0usize;
-    for (c, p) in cases.iter().zip(prev) {
-        match solve_mode(c, p, mode) {
-            Some(s) => {
+    for (c, w) in cases.iter().zip(seeds) {
+        match solve(c, *w) {
+            Ok(s) => {
                 iterations += u64::from(s.iterations);
                 failures += usize::from(!s.converged);
             }
-            None => failures += 1,
+            Err(_) => failures += 1,
         }
     }
     let passes = 301;
     let mut per_solve: Vec<f64> = (0..passes)
         .map(|_| {
             let t0 = Instant::now();
-            for (c, p) in cases.iter().zip(prev) {
-                black_box(solve_mode(black_box(c), black_box(p), mode));
-            }
+            solve_all(cases, seeds);
             t0.elapsed().as_secs_f64() * 1e9 / cases.len() as f64
         })
         .collect();
@@ -109,27 +120,55 @@ fn median_ns(cases: &[CatenaryInput], prev: &[Option<CatenarySolution>], mode: M
     (per_solve[passes / 2], per_solve[0], iterations as f64 / cases.len() as f64, failures)
 }
 
+/// The property test at 10^6 cases (not in CI): the random set and the extended set (EA up to
+/// 1e20 N, |W| down to 1e-9 N/m) all converge, with position residual below tolerance and the
+/// Newton correction J^-1 F at the returned (H, V) below 1e-9 of the peak tension.
+fn property_million() {
+    for (name, gen_) in [("random", property_case as fn(&mut Rng) -> CatenaryInput), ("extended", extended_case)] {
+        let mut rng = Rng(0x5EED_1E06);
+        let n = 1_000_000;
+        let (mut iterations, mut worst) = (0u64, 0.0_f64);
+        for _ in 0..n {
+            let i = gen_(&mut rng);
+            let s = solve(&i, None).expect("valid input");
+            assert!(s.converged && !s.is_fallback(), "{name}: not converged for {i:?}: {s:?}");
+            iterations += u64::from(s.iterations);
+            if s.horizontal_tension > 0.0 && s.warm_start().is_some() {
+                let f = residual(&i, s.horizontal_tension, s.vertical_tension_b);
+                assert!(f[0].abs().max(f[1].abs()) < i.tolerance(), "{name}: residual {f:?} for {i:?}");
+                let j = jacobian(&i, s.horizontal_tension, s.vertical_tension_b);
+                let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+                let dh = (j[1][1] * f[0] - j[0][1] * f[1]) / det;
+                let dv = (j[0][0] * f[1] - j[1][0] * f[0]) / det;
+                let e = dh.abs().max(dv.abs()) / s.max_tension();
+                assert!(e < 1e-9, "{name}: tension correction {e:e} of the peak for {i:?}: {s:?}");
+                worst = worst.max(e);
+            }
+        }
+        println!(
+            "catenary property {name:>8}: {n} cases converged, {:.2} iterations/solve, worst Newton correction {worst:.1e} of the peak tension",
+            iterations as f64 / n as f64
+        );
+    }
+}
+
 fn bench(c: &mut Criterion) {
+    property_million();
     let sets = [("random", random_set(0x5EED_0001)), ("escort", escort_set(0x5EED_0002))];
     let modes = [("cold", Mode::Cold), ("warm", Mode::Warm), ("predicted", Mode::Predicted)];
     for (name, cases) in &sets {
         let prev = previous_solutions(cases, 0x5EED_0003);
-        for (mode_name, mode) in modes {
-            let (median, min, iterations, failures) = median_ns(cases, &prev, mode);
+        let all: Vec<_> = modes.iter().map(|&(m, mode)| (m, seeds(cases, &prev, mode))).collect();
+        for (mode_name, seeds) in &all {
+            let (median, min, iterations, failures) = median_ns(cases, seeds);
             println!(
                 "catenary {name:>6} {mode_name:>9}: median {median:6.1} ns/solve (min {min:6.1}), {iterations:.2} iterations/solve, {failures} not converged"
             );
         }
         let mut group = c.benchmark_group(format!("catenary_{name}"));
         group.throughput(Throughput::Elements(cases.len() as u64));
-        for (mode_name, mode) in modes {
-            group.bench_function(mode_name, |b| {
-                b.iter(|| {
-                    for (c, p) in cases.iter().zip(&prev) {
-                        black_box(solve_mode(black_box(c), black_box(p), mode));
-                    }
-                })
-            });
+        for (mode_name, seeds) in &all {
+            group.bench_function(*mode_name, |b| b.iter(|| solve_all(cases, seeds)));
         }
         group.finish();
     }

@@ -38,14 +38,20 @@
 //!
 //! ```text
 //! (H/W)*(S_a - S_b)            = L*(a + b)/(S_a + S_b)
-//! asinh(a) - asinh(b)          = ln_1p(y),  y = delta*(p_a + p_b) / ((S_a + S_b)*p_b)
-//!                                (ln(p_a/p_b) instead when y < -0.5, where 1 + y would cancel)
+//! asinh(a) - asinh(b)          = ln_1p(y),   y = p_a/p_b - 1 = delta*(p_a + p_b) / ((S_a + S_b)*p_b)    (W > 0)
+//!                              = -ln_1p(y'), y' = p_b/p_a - 1 = -delta*(p_a + p_b) / ((S_a + S_b)*p_a)  (W < 0)
 //! a/S_a - b/S_b                = sinh(asinh a - asinh b)/(S_a*S_b)
 //!                              = delta*(p_a + p_b)^2 / (2*(S_a + S_b)*p_a*p_b*S_a*S_b)
 //! 1/S_a - 1/S_b                = -delta*(a + b) / (S_a*S_b*(S_a + S_b))
 //! ```
 //!
-//! For |delta| < 1e-3 (W = 0 and the near-neutral HMPE towline in water) the series branch of
+//! y, y' >= 0, so ln_1p needs no second form; it is ln(1 + y) plus the rounding error of 1 + y
+//! (Kahan's correction, with 1/(1+y) replaced by 2 - (1+y), exact to the last bit that matters).
+//! With p_a = n_a/d_a, p_b = n_b/d_b, the three quotients share one reciprocal
+//! X = 1/(n_a n_b d_a d_b S_a S_b (S_a + S_b)): an evaluation costs two sqrt, one ln and one
+//! division (separate divisions when |V/H| > ~1e60 puts the product out of range).
+//!
+//! For |delta| < 1e-4 (W = 0 and very taut near-neutral lines) the series branch of
 //! models.md 6.4 item 5 is used, with m = (a+b)/2 and S_m = sqrt(1+m^2). The residuals and the
 //! Jacobian are the mean values over the line of the integrands 1/S(u), u/S(u), u^2/S^3, u/S^3,
 //! 1/S^3 (u = V(s)/H runs linearly from b to a), expanded as `mean(g) = g(m) + (delta^2/24) g''(m) + O(delta^4)`:
@@ -60,38 +66,58 @@
 //! ```
 //!
 //! The first-order terms are those of models.md 6.4 item 5; the delta^2 terms of the Jacobian keep
-//! Newton quadratic on very taut, nearly weightless lines. The truncation error is O(delta^4) <= 1e-12
-//! (relative) at the switch.
+//! Newton quadratic on very taut, nearly weightless lines. The truncation error is O(delta^4), about
+//! 1e-19 (relative) at the switch: below the round-off of F even after the stiffness K_B of a stiff,
+//! nearly taut line multiplies it into the tensions (models.md gives the switch at 1e-3, where
+//! the 1e-12 truncation, times K_B up to EA/L, reached 2e-8 of the tension).
 //!
 //! # Solver (models.md 6.4)
 //!
 //! * Seed: the previous (H, V) when given (warm start; [`CatenarySolution::predict_warm_start`]
 //!   adds the first-order change J^-1 [(dl, dh) - dF/dL dL] from the Jacobian kept with the previous
-//!   solution), otherwise the Peyrot & Goulois (1979,
-//!   Computers & Structures 10:805-813) guess used by MoorPy, MAP++ and MoorDyn, with the floors of
-//!   models.md 6.4:
-//!   lambda0 = 0.2 (taut, L <= chord), sqrt(3((L^2 - h^2)/l^2 - 1)) (slack), 1e6 (l < 1e-2 m);
-//!   H0 = max(|W| l/(2 lambda0), EA max(chord/L - 1, 0), 1e-6 max(|W| L, 1 N)).
-//!   V0 = (|W|/2) h coth(lambda) + W L/2 with lambda = |W| l/(2 H0) (coth to 1e-6, enough for a
-//!   seed): this is the Peyrot-Goulois
-//!   V0 = (W/2)(h/tanh(lambda0) + L) when no floor binds and W > 0. Taking lambda from the floored H0
-//!   keeps V0 consistent with H0 on taut lines (V0 -> H0 h/l + W L/2, the straight-line value), and
-//!   using |W| in the coth term gives the correct seed for a buoyant line, which is not flipped.
-//! * Newton steps J d = -F by Cramer's rule (det J > 0). The step is scaled so that H_new >= 0.1 H and
-//!   halved (down to s = 1e-8) until max|F| decreases or Armijo holds on Phi:
-//!   Phi(x + s d) <= Phi(x) + 1e-4 s F.d.
-//! * Converged when max(|F1|, |F2|) < 1e-9 max(L, 1 m), at most 50 iterations. On failure the solve
-//!   is re-seeded once (with Peyrot-Goulois after a warm start, otherwise with ten times the
-//!   Peyrot-Goulois H0); if that also fails the straight elastic spring T = EA max(chord/L - 1, 0)
+//!   solution). Otherwise (cold) a seed closer than the Peyrot & Goulois (1979, Computers & Structures
+//!   10:805-813) guess of models.md 6.4, from the same two limits:
+//!   * slack (L > chord): the inextensible catenary through the ends, sinh(lambda)/lambda = q =
+//!     sqrt(L^2 - h^2)/l with lambda = |W| l/(2 H). lambda = sqrt(t (6 + 1.2 t)), t = ln q (the
+//!     series 6u - 1.8u^2 of lambda^2 at small u = q - 1, and within 0.2 % up to q = 300), then one
+//!     Newton step on sinh(lambda) - q lambda when lambda > 0.5 (1e-5). Near taut (u < 0.1) H0 is
+//!     capped by the tension that takes up the slack by sag alone, T_c l/chord, T_c^3 = EA (W_perp L)^2/24,
+//!     W_perp = |W| l/chord. V0 = (|W|/2) h coth(lambda) + W L/2 (exact for the inextensible line;
+//!     Peyrot-Goulois's V0 with this lambda);
+//!   * taut (L <= chord): the straight bar T0 = EA (chord/L - 1) with its sag correction,
+//!     T = T0 + T_c^3/(T0^2 + T_c^2) (T -> T_c at chord = L, T0 + T_c^3/T0^2 far from it), along the
+//!     chord plus the weight split between the ends;
+//!   * H0 >= 1e-6 |W| L.
+//! * Newton steps J d = -F by Cramer's rule (det J > 0; one division yields 1/det and 1/H_new). The
+//!   step is scaled so that H_new >= 0.1 H and halved (down to s = 1e-8) until max|F| decreases or
+//!   Armijo holds on Phi: Phi(x + s d) <= Phi(x) + 1e-4 s F.d.
+//! * Converged when both
+//!   * the position residual max(|F1|, |F2|) < 1e-9 max(L, 1 m) (models.md 6.4), and
+//!   * the tensions: with T_p = H + max(|V|, |V_A|) (>= the peak tension) and |d| the size of the
+//!     Newton step from the current iterate, |d| <= 1e-12 T_p; or, after a full step of size
+//!     |d_prev| >= 2|d| (the quadratic regime), the predicted error of the step, |d|^3/|d_prev|^2,
+//!     <= 1e-12 T_p; or, once |d| no longer halves (the round-off floor), |d| <= 1e-10 T_p.
+//!
+//!   The position residual alone does not bound the tensions of stiff, nearly taut lines (their
+//!   stiffness K_B = J^-1 reaches EA/L); the step does. The last step is then applied without a
+//!   new evaluation (its error is second order in |d|): `residual` is that of the last evaluated
+//!   iterate. At most 50 iterations; an attempt that meets the position residual but not the
+//!   tension test within them (or whose line search stalls there) is converged at the round-off
+//!   floor. On failure the solve
+//!   is re-seeded once (with the cold seed after a warm start, otherwise with ten times its
+//!   H0); if that also fails the straight elastic spring T = EA max(chord/L - 1, 0)
 //!   along the chord is returned with `converged = false` and
 //!   [`CatenaryBranch::StraightSpringFallback`] (never NaN).
 //!
 //! # Edge cases (models.md 6.5)
 //!
 //! * Buoyant line (W < 0): no flip, the same equations hold.
-//! * Weightless (|W L| <= 1e-12 EA, which includes W = 0): chord > L gives the straight bar
-//!   T = EA (chord/L - 1) (the weight, if any, is split equally between the ends); chord <= L carries
-//!   no tension.
+//! * Weightless: W L = 0, or a taut line (chord > L) whose weight is negligible against its tension
+//!   T = EA (chord/L - 1), (W L/T)^2 max(1, EA/T) <= 1e-12 (the sag shortens the chord by
+//!   (W L/T)^2 L/24 against the stretch T L/EA). Chord > L gives the straight bar T (the weight, if
+//!   any, is split equally between the ends); chord <= L with W = 0 carries no tension. A slack line
+//!   with W != 0 is never weightless, however stiff: its tension is proportional to W (the weight is
+//!   compared with the tension, not with EA).
 //! * Near-vertical (l <= 1e-6 |h|): analytic branches with H = 0. For W > 0 the line hangs in two legs
 //!   when |h| <= L (1 + |W| L/(2 EA)): L_B = (L + h/k)/2, k = 1 + |W| L/(2 EA), V = W L_B,
 //!   V_A = -W L_A (V_A < 0: the line pulls A down; MoorPy's slack-vertical branch has the opposite
@@ -119,15 +145,21 @@
 
 use thiserror::Error;
 
-/// |W L / H| below which the series forms are used (models.md 6.4 item 5).
-pub const SERIES_DELTA: f64 = 1e-3;
+/// |W L / H| below which the series forms are used (models.md 6.4 item 5 has 1e-3; module docs).
+pub const SERIES_DELTA: f64 = 1e-4;
 /// l/|h| at or below which the analytic vertical branches are used (models.md 6.5).
 pub const VERTICAL_RATIO: f64 = 1e-6;
 /// Relative convergence tolerance: max(|F1|, |F2|) < 1e-9 max(L, 1 m) (models.md 6.4, 8.4).
 pub const TOLERANCE_REL: f64 = 1e-9;
 /// Maximum Newton iterations per attempt (models.md 6.4).
 pub const MAX_ITERATIONS: u32 = 50;
-/// |W L| <= WEIGHTLESS_REL * EA is treated as a weightless line (models.md 6.5).
+/// Convergence on the tensions: the last Newton step (or its predicted error) below STEP_REL of
+/// the peak tension.
+pub const STEP_REL: f64 = 1e-12;
+/// Round-off floor accepted when the Newton step no longer decreases: FLOOR_REL of the peak tension.
+pub const FLOOR_REL: f64 = 1e-10;
+/// A taut line whose weight changes its tension by less than this fraction, (W L/T)^2 max(1, EA/T),
+/// is solved as the straight bar (models.md 6.5; the sag term of the chord is (W L/T)^2 L/24).
 pub const WEIGHTLESS_REL: f64 = 1e-12;
 
 /// Armijo constant of the backtracking line search.
@@ -210,7 +242,7 @@ pub enum CatenaryError {
 pub enum CatenaryBranch {
     /// Newton on eq. 2 with the direct (cancellation-free) formulas at the solution.
     General,
-    /// Newton on eq. 2 with the series formulas (|W L/H| < 1e-3) at the solution: near-neutral lines.
+    /// Newton on eq. 2 with the series formulas (|W L/H| < 1e-4) at the solution: near-neutral lines.
     Series,
     /// Analytic near-vertical line hanging in two legs (H = 0).
     VerticalSlack,
@@ -294,9 +326,17 @@ struct Line {
 }
 
 impl Line {
+    #[inline(always)]
     fn new(input: &CatenaryInput) -> Self {
         let len = input.length;
         let w = input.weight;
+        // 1/W and L/EA from one division when W != 0
+        let (inv_w, len_ea) = if w != 0.0 {
+            let q = 1.0 / (w * input.ea);
+            (input.ea * q, len * w * q)
+        } else {
+            (0.0, len / input.ea)
+        };
         Line {
             l: input.span,
             h: input.height,
@@ -304,26 +344,21 @@ impl Line {
             w,
             ea: input.ea,
             wl: w * len,
-            len_ea: len / input.ea,
-            inv_w: if w != 0.0 { 1.0 / w } else { 0.0 },
+            len_ea,
+            inv_w,
             c2: -0.5 * w * len * len / input.ea - input.height,
             tol: input.tolerance(),
         }
     }
 }
 
-/// asinh(a) - asinh(b) = ln(p_a/p_b) from y = p_a/p_b - 1 (accurate near 0) and the ratio
-/// p_a/p_b = (n_a d_b)/(d_a n_b) (accurate far from 1). For y > -0.5 this is ln_1p(y) to a few ulps
-/// by Kahan's method (the rounding of 1 + y is divided out); below, 1 + y would cancel, so the
-/// ratio is used.
+/// ln(1 + y) for y >= 0 with one `ln` and no division: w = 1 + y rounds, and the rounding error
+/// c = y - (w - 1) (exact for w < 2) enters as c/w, approximated by c (2 - w) (relative error
+/// (w-1)^2 on a term of one ulp; dropped for w >= 2, where c/w is below half an ulp of ln w).
 #[inline(always)]
-fn ln_ratio(y: f64, na: f64, da: f64, nb: f64, db: f64) -> f64 {
-    if y > -0.5 {
-        let w = 1.0 + y;
-        if w == 1.0 { y } else { w.ln() * (y / (w - 1.0)) }
-    } else {
-        (na * db / (da * nb)).ln()
-    }
+fn ln_1p_pos(y: f64) -> f64 {
+    let w = 1.0 + y;
+    w.ln() + (y - (w - 1.0)) * (2.0 - w).max(0.0)
 }
 
 /// p(u) = u + sqrt(1+u^2) = exp(asinh u) as a ratio n/d without cancellation; `s` = sqrt(1+u^2).
@@ -333,6 +368,12 @@ fn p_ratio(u: f64, s: f64) -> (f64, f64) {
 }
 
 /// Residuals (F1, F2) and the analytic Jacobian at (H, V), H > 0, with `r` = 1/H.
+///
+/// Direct branch: one reciprocal X = 1/(n_a n_b d_a d_b S_a S_b (S_a + S_b)) gives the three
+/// quotients of the cancellation-free forms, and asinh(a) - asinh(b) = +-ln_1p(y) with y >= 0
+/// (y = p_a/p_b - 1 for W > 0, p_b/p_a - 1 for W < 0), so an evaluation costs two `sqrt`, one
+/// `ln` and one division. When that product over- or underflows (|V/H| beyond ~1e60) the
+/// evaluation falls back to [`eval_wide`].
 #[inline(always)]
 fn eval_r(p: &Line, hh: f64, r: f64, v: f64) -> Eval {
     let delta = p.wl * r;
@@ -340,49 +381,90 @@ fn eval_r(p: &Line, hh: f64, r: f64, v: f64) -> Eval {
     let base1 = hh * p.len_ea - p.l;
     let base2 = v * p.len_ea + p.c2;
     if delta.abs() < SERIES_DELTA {
-        let m = (v - 0.5 * p.wl) * r;
-        let m2 = m * m;
-        let sm = (1.0 + m2).sqrt();
-        let is = 1.0 / sm;
-        let is2 = is * is;
-        let is3 = is2 * is;
-        let is5 = is3 * is2;
-        let is7 = is5 * is2;
-        let e = delta * delta * (1.0 / 24.0);
-        Eval {
-            f1: base1 + p.len * (is + e * (2.0 * m2 - 1.0) * is5),
-            f2: base2 + p.len * m * (is - 3.0 * e * is5),
-            j11: p.len_ea + lr * (m2 * is3 + e * (2.0 + m2 * (2.0 * m2 - 11.0)) * is7),
-            j12: -lr * m * (is3 + e * (6.0 * m2 - 9.0) * is7),
-            j22: p.len_ea + lr * (is3 + e * (12.0 * m2 - 3.0) * is7),
-            series: true,
-        }
-    } else {
-        let a = v * r;
-        let b = a - delta;
-        let sa = (1.0 + a * a).sqrt();
-        let sb = (1.0 + b * b).sqrt();
-        let sum = sa + sb;
-        let apb = a + b;
-        let (na, da) = p_ratio(a, sa);
-        let (nb, db) = p_ratio(b, sb);
-        // (p_a + p_b) d_a d_b
-        let nsum = na * db + nb * da;
-        // asinh(a) - asinh(b) = ln(p_a/p_b) = ln_1p((p_a - p_b)/p_b), p_a - p_b = delta (p_a + p_b)/(S_a + S_b)
-        let asinh_diff = ln_ratio(delta * nsum / (da * sum * nb), na, da, nb, db);
-        let sab = sa * sb;
-        let inv3 = 1.0 / (sab * sum);
-        // (a/S_a - b/S_b)/delta = (p_a + p_b)^2 / (2 p_a p_b S_a S_b (S_a + S_b))
-        let d_over_delta = 0.5 * nsum * nsum / (da * db * na * nb * sab * sum);
-        let cat1 = hh * asinh_diff * p.inv_w;
-        Eval {
-            f1: base1 + cat1,
-            f2: base2 + p.len * apb * sab * inv3,
-            j11: p.len_ea + cat1 * r - lr * d_over_delta,
-            j12: -lr * apb * inv3,
-            j22: p.len_ea + lr * d_over_delta,
-            series: false,
-        }
+        return eval_series(p, hh, r, v, delta, lr, base1, base2);
+    }
+    let a = v * r;
+    let b = a - delta;
+    let sa = (1.0 + a * a).sqrt();
+    let sb = (1.0 + b * b).sqrt();
+    let sum = sa + sb;
+    let (na, da) = p_ratio(a, sa);
+    let (nb, db) = p_ratio(b, sb);
+    // (p_a + p_b) d_a d_b
+    let nsum = na * db + nb * da;
+    let sab = sa * sb;
+    let prod = na * nb * da * db;
+    let x = 1.0 / (prod * sab * sum);
+    if !(x > 0.0 && x < f64::INFINITY) {
+        return eval_wide(p, hh, r, v, delta, lr, base1, base2);
+    }
+    // p_a/p_b - 1 = delta (p_a + p_b)/((S_a + S_b) p_b) and p_b/p_a - 1 = -delta (p_a + p_b)/((S_a + S_b) p_a)
+    let asinh_diff = if delta >= 0.0 { ln_1p_pos(delta * nsum * na * db * sab * x) } else { -ln_1p_pos(-delta * nsum * nb * da * sab * x) };
+    // 1/(S_a S_b (S_a + S_b)) and (a/S_a - b/S_b)/delta = (p_a + p_b)^2 / (2 p_a p_b S_a S_b (S_a + S_b))
+    let inv3 = prod * x;
+    let d_over_delta = 0.5 * nsum * nsum * x;
+    let cat1 = hh * asinh_diff * p.inv_w;
+    Eval {
+        f1: base1 + cat1,
+        f2: base2 + p.len * (a + b) * sab * inv3,
+        j11: p.len_ea + cat1 * r - lr * d_over_delta,
+        j12: -lr * (a + b) * inv3,
+        j22: p.len_ea + lr * d_over_delta,
+        series: false,
+    }
+}
+
+/// Series branch of [`eval_r`] (|delta| < 1e-4, module docs).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn eval_series(p: &Line, _hh: f64, r: f64, v: f64, delta: f64, lr: f64, base1: f64, base2: f64) -> Eval {
+    let m = (v - 0.5 * p.wl) * r;
+    let m2 = m * m;
+    let sm = (1.0 + m2).sqrt();
+    let is = 1.0 / sm;
+    let is2 = is * is;
+    let is3 = is2 * is;
+    let is5 = is3 * is2;
+    let is7 = is5 * is2;
+    let e = delta * delta * (1.0 / 24.0);
+    Eval {
+        f1: base1 + p.len * (is + e * (2.0 * m2 - 1.0) * is5),
+        f2: base2 + p.len * m * (is - 3.0 * e * is5),
+        j11: p.len_ea + lr * (m2 * is3 + e * (2.0 + m2 * (2.0 * m2 - 11.0)) * is7),
+        j12: -lr * m * (is3 + e * (6.0 * m2 - 9.0) * is7),
+        j22: p.len_ea + lr * (is3 + e * (12.0 * m2 - 3.0) * is7),
+        series: true,
+    }
+}
+
+/// Direct branch of [`eval_r`] with separate divisions, for |V/H| so large that the product of
+/// [`eval_r`] leaves the range of f64.
+#[cold]
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn eval_wide(p: &Line, hh: f64, r: f64, v: f64, delta: f64, lr: f64, base1: f64, base2: f64) -> Eval {
+    let a = v * r;
+    let b = a - delta;
+    let sa = (1.0 + a * a).sqrt();
+    let sb = (1.0 + b * b).sqrt();
+    let sum = sa + sb;
+    let (na, da) = p_ratio(a, sa);
+    let (nb, db) = p_ratio(b, sb);
+    let pa = na / da;
+    let pb = nb / db;
+    // asinh(a) - asinh(b) = ln(p_a/p_b), via ln_1p of the smaller-over-larger ratio
+    let ratio_m1 = delta * (pa + pb) / sum;
+    let asinh_diff = if delta >= 0.0 { ln_1p_pos(ratio_m1 / pb) } else { -ln_1p_pos(-ratio_m1 / pa) };
+    let inv3 = 1.0 / (sa * sb * sum);
+    let d_over_delta = 0.5 * ((pa + pb) / pa) * ((pa + pb) / pb) * inv3;
+    let cat1 = hh * asinh_diff * p.inv_w;
+    Eval {
+        f1: base1 + cat1,
+        f2: base2 + p.len * (a + b) / sum,
+        j11: p.len_ea + cat1 * r - lr * d_over_delta,
+        j12: -lr * (a + b) * inv3,
+        j22: p.len_ea + lr * d_over_delta,
+        series: false,
     }
 }
 
@@ -392,7 +474,18 @@ fn eval(p: &Line, hh: f64, v: f64) -> Eval {
     eval_r(p, hh, 1.0 / hh, v)
 }
 
-/// INT_0^L T ds at (H, V), H > 0, without cancellation (series form for |delta| < 1e-3).
+/// asinh(a) - asinh(b) without cancellation, b = a - delta, `sa`, `sb` = sqrt(1 + a^2), sqrt(1 + b^2)
+/// (the forms of [`eval_wide`]; used outside the Newton loop).
+fn asinh_difference(a: f64, b: f64, sa: f64, sb: f64, delta: f64) -> f64 {
+    let (na, da) = p_ratio(a, sa);
+    let (nb, db) = p_ratio(b, sb);
+    let pa = na / da;
+    let pb = nb / db;
+    let ratio_m1 = delta * (pa + pb) / (sa + sb);
+    if delta >= 0.0 { ln_1p_pos(ratio_m1 / pb) } else { -ln_1p_pos(-ratio_m1 / pa) }
+}
+
+/// INT_0^L T ds at (H, V), H > 0, without cancellation (series form for |delta| < 1e-4).
 fn integral_tension(p: &Line, hh: f64, v: f64) -> f64 {
     let r = 1.0 / hh;
     let delta = p.wl * r;
@@ -406,9 +499,7 @@ fn integral_tension(p: &Line, hh: f64, v: f64) -> f64 {
         let b = a - delta;
         let sa = (1.0 + a * a).sqrt();
         let sb = (1.0 + b * b).sqrt();
-        let (na, da) = p_ratio(a, sa);
-        let (nb, db) = p_ratio(b, sb);
-        let asinh_diff = ln_ratio(delta * (na * db + nb * da) / (da * (sa + sb) * nb), na, da, nb, db);
+        let asinh_diff = asinh_difference(a, b, sa, sb, delta);
         // a S_a - b S_b without cancellation when a and b have the same sign
         let sdiff = if a * b > 0.0 { delta * (a + b) * (1.0 + a * a + b * b) / (a * sa + b * sb) } else { a * sa - b * sb };
         // INT T ds = H^2 [a S_a - b S_b + asinh a - asinh b] / (2 W)
@@ -457,34 +548,82 @@ fn fmax(e: &Eval) -> f64 {
     e.f1.abs().max(e.f2.abs())
 }
 
-/// Damped Newton from (H, V), H > 0.
+/// Curvature factor C/2 of the Newton error bound |e_new| <= (C/2) |d|^2 (Kantorovich), 1/N:
+/// C = ||J^-1 (J - J_prev)||_inf / |x - x_prev| from the Jacobians at the current and the previous
+/// iterate. Infinite (never accepting) before the first step.
+#[inline(always)]
+fn predicted_error(e: &Eval, last_jac: &[f64; 3], last_move: f64, idet: f64) -> f64 {
+    let (a, b, c) = (e.j11 - last_jac[0], e.j12 - last_jac[1], e.j22 - last_jac[2]);
+    let m1 = (e.j22 * a - e.j12 * b).abs() + (e.j22 * b - e.j12 * c).abs();
+    let m2 = (e.j11 * b - e.j12 * a).abs() + (e.j11 * c - e.j12 * b).abs();
+    let k = 0.5 * m1.max(m2) * idet / last_move;
+    if k.is_nan() { f64::INFINITY } else { k }
+}
+
+/// Damped Newton from (H, V), H > 0 (module docs: convergence on the position residual and on the
+/// tension step).
 #[inline(always)]
 fn newton(p: &Line, mut hh: f64, mut v: f64) -> Attempt {
     let mut e = eval_r(p, hh, 1.0 / hh, v);
     let mut fm = fmax(&e);
     let mut iterations = 0;
+    // size of the last Newton step, N (infinite before the first), the Jacobian before it and the
+    // size of the move it made, max(|dH|, |dV|), N
+    let mut last_step = f64::INFINITY;
+    let mut last_jac = [f64::NAN; 3];
+    let mut last_move = f64::NAN;
     loop {
-        if fm < p.tol {
-            return Attempt { hh, v, iterations, converged: true, residual: fm, series: e.series, jac: [e.j11, e.j12, e.j22] };
-        }
         let det = e.j11 * e.j22 - e.j12 * e.j12;
-        if iterations >= MAX_ITERATIONS || det.is_nan() || det <= 0.0 || !fm.is_finite() {
-            return Attempt { hh, v, iterations, converged: false, residual: fm, series: e.series, jac: [e.j11, e.j12, e.j22] };
+        if !(det > 0.0) || !fm.is_finite() {
+            let converged = fm < p.tol;
+            return Attempt { hh, v, iterations, converged, residual: fm, series: e.series, jac: [e.j11, e.j12, e.j22] };
         }
-        iterations += 1;
-        // Newton step d = (num_h, num_v)/det; H_new = (H det + s num_h)/det, so 1/H_new needs one
-        // division that does not wait for 1/det.
-        let idet = 1.0 / det;
+        // Newton step d = (num_h, num_v)/det; the full step gives H_new = dd/det with dd = H det + num_h,
+        // and one division 1/(det dd) yields both 1/det and 1/H_new.
         let num_h = e.j12 * e.f2 - e.j22 * e.f1;
         let num_v = e.j12 * e.f1 - e.j11 * e.f2;
         let hdet = hh * det;
+        let dd_full = hdet + num_h;
+        let (idet, r_full) = if dd_full > 0.1 * hdet {
+            let q = 1.0 / (det * dd_full);
+            (dd_full * q, det * det * q)
+        } else {
+            (1.0 / det, f64::NAN)
+        };
+        let step = num_h.abs().max(num_v.abs()) * idet;
+        // T_p >= max(T_A, T_B) >= T_p/sqrt(2)
+        let tp = hh + v.abs().max((v - p.wl).abs());
+        if fm < p.tol
+            && (step <= STEP_REL * tp
+                || predicted_error(&e, &last_jac, last_move, idet) * step * step <= STEP_REL * tp
+                || (step > 0.5 * last_step && step <= FLOOR_REL * tp))
+        {
+            // the final correction, not evaluated: its error is second order in `step`
+            let hn = hh + num_h * idet;
+            if hn > 0.0 {
+                hh = hn;
+                v += num_v * idet;
+                iterations += 1;
+            }
+            return Attempt { hh, v, iterations, converged: true, residual: fm, series: e.series, jac: [e.j11, e.j12, e.j22] };
+        }
+        if iterations >= MAX_ITERATIONS {
+            // the position residual is met but the tension step stalls above 1e-10 of the
+            // tension: the round-off floor of f64 for this line (reported as converged)
+            let converged = fm < p.tol;
+            return Attempt { hh, v, iterations, converged, residual: fm, series: e.series, jac: [e.j11, e.j12, e.j22] };
+        }
+        iterations += 1;
         // Keep H_new >= 0.1 H.
         let mut s = if num_h < -0.9 * hdet { -0.9 * hdet / num_h } else { 1.0 };
         let mut phi0 = f64::NAN;
         loop {
-            let dd = hdet + s * num_h;
-            let rt = det / dd;
-            let ht = dd * idet;
+            let (ht, rt) = if s == 1.0 && r_full.is_finite() {
+                (dd_full * idet, r_full)
+            } else {
+                let dd = hdet + s * num_h;
+                (dd * idet, det / dd)
+            };
             let vt = v + s * num_v * idet;
             let et = eval_r(p, ht, rt, vt);
             let fmt = fmax(&et);
@@ -495,6 +634,9 @@ fn newton(p: &Line, mut hh: f64, mut v: f64) -> Attempt {
                 merit_line(p, ht, vt) <= phi0 + ARMIJO_C * s * (e.f1 * num_h + e.f2 * num_v) * idet
             };
             if accept {
+                last_step = step;
+                last_jac = [e.j11, e.j12, e.j22];
+                last_move = (ht - hh).abs().max((vt - v).abs());
                 hh = ht;
                 v = vt;
                 e = et;
@@ -503,27 +645,57 @@ fn newton(p: &Line, mut hh: f64, mut v: f64) -> Attempt {
             }
             s *= 0.5;
             if s < MIN_STEP {
-                return Attempt { hh, v, iterations, converged: false, residual: fm, series: e.series, jac: [e.j11, e.j12, e.j22] };
+                // no descent left: converged if the position residual is met (round-off floor)
+                let converged = fm < p.tol;
+                return Attempt { hh, v, iterations, converged, residual: fm, series: e.series, jac: [e.j11, e.j12, e.j22] };
             }
         }
     }
 }
 
-/// Peyrot & Goulois (1979) seed with the floors of models.md 6.4 (see the module docs).
+/// Cold seed (module docs): the inextensible catenary through the ends for a slack line (capped
+/// by the tension at chord = L near taut), the straight bar with its sag correction for a taut one.
 fn seed(p: &Line) -> (f64, f64) {
     let chord = (p.l * p.l + p.h * p.h).sqrt();
     let aw = p.w.abs();
-    let lambda0 = if p.l < 1e-2 {
-        1e6
-    } else if p.len <= chord {
-        0.2
-    } else {
-        (3.0 * ((p.len * p.len - p.h * p.h) / (p.l * p.l) - 1.0)).sqrt()
+    // tension that brings the chord to L by sag alone: T_c^3 = EA (W_perp L)^2/24, W_perp = |W| l/chord
+    let tc3 = || {
+        let wp = p.wl.abs() * p.l / chord;
+        p.ea * wp * wp * (1.0 / 24.0)
     };
-    let h0 = (aw * p.l / (2.0 * lambda0)).max(p.ea * (chord / p.len - 1.0).max(0.0)).max(1e-6 * (aw * p.len).max(1.0));
-    // V0 - W L/2 = (|W|/2) h coth(lambda) = (h H0/l) lambda coth(lambda)
-    let lambda = aw * p.l / (2.0 * h0);
-    (h0, p.h * h0 / p.l * lambda_coth(lambda) + 0.5 * p.wl)
+    let floor = 1e-6 * (aw * p.len);
+    if p.len <= chord {
+        let t0 = p.ea * (chord / p.len - 1.0);
+        let t3 = tc3();
+        let t = t0 + t3 / (t0 * t0 + t3.cbrt().powi(2));
+        let t = if t.is_finite() && t > 0.0 { t } else { t0.max(floor) };
+        return ((t * p.l / chord).max(floor), t * p.h / chord + 0.5 * p.wl);
+    }
+    // slack: sinh(lambda)/lambda = q = sqrt(L^2 - h^2)/l, lambda = |W| l/(2 H) (inextensible)
+    let sq = (p.len * p.len - p.h * p.h).sqrt();
+    let u = (p.len - chord) * (p.len + chord) / (p.l * (sq + p.l));
+    let q = 1.0 + u;
+    let t = u.ln_1p();
+    let mut lambda = (t * (6.0 + 1.2 * t)).sqrt();
+    if lambda > 0.5 && lambda < 30.0 {
+        // one Newton step on sinh(lambda) - q lambda
+        let ex = lambda.exp();
+        let iex = 1.0 / ex;
+        lambda -= (0.5 * (ex - iex) - q * lambda) / (0.5 * (ex + iex) - q);
+    }
+    if !(lambda > 0.0 && lambda.is_finite()) {
+        return (floor.max(f64::MIN_POSITIVE), 0.5 * p.wl);
+    }
+    let mut h0 = aw * p.l / (2.0 * lambda);
+    if u < 0.1 {
+        // near taut the elastic stretch takes over: T <= T_c
+        let hc = tc3().cbrt() * p.l / chord;
+        h0 = h0.min(hc);
+    }
+    let h0 = h0.max(floor);
+    // V + V_A = |W| h coth(lambda), with lambda from the H0 in use and coth = cosh/sinh
+    let lam = aw * p.l / (2.0 * h0);
+    (h0, 0.5 * p.wl + p.h * h0 / p.l * lambda_coth(lam))
 }
 
 /// lambda coth(lambda) for lambda >= 0, to about 1e-6 relative (a seed only): series below 0.5,
@@ -586,6 +758,25 @@ fn vertical(input: &CatenaryInput) -> (f64, f64, bool) {
     }
 }
 
+/// True when the line is solved as weightless (models.md 6.5): W L = 0 (no tension when slack),
+/// or a taut line whose weight is negligible against its tension T = EA (chord/L - 1):
+/// (W L/T)^2 max(1, EA/T) <= [`WEIGHTLESS_REL`]. The comparison is with the tension, never with EA
+/// alone: a slack line carries a tension proportional to its weight however stiff it is.
+#[inline(always)]
+fn weightless(input: &CatenaryInput) -> bool {
+    let len = input.length;
+    let wl = input.weight * len;
+    if wl == 0.0 {
+        return true;
+    }
+    if input.span * input.span + input.height * input.height <= len * len {
+        return false;
+    }
+    // with t_l = T L = EA (chord - L): (W L)^2 max(T, EA) <= 1e-12 T^3, times L^3
+    let tl = input.ea * (input.chord() - len);
+    tl > 0.0 && wl * wl * (tl * len * len).max(input.ea * len * len * len) <= WEIGHTLESS_REL * tl * tl * tl
+}
+
 /// Solves the elastic catenary.
 ///
 /// `warm` is a previous (H, V) in N; it is used as the seed when H > 0 (otherwise Peyrot-Goulois).
@@ -603,7 +794,7 @@ pub fn solve(input: &CatenaryInput, warm: Option<(f64, f64)>) -> Result<Catenary
         }
     }
     let p = Line::new(input);
-    if p.wl.abs() <= WEIGHTLESS_REL * p.ea {
+    if weightless(input) {
         let (hh, v) = straight_bar(input);
         let taut = input.chord() > input.length;
         let branch = if taut { CatenaryBranch::WeightlessTaut } else { CatenaryBranch::WeightlessSlack };
@@ -668,9 +859,7 @@ fn catenary_parts(hh: f64, va: f64, w: f64, s: f64) -> (f64, f64) {
         let a = b + delta;
         let sa = (1.0 + a * a).sqrt();
         let sb = (1.0 + b * b).sqrt();
-        let (na, da) = p_ratio(a, sa);
-        let (nb, db) = p_ratio(b, sb);
-        let asinh_diff = ln_ratio(delta * (na * db + nb * da) / (da * (sa + sb) * nb), na, da, nb, db);
+        let asinh_diff = asinh_difference(a, b, sa, sb, delta);
         (hh * asinh_diff / w, s * (a + b) / (sa + sb))
     }
 }
@@ -1374,43 +1563,67 @@ mod tests {
         CatenaryInput { span, height, length: i.length * (1.0 + rng.range(-1e-4, 1e-4)), ..*i }
     }
 
-    #[test]
-    fn property_random_cases_converge() {
-        let n = 100_000;
-        let mut rng = Rng(0x5EED_CA7E);
+    /// Newton correction J^-1 F at (H, V) from the independent residual, relative to the peak
+    /// tension: the tension error to first order.
+    fn tension_error(i: &CatenaryInput, s: &CatenarySolution) -> f64 {
+        let f = residual_ref(i, s.horizontal_tension, s.vertical_tension_b);
+        let j = jacobian(i, s.horizontal_tension, s.vertical_tension_b);
+        let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+        let dh = (j[1][1] * f[0] - j[0][1] * f[1]) / det;
+        let dv = (j[0][0] * f[1] - j[1][0] * f[0]) / det;
+        dh.abs().max(dv.abs()) / s.max_tension()
+    }
+
+    /// The property test over `n` cases of `gen_`: cold, warm from a perturbed neighbour's solution
+    /// and from its prediction, all converge with residual below tolerance and tensions within 1e-9
+    /// of the peak (first-order error from the independent residual).
+    fn property(label: &str, gen_: fn(&mut Rng) -> CatenaryInput, n: usize, seed: u64) {
+        let mut rng = Rng(seed);
         let mut stats = [0u64; 5]; // iterations cold, warm, reseeded, series, predicted
-        let mut worst = 0.0_f64;
+        let (mut worst, mut worst_t) = (0.0_f64, 0.0_f64);
+        let mut branches = std::collections::HashMap::new();
         for _ in 0..n {
-            let i = random_case(&mut rng);
+            let i = gen_(&mut rng);
             let s = solve_ok(&i);
             assert!(s.converged && !s.is_fallback(), "fallback for {i:?}: {s:?}");
-            assert!(matches!(s.branch, CatenaryBranch::General | CatenaryBranch::Series), "{i:?}: {s:?}");
+            *branches.entry(s.branch).or_insert(0) += 1;
+            for x in [s.horizontal_tension, s.vertical_tension_b, s.vertical_force_a, s.tension_a, s.tension_b] {
+                assert!(x.is_finite());
+            }
+            assert!(s.horizontal_tension > 0.0, "{i:?}: {s:?}");
             let tol = i.tolerance();
+            let nb = neighbour(&mut rng, &i);
+            if s.branch == CatenaryBranch::WeightlessTaut {
+                // a taut line whose weight is negligible: the straight bar within 1e-12 of T
+                let (hh, v) = straight_bar(&i);
+                assert!(rel(s.horizontal_tension, hh, s.max_tension()) < 1e-15, "{s:?}");
+                assert!(rel(s.vertical_tension_b, v, s.max_tension()) < 1e-15, "{s:?}");
+                continue;
+            }
+            assert!(matches!(s.branch, CatenaryBranch::General | CatenaryBranch::Series), "{i:?}: {s:?}");
             let r = residual_ref(&i, s.horizontal_tension, s.vertical_tension_b);
             let rm = r[0].abs().max(r[1].abs());
             assert!(rm < tol, "residual {r:?} for {i:?}: {s:?}");
             worst = worst.max(rm / tol);
-            for x in [s.horizontal_tension, s.vertical_tension_b, s.vertical_force_a, s.tension_a, s.tension_b] {
-                assert!(x.is_finite());
-            }
-            assert!(s.horizontal_tension > 0.0);
+            let et = tension_error(&i, &s);
+            assert!(et < 1e-9, "tension error {et:e} of the peak for {i:?}: {s:?}");
+            worst_t = worst_t.max(et);
             stats[0] += u64::from(s.iterations);
             stats[2] += u64::from(s.reseeded);
             stats[3] += u64::from(s.branch == CatenaryBranch::Series);
             // warm start from a perturbed neighbour's solution
-            let nb = neighbour(&mut rng, &i);
             let sn = solve_ok(&nb);
             let w = solve(&i, sn.warm_start()).expect("valid");
             assert!(w.converged && !w.is_fallback(), "warm fallback for {i:?}");
             let rw = residual_ref(&i, w.horizontal_tension, w.vertical_tension_b);
             assert!(rw[0].abs().max(rw[1].abs()) < tol, "warm residual {rw:?} for {i:?}");
-            // both solutions satisfy |F| < tol: they may differ by up to |K_B| * 2 tol
-            let k = s.tangent_stiffness().in_plane;
-            let kmax = k.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
-            let allowed = 1e-9 * s.tension_a.max(s.tension_b) + 4.0 * kmax * tol;
+            let ew = tension_error(&i, &w);
+            assert!(ew < 1e-9, "warm tension error {ew:e} for {i:?}: {w:?}");
+            // both are within 1e-9 of the peak tension of the exact solution: so of each other
+            let peak = s.max_tension();
             let dh = (w.horizontal_tension - s.horizontal_tension).abs();
             let dv = (w.vertical_tension_b - s.vertical_tension_b).abs();
-            assert!(dh < allowed && dv < allowed, "warm/cold differ by ({dh}, {dv}) > {allowed} for {i:?}");
+            assert!(dh < 2e-9 * peak && dv < 2e-9 * peak, "warm/cold differ by ({dh}, {dv}) for {i:?}: {s:?} {w:?}");
             stats[1] += u64::from(w.iterations);
             stats[2] += u64::from(w.reseeded);
             // and from the first-order prediction
@@ -1418,15 +1631,44 @@ mod tests {
             assert!(wp.converged && !wp.is_fallback(), "predicted fallback for {i:?}");
             let rp = residual_ref(&i, wp.horizontal_tension, wp.vertical_tension_b);
             assert!(rp[0].abs().max(rp[1].abs()) < tol, "predicted residual {rp:?} for {i:?}");
+            let ep = tension_error(&i, &wp);
+            assert!(ep < 1e-9, "predicted tension error {ep:e} for {i:?}: {wp:?}");
             stats[4] += u64::from(wp.iterations);
         }
         eprintln!(
-            "property: {n} cases, mean iterations cold {:.2}, warm {:.2}, predicted {:.2}, reseeded {}, series {}, worst residual/tol {worst:.2e}",
+            "property {label}: {n} cases, mean iterations cold {:.2}, warm {:.2}, predicted {:.2}, reseeded {}, series {}, worst residual/tol {worst:.2e}, worst tension error/peak {worst_t:.2e}, branches {branches:?}",
             stats[0] as f64 / n as f64,
             stats[1] as f64 / n as f64,
             stats[4] as f64 / n as f64,
             stats[2],
             stats[3]
         );
+    }
+
+    #[test]
+    fn property_random_cases_converge() {
+        property("random", random_case, 100_000, 0x5EED_CA7E);
+    }
+
+    /// EA up to 1e20 N and |W| down to 1e-9 N/m (issue 16).
+    #[test]
+    fn property_extended_cases_converge() {
+        property("extended", crate::towline::random_cases::extended_case, 100_000, 0x5EED_CA7F);
+    }
+
+    /// Stiff lines used to take the weightless-slack branch (TH = 0) once W L <= 1e-12 EA.
+    #[test]
+    fn stiff_slack_line_is_not_weightless() {
+        for ea in [1e16, 1e18, 1e20] {
+            let s = solve_ok(&inp(79.0, -6.6, 80.0, 31.13, ea));
+            assert_eq!(s.branch, CatenaryBranch::General, "EA {ea:e}: {s:?}");
+            assert!(rel(s.horizontal_tension, 5239.137657536909, 5239.0) < 1e-9, "EA {ea:e}: {s:?}");
+        }
+        // a nearly weightless slack line still hangs: its tension scales with W
+        let s = solve_ok(&inp(79.0, -6.6, 80.0, 31.13e-10, 2.265e8));
+        assert!(rel(s.horizontal_tension, 5239.14e-10, 5239.14e-10) < 1e-5, "{s:?}");
+        // a taut line whose weight is negligible against its tension is the straight bar
+        let s = solve_ok(&inp(80.0, 1.0, 80.0, 1e-9, 1e20));
+        assert_eq!(s.branch, CatenaryBranch::WeightlessTaut);
     }
 }

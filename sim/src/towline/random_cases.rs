@@ -1,6 +1,7 @@
 //! Seeded random catenary cases over the domain the solver is specified for (issue ranges of the
 //! property test: L 10–300 m, chord 0.1–1.2 L, h within ±0.5 L and the chord, |W| 5–500 N/m of
-//! either sign, EA 10⁶–10¹⁰ N), shared by the property test, the criterion benchmark and
+//! either sign, EA 10⁶–10¹⁰ N; and the extended domain, EA up to 10²⁰ N and |W| down to 10⁻⁹ N/m),
+//! shared by the property test, the criterion benchmark and
 //! `tugsim bench`, so that all three speak of the same set. The generator is splitmix64
 //! (Steele, Lea & Flood 2014): small, deterministic, and the same on every platform.
 
@@ -43,12 +44,22 @@ pub fn case_from_chord(chord: f64, height: f64, length: f64, weight: f64, ea: f6
 
 /// One random case over the specified domain.
 pub fn property_case(rng: &mut SplitMix64) -> CatenaryInput {
+    ranged_case(rng, (1e6, 1e10), (5.0, 500.0))
+}
+
+/// One random case over the extended domain: the geometry of [`property_case`] with EA 10⁶–10²⁰ N
+/// and |W| 10⁻⁹–500 N/m (both log-uniform, W of either sign): stiff and nearly weightless lines.
+pub fn extended_case(rng: &mut SplitMix64) -> CatenaryInput {
+    ranged_case(rng, (1e6, 1e20), (1e-9, 500.0))
+}
+
+fn ranged_case(rng: &mut SplitMix64, ea: (f64, f64), w: (f64, f64)) -> CatenaryInput {
     let length = rng.range(10.0, 300.0);
     let chord = rng.range(0.1, 1.2) * length;
     let hmax = (0.5 * length).min(chord);
     let height = rng.range(-hmax, hmax);
     let sign = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
-    let weight = sign * rng.log_range(5.0, 500.0);
-    let ea = rng.log_range(1e6, 1e10);
+    let weight = sign * rng.log_range(w.0, w.1);
+    let ea = rng.log_range(ea.0, ea.1);
     case_from_chord(chord, height, length, weight, ea)
 }

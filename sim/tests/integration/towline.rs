@@ -151,3 +151,107 @@ fn towline_faults_apply() {
     assert!(w.towlines()[0].broken && w.line_states()[0].max_tension_n() == 0.0);
     assert!(w.apply_now(Command::Fail { fault: Fault::TowlineBreak { line: "nope".into() } }).is_err());
 }
+
+mod reference {
+    //! The catenary solver against the 50-digit reference of `sim/tests/fixtures/catenary_mp50.csv`
+    //! (written by `scripts/catenary_reference.py` with mpmath from the equations of models.md §6.2).
+
+    use tugsim_sim::towline::catenary::{CatenaryBranch, CatenaryInput, CatenarySolution, solve};
+
+    /// Tension error allowed, relative to the peak tension max(T_A, T_B) of the reference.
+    const TENSION_REL: f64 = 1e-9;
+
+    struct Row {
+        family: String,
+        input: CatenaryInput,
+        /// H, V, V_A, T_A, T_B, N.
+        reference: [f64; 5],
+    }
+
+    fn rows() -> Vec<Row> {
+        let text = include_str!("../fixtures/catenary_mp50.csv");
+        let mut lines = text.lines();
+        assert_eq!(lines.next(), Some("family,span_m,height_m,length_m,weight_n_m,ea_n,th_n,tv_b_n,va_n,t_a_n,t_b_n"));
+        lines
+            .map(|l| {
+                let f: Vec<&str> = l.split(',').collect();
+                assert_eq!(f.len(), 11, "{l}");
+                let x: Vec<f64> = f[1..].iter().map(|s| s.parse::<f64>().expect(s)).collect();
+                Row {
+                    family: f[0].to_string(),
+                    input: CatenaryInput { span: x[0], height: x[1], length: x[2], weight: x[3], ea: x[4] },
+                    reference: [x[5], x[6], x[7], x[8], x[9]],
+                }
+            })
+            .collect()
+    }
+
+    /// max |x - x_ref| over H, V, V_A, T_A, T_B, relative to the reference peak tension.
+    fn error(s: &CatenarySolution, r: &[f64; 5]) -> f64 {
+        let peak = r[3].max(r[4]);
+        let got = [s.horizontal_tension, s.vertical_tension_b, s.vertical_force_a, s.tension_a, s.tension_b];
+        got.iter().zip(r).map(|(g, e)| (g - e).abs() / peak).fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn every_fixture_case_within_1e_9_of_the_peak_tension() {
+        let rows = rows();
+        assert!(rows.len() >= 300, "{} cases", rows.len());
+        let mut worst: std::collections::BTreeMap<(String, &str), f64> = Default::default();
+        let mut checked = 0;
+        for row in rows.iter().filter(|r| r.input.ea.is_finite()) {
+            let i = row.input;
+            let cold = solve(&i, None).expect("valid");
+            // warm starts from a neighbour 1 cm away (previous step) and its first-order prediction
+            let nb = solve(&CatenaryInput { span: i.span + 0.01, height: i.height - 0.005, ..i }, None).expect("valid");
+            let warm = solve(&i, nb.warm_start()).expect("valid");
+            let pred = solve(&i, nb.predict_warm_start(&i)).expect("valid");
+            // The tensions of a line within ~1e-6 of taut are ill-conditioned in f64: the residual F
+            // rounds to eps l, which the stiffness K_B = J^-1 multiplies into the tensions. The
+            // near-taut rows at chord/L - 1 = +-1e-7 are held to that bound instead (4 eps l |K_B|);
+            // every other row to 1e-9 of the peak tension.
+            let peak = row.reference[3].max(row.reference[4]);
+            let k = cold.tangent_stiffness().in_plane;
+            let kmax = k.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
+            let conditioning = 4.0 * f64::EPSILON * i.length * kmax / peak;
+            let ill = row.family == "near_taut" && (i.span.hypot(i.height) / i.length - 1.0).abs() < 2e-7;
+            let allowed = if ill { TENSION_REL.max(conditioning) } else { TENSION_REL };
+            for (mode, s) in [("cold", cold), ("warm", warm), ("predicted", pred)] {
+                assert!(s.converged && !s.is_fallback(), "{} {mode} {i:?}: {s:?}", row.family);
+                let e = error(&s, &row.reference);
+                if e > 1e-10 {
+                    eprintln!(
+                        "{} {mode}: error {e:.2e}, conditioning {conditioning:.2e}, chord/L - 1 = {:.1e}, EA {:e}, W {}",
+                        row.family,
+                        i.span.hypot(i.height) / i.length - 1.0,
+                        i.ea,
+                        i.weight
+                    );
+                }
+                assert!(e < allowed, "{} {mode}: error {e:e} of the peak tension for {i:?}: {s:?} vs {:?}", row.family, row.reference);
+                let w = worst.entry((row.family.clone(), mode)).or_insert(0.0);
+                *w = w.max(e);
+            }
+            checked += 1;
+        }
+        eprintln!("catenary vs 50-digit reference, {checked} cases, worst error / peak tension: {worst:?}");
+    }
+
+    /// Stiff lines (EA 1e16 .. 1e20 N) tend to the inextensible limit, TH = 5239.14 N (issue 16:
+    /// they used to take the weightless-slack branch and return TH = 0).
+    #[test]
+    fn stiff_lines_reach_the_inextensible_limit() {
+        let rows = rows();
+        let limit = rows.iter().find(|r| r.family == "stiff" && r.input.ea.is_infinite()).expect("inextensible row");
+        assert!((limit.reference[0] - 5239.14).abs() < 0.01, "{:?}", limit.reference);
+        for k in 16..=20 {
+            let ea = 10f64.powi(k);
+            let s = solve(&CatenaryInput { ea, ..limit.input }, None).expect("valid");
+            assert!(matches!(s.branch, CatenaryBranch::General), "EA {ea:e}: {s:?}");
+            let e = (s.horizontal_tension - limit.reference[0]).abs() / limit.reference[0];
+            assert!(e < 1e-9, "EA {ea:e}: TH {} vs the inextensible {} (rel {e:e})", s.horizontal_tension, limit.reference[0]);
+            let ev = (s.vertical_tension_b - limit.reference[1]).abs() / limit.reference[0];
+            assert!(ev < 1e-9, "EA {ea:e}: TV {} vs {}", s.vertical_tension_b, limit.reference[1]);
+        }
+    }
+}
