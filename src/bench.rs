@@ -6,7 +6,8 @@
 //!   Rerun telemetry to an `.rrd` file;
 //! * the tanker alone (the full-scale turning test) and one tug step / a 600 s free-running tug;
 //! * catenary solves over a fixed random set, the solve alone (inputs and seeds prepared before the
-//!   timed loop), cold, warm-started from the previous (H, V) and from its first-order prediction,
+//!   timed loop), cold, warm-started from the previous (H, V) and by `solve_next` from the previous
+//!   solution (first-order prediction, curvature from its Jacobian),
 //!   with the Newton iterations per solve;
 //! * one 36-azimuth × 8-rpm escort polar at 10 kn by the direct solver and by time-domain
 //!   marching, and their ratio.
@@ -22,7 +23,7 @@ use tugsim_sim::escort::polar::{PolarSpec, direct_polar};
 use tugsim_sim::escort::rig_from_files;
 use tugsim_sim::run::Run;
 use tugsim_sim::scenario::read_scenario;
-use tugsim_sim::towline::catenary::{CatenaryInput, CatenarySolution, solve};
+use tugsim_sim::towline::catenary::{CatenaryInput, CatenarySolution, solve, solve_next};
 use tugsim_sim::towline::random_cases::{SplitMix64, property_case};
 
 use crate::headless::{TelemetryOptions, run_scenario_quietly};
@@ -76,6 +77,14 @@ fn solve_all(cases: &[CatenaryInput], seeds: &[Option<(f64, f64)>]) {
     }
 }
 
+/// The timed loop of `solve_next` from the previous solutions.
+#[inline(never)]
+fn solve_next_all(cases: &[CatenaryInput], prev: &[CatenarySolution]) {
+    for (c, p) in cases.iter().zip(prev) {
+        let _ = black_box(solve_next(black_box(c), black_box(p)));
+    }
+}
+
 /// Median over passes of the time per solve, s.
 fn time_per_solve(cases: &[CatenaryInput], seeds: &[Option<(f64, f64)>]) -> f64 {
     let mut t: Vec<f64> = (0..21)
@@ -93,18 +102,19 @@ fn catenary_times() -> CatenaryTimes {
     // A fixed pseudo-random set over the solver's specified domain (the property test's).
     let mut rng = SplitMix64(0x9E37_79B9_7F4A_7C15);
     let previous: Vec<CatenaryInput> = (0..20_000).map(|_| property_case(&mut rng)).collect();
-    // Each case is re-solved after a 1 cm move of B, seeded by the previous solution (warm) or by
-    // its first-order prediction (predicted); the seeds are computed before the timing.
+    // Each case is re-solved after a 1 cm move of B: cold, seeded by the previous (H, V) (warm), or
+    // by `solve_next` from the previous solution (predicted: its first-order prediction and the
+    // curvature from its Jacobian, inside the timing); seeds and solutions are prepared before.
     let prev: Vec<_> = previous.iter().map(|c| solve(c, None).ok()).collect();
     let moved: Vec<CatenaryInput> = previous.iter().map(|c| CatenaryInput { span: c.span + 0.01, ..*c }).collect();
     let cold: Vec<Option<(f64, f64)>> = vec![None; moved.len()];
     let warm: Vec<_> = prev.iter().map(|s| s.as_ref().and_then(CatenarySolution::warm_start)).collect();
-    let predicted: Vec<_> = prev.iter().zip(&moved).map(|(s, c)| s.as_ref().and_then(|s| s.predict_warm_start(c))).collect();
+    let previous_solutions: Vec<CatenarySolution> = prev.iter().flatten().copied().collect();
     let mut not_converged = 0;
-    let mut iterations = |seeds: &[Option<(f64, f64)>]| {
+    let mut count = |sols: Vec<Result<CatenarySolution, _>>| {
         let mut n = 0u64;
-        for (c, w) in moved.iter().zip(seeds) {
-            match solve(c, *w) {
+        for s in &sols {
+            match s {
                 Ok(s) => {
                     n += u64::from(s.iterations);
                     not_converged += usize::from(!s.converged);
@@ -112,13 +122,23 @@ fn catenary_times() -> CatenaryTimes {
                 Err(_) => not_converged += 1,
             }
         }
-        n as f64 / moved.len() as f64
+        n as f64 / sols.len() as f64
     };
-    let (cold_iterations, warm_iterations, predicted_iterations) = (iterations(&cold), iterations(&warm), iterations(&predicted));
+    let cold_iterations = count(moved.iter().zip(&cold).map(|(c, w)| solve(c, *w)).collect());
+    let warm_iterations = count(moved.iter().zip(&warm).map(|(c, w)| solve(c, *w)).collect());
+    let predicted_iterations = count(moved.iter().zip(&previous_solutions).map(|(c, p)| solve_next(c, p)).collect());
+    let mut predicted_t: Vec<f64> = (0..21)
+        .map(|_| {
+            let t0 = Instant::now();
+            solve_next_all(&moved, &previous_solutions);
+            t0.elapsed().as_secs_f64() / moved.len() as f64
+        })
+        .collect();
+    predicted_t.sort_by(f64::total_cmp);
     CatenaryTimes {
         cold_ns: time_per_solve(&moved, &cold) * 1e9,
         warm_ns: time_per_solve(&moved, &warm) * 1e9,
-        predicted_ns: time_per_solve(&moved, &predicted) * 1e9,
+        predicted_ns: predicted_t[predicted_t.len() / 2] * 1e9,
         cold_iterations,
         warm_iterations,
         predicted_iterations,

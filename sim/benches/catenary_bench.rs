@@ -1,8 +1,10 @@
 //! Elastic catenary solver timing (models.md 6.4): time per solve, cold (Peyrot-Goulois seed),
 //! warm-started from the previous time step's (H, V) (a neighbour perturbed by up to 0.02 m in
-//! span, height and length), and warm-started from the first-order prediction of
-//! `CatenarySolution::predict_warm_start`, over two fixed seeded sets. The seeds are prepared before
-//! the timed loop, which holds the solves alone (each result consumed by `black_box`, not stored):
+//! span, height and length), and `predicted`: `solve_next` from the previous step's solution (its
+//! first-order prediction, and the curvature from its Jacobian for the convergence test; both
+//! inside the timing), over two fixed seeded sets. Seeds and previous solutions are prepared
+//! before the timed loop, which holds the solves alone (each result consumed by `black_box`, not
+//! stored):
 //!
 //! * `random`: the property-test ranges (L 10-300 m, chord 0.1-1.2 L, h within +-0.5 L and |h| <= chord,
 //!   |W| 5-500 N/m log-uniform with random sign, EA 1e6-1e10 N log-uniform);
@@ -19,7 +21,7 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use tugsim_sim::towline::catenary::{CatenaryInput, CatenarySolution, jacobian, residual, solve};
+use tugsim_sim::towline::catenary::{CatenaryInput, CatenarySolution, jacobian, residual, solve, solve_next};
 use tugsim_sim::towline::random_cases::{SplitMix64 as Rng, case_from_chord, extended_case, property_case};
 
 /// Cases per set.
@@ -62,57 +64,58 @@ fn previous_solutions(cases: &[CatenaryInput], seed: u64) -> Vec<Option<Catenary
         .collect()
 }
 
-/// How a solve is seeded.
-#[derive(Clone, Copy)]
-enum Mode {
-    /// Peyrot-Goulois seed.
-    Cold,
-    /// The previous step's (H, V).
-    Warm,
-    /// The previous step's (H, V) plus the first-order prediction (prepared before the timing).
-    Predicted,
+/// What the timed loop is given, prepared before it: the seeds of `solve` (cold: none; warm: the
+/// previous step's (H, V)), or the previous step's solutions for `solve_next` (first-order
+/// prediction and curvature from its Jacobian, inside the timing).
+enum Prepared {
+    Seeds(Vec<Option<(f64, f64)>>),
+    Next(Vec<CatenarySolution>),
 }
 
-/// The seeds of one mode, prepared before any timing.
-fn seeds(cases: &[CatenaryInput], prev: &[Option<CatenarySolution>], mode: Mode) -> Vec<Option<(f64, f64)>> {
-    cases
-        .iter()
-        .zip(prev)
-        .map(|(c, p)| match mode {
-            Mode::Cold => None,
-            Mode::Warm => p.as_ref().and_then(CatenarySolution::warm_start),
-            Mode::Predicted => p.as_ref().and_then(|p| p.predict_warm_start(c)),
-        })
-        .collect()
+fn prepare(prev: &[Option<CatenarySolution>], mode: &str) -> Prepared {
+    match mode {
+        "cold" => Prepared::Seeds(vec![None; prev.len()]),
+        "warm" => Prepared::Seeds(prev.iter().map(|p| p.as_ref().and_then(CatenarySolution::warm_start)).collect()),
+        _ => Prepared::Next(prev.iter().map(|p| p.expect("previous solution")).collect()),
+    }
 }
 
 /// The timed loop: the solves alone, each result consumed by `black_box` and dropped.
 #[inline(never)]
-fn solve_all(cases: &[CatenaryInput], seeds: &[Option<(f64, f64)>]) {
-    for (c, w) in cases.iter().zip(seeds) {
-        let _ = black_box(solve(black_box(c), black_box(*w)));
+fn solve_all(cases: &[CatenaryInput], prepared: &Prepared) {
+    match prepared {
+        Prepared::Seeds(seeds) => {
+            for (c, w) in cases.iter().zip(seeds) {
+                let _ = black_box(solve(black_box(c), black_box(*w)));
+            }
+        }
+        Prepared::Next(prev) => {
+            for (c, p) in cases.iter().zip(prev) {
+                let _ = black_box(solve_next(black_box(c), black_box(p)));
+            }
+        }
+    }
+}
+
+/// The same solves, kept: for the iteration counts (untimed).
+fn solutions(cases: &[CatenaryInput], prepared: &Prepared) -> Vec<Option<CatenarySolution>> {
+    match prepared {
+        Prepared::Seeds(seeds) => cases.iter().zip(seeds).map(|(c, w)| solve(c, *w).ok()).collect(),
+        Prepared::Next(prev) => cases.iter().zip(prev).map(|(c, p)| solve_next(c, p).ok()).collect(),
     }
 }
 
 /// Median and minimum over passes of the time per solve (ns), mean iterations per solve and the
 /// number of solves not converged (counted in a separate, untimed pass).
-fn median_ns(cases: &[CatenaryInput], seeds: &[Option<(f64, f64)>]) -> (f64, f64, f64, usize) {
-    let mut iterations = 0u64;
-    let mut failures = 0usize;
-    for (c, w) in cases.iter().zip(seeds) {
-        match solve(c, *w) {
-            Ok(s) => {
-                iterations += u64::from(s.iterations);
-                failures += usize::from(!s.converged);
-            }
-            Err(_) => failures += 1,
-        }
-    }
+fn median_ns(cases: &[CatenaryInput], prepared: &Prepared) -> (f64, f64, f64, usize) {
+    let sols = solutions(cases, prepared);
+    let iterations: u64 = sols.iter().flatten().map(|s| u64::from(s.iterations)).sum();
+    let failures = sols.iter().filter(|s| !s.is_some_and(|s| s.converged)).count();
     let passes = 301;
     let mut per_solve: Vec<f64> = (0..passes)
         .map(|_| {
             let t0 = Instant::now();
-            solve_all(cases, seeds);
+            solve_all(cases, prepared);
             t0.elapsed().as_secs_f64() * 1e9 / cases.len() as f64
         })
         .collect();
@@ -155,20 +158,19 @@ fn property_million() {
 fn bench(c: &mut Criterion) {
     property_million();
     let sets = [("random", random_set(0x5EED_0001)), ("escort", escort_set(0x5EED_0002))];
-    let modes = [("cold", Mode::Cold), ("warm", Mode::Warm), ("predicted", Mode::Predicted)];
     for (name, cases) in &sets {
         let prev = previous_solutions(cases, 0x5EED_0003);
-        let all: Vec<_> = modes.iter().map(|&(m, mode)| (m, seeds(cases, &prev, mode))).collect();
-        for (mode_name, seeds) in &all {
-            let (median, min, iterations, failures) = median_ns(cases, seeds);
+        let all: Vec<_> = ["cold", "warm", "predicted"].into_iter().map(|m| (m, prepare(&prev, m))).collect();
+        for (mode_name, prepared) in &all {
+            let (median, min, iterations, failures) = median_ns(cases, prepared);
             println!(
                 "catenary {name:>6} {mode_name:>9}: median {median:6.1} ns/solve (min {min:6.1}), {iterations:.2} iterations/solve, {failures} not converged"
             );
         }
         let mut group = c.benchmark_group(format!("catenary_{name}"));
         group.throughput(Throughput::Elements(cases.len() as u64));
-        for (mode_name, seeds) in &all {
-            group.bench_function(*mode_name, |b| b.iter(|| solve_all(cases, seeds)));
+        for (mode_name, prepared) in &all {
+            group.bench_function(*mode_name, |b| b.iter(|| solve_all(cases, prepared)));
         }
         group.finish();
     }

@@ -47,9 +47,8 @@
 //!
 //! y, y' >= 0, so ln_1p needs no second form; it is ln(1 + y) plus the rounding error of 1 + y
 //! (Kahan's correction, with 1/(1+y) replaced by 2 - (1+y), exact to the last bit that matters).
-//! With p_a = n_a/d_a, p_b = n_b/d_b, the three quotients share one reciprocal
-//! X = 1/(n_a n_b d_a d_b S_a S_b (S_a + S_b)): an evaluation costs two sqrt, one ln and one
-//! division (separate divisions when |V/H| > ~1e60 puts the product out of range).
+//! With p_a = n_a/d_a, p_b = n_b/d_b (one of each pair is 1) an evaluation costs two sqrt, one ln
+//! and three independent divisions.
 //!
 //! For |delta| < 1e-4 (W = 0 and very taut near-neutral lines) the series branch of
 //! models.md 6.4 item 5 is used, with m = (a+b)/2 and S_m = sqrt(1+m^2). The residuals and the
@@ -92,16 +91,21 @@
 //!   step is scaled so that H_new >= 0.1 H and halved (down to s = 1e-8) until max|F| decreases or
 //!   Armijo holds on Phi: Phi(x + s d) <= Phi(x) + 1e-4 s F.d.
 //! * Converged when both
-//!   * the position residual max(|F1|, |F2|) < 1e-9 max(L, 1 m) (models.md 6.4), and
-//!   * the tensions: with T_p = H + max(|V|, |V_A|) (>= the peak tension) and |d| the size of the
-//!     Newton step from the current iterate, |d| <= 1e-12 T_p; or, after a full step of size
-//!     |d_prev| >= 2|d| (the quadratic regime), the predicted error of the step, |d|^3/|d_prev|^2,
-//!     <= 1e-12 T_p; or, once |d| no longer halves (the round-off floor), |d| <= 1e-10 T_p.
+//!   * the tensions: with T_p = H + max(|V|, |V_A|) (>= the peak tension) and |d| the size
+//!     max(|dH|, |dV|) of the Newton step from the current iterate x, |d| <= 1e-12 T_p; or the
+//!     Kantorovich bound of the error left after the step, k_t |d|^2 <= 1e-12 T_p, with the
+//!     curvature from the Jacobians at x and at the previous iterate x_prev,
+//!     k_t = ||J^-1 (J - J_prev)||_inf / (2 |x - x_prev|); or, once |d| no longer halves (the
+//!     round-off floor), |d| <= 1e-10 T_p; and
+//!   * the position residual max(|F1|, |F2|) < 1e-9 max(L, 1 m) (models.md 6.4) at x, or after the
+//!     step by the same bound, k_f |d|^2 with k_f = ||J - J_prev||_inf / (2 |x - x_prev|).
 //!
 //!   The position residual alone does not bound the tensions of stiff, nearly taut lines (their
 //!   stiffness K_B = J^-1 reaches EA/L); the step does. The last step is then applied without a
 //!   new evaluation (its error is second order in |d|): `residual` is that of the last evaluated
-//!   iterate. At most 50 iterations; an attempt that meets the position residual but not the
+//!   iterate, or the bound after the step when smaller. [`solve_next`] starts from the prediction
+//!   with J_prev the Jacobian kept with the previous solution, so a well-predicted step is accepted
+//!   after one evaluation. At most 50 iterations; an attempt that meets the position residual but not the
 //!   tension test within them (or whose line search stalls there) is converged at the round-off
 //!   floor. On failure the solve
 //!   is re-seeded once (with the cold seed after a warm start, otherwise with ten times its
@@ -279,7 +283,8 @@ pub struct CatenarySolution {
     pub reseeded: bool,
     /// Branch that produced the result.
     pub branch: CatenaryBranch,
-    /// Final residual max(|F1|, |F2|), m (0 for the analytic branches).
+    /// Final residual max(|F1|, |F2|), m: at the last evaluated iterate, or its bound after the final
+    /// (unevaluated) Newton correction when smaller (module docs); 0 for the analytic branches.
     pub residual: f64,
     /// Jacobian (dF1/dH, dF1/dV, dF2/dV) at the solution, m/N (Newton branches; zero otherwise).
     jacobian: [f64; 3],
@@ -369,11 +374,10 @@ fn p_ratio(u: f64, s: f64) -> (f64, f64) {
 
 /// Residuals (F1, F2) and the analytic Jacobian at (H, V), H > 0, with `r` = 1/H.
 ///
-/// Direct branch: one reciprocal X = 1/(n_a n_b d_a d_b S_a S_b (S_a + S_b)) gives the three
-/// quotients of the cancellation-free forms, and asinh(a) - asinh(b) = +-ln_1p(y) with y >= 0
-/// (y = p_a/p_b - 1 for W > 0, p_b/p_a - 1 for W < 0), so an evaluation costs two `sqrt`, one
-/// `ln` and one division. When that product over- or underflows (|V/H| beyond ~1e60) the
-/// evaluation falls back to [`eval_wide`].
+/// Direct branch: asinh(a) - asinh(b) = +-ln_1p(y) with y >= 0 (y = p_a/p_b - 1 for W > 0,
+/// p_b/p_a - 1 for W < 0), so an evaluation costs two `sqrt`, one `ln` and three independent
+/// divisions. When the product in a/S_a - b/S_b overflows (|V/H| beyond ~1e60) the evaluation
+/// falls back to [`eval_wide`].
 #[inline(always)]
 fn eval_r(p: &Line, hh: f64, r: f64, v: f64) -> Eval {
     let delta = p.wl * r;
@@ -393,16 +397,14 @@ fn eval_r(p: &Line, hh: f64, r: f64, v: f64) -> Eval {
     // (p_a + p_b) d_a d_b
     let nsum = na * db + nb * da;
     let sab = sa * sb;
-    let prod = na * nb * da * db;
-    let x = 1.0 / (prod * sab * sum);
-    if !(x > 0.0 && x < f64::INFINITY) {
+    // three independent divisions (they overlap; only y is on the path to the residual)
+    let inv3 = 1.0 / (sab * sum);
+    let d_over_delta = 0.5 * nsum * nsum / (da * db * na * nb * sab * sum);
+    // p_a/p_b - 1 = delta (p_a + p_b)/((S_a + S_b) p_b) and p_b/p_a - 1 = -delta (p_a + p_b)/((S_a + S_b) p_a)
+    let asinh_diff = if delta >= 0.0 { ln_1p_pos(delta * nsum / (da * sum * nb)) } else { -ln_1p_pos(-delta * nsum / (db * sum * na)) };
+    if !d_over_delta.is_finite() {
         return eval_wide(p, hh, r, v, delta, lr, base1, base2);
     }
-    // p_a/p_b - 1 = delta (p_a + p_b)/((S_a + S_b) p_b) and p_b/p_a - 1 = -delta (p_a + p_b)/((S_a + S_b) p_a)
-    let asinh_diff = if delta >= 0.0 { ln_1p_pos(delta * nsum * na * db * sab * x) } else { -ln_1p_pos(-delta * nsum * nb * da * sab * x) };
-    // 1/(S_a S_b (S_a + S_b)) and (a/S_a - b/S_b)/delta = (p_a + p_b)^2 / (2 p_a p_b S_a S_b (S_a + S_b))
-    let inv3 = prod * x;
-    let d_over_delta = 0.5 * nsum * nsum * x;
     let cat1 = hh * asinh_diff * p.inv_w;
     Eval {
         f1: base1 + cat1,
@@ -548,30 +550,39 @@ fn fmax(e: &Eval) -> f64 {
     e.f1.abs().max(e.f2.abs())
 }
 
-/// Curvature factor C/2 of the Newton error bound |e_new| <= (C/2) |d|^2 (Kantorovich), 1/N:
-/// C = ||J^-1 (J - J_prev)||_inf / |x - x_prev| from the Jacobians at the current and the previous
-/// iterate. Infinite (never accepting) before the first step.
+/// Curvature factors of the Newton step d from the current iterate (Kantorovich): the error after
+/// the step, |e| <= k_t |d|^2 (N), and the residual after it, |F| <= k_f |d|^2 (m), with
+/// k_t = ||J^-1 (J - J_prev)||_inf / (2 |x - x_prev|), k_f = ||J - J_prev||_inf / (2 |x - x_prev|)
+/// from the Jacobians at the current and the previous iterate. Infinite (never accepting) before
+/// the first step.
 #[inline(always)]
-fn predicted_error(e: &Eval, last_jac: &[f64; 3], last_move: f64, idet: f64) -> f64 {
+fn curvature(e: &Eval, last_jac: &[f64; 3], last_move: f64, idet: f64) -> (f64, f64) {
     let (a, b, c) = (e.j11 - last_jac[0], e.j12 - last_jac[1], e.j22 - last_jac[2]);
     let m1 = (e.j22 * a - e.j12 * b).abs() + (e.j22 * b - e.j12 * c).abs();
     let m2 = (e.j11 * b - e.j12 * a).abs() + (e.j11 * c - e.j12 * b).abs();
-    let k = 0.5 * m1.max(m2) * idet / last_move;
-    if k.is_nan() { f64::INFINITY } else { k }
+    let half = 0.5 / last_move;
+    let kt = m1.max(m2) * idet * half;
+    let kf = (a.abs() + b.abs()).max(b.abs() + c.abs()) * half;
+    if kt.is_nan() || kf.is_nan() { (f64::INFINITY, f64::INFINITY) } else { (kt, kf) }
 }
 
 /// Damped Newton from (H, V), H > 0 (module docs: convergence on the position residual and on the
 /// tension step).
 #[inline(always)]
-fn newton(p: &Line, mut hh: f64, mut v: f64) -> Attempt {
+fn newton(p: &Line, hh: f64, v: f64) -> Attempt {
+    newton_from(p, hh, v, [f64::NAN; 3], f64::NAN)
+}
+
+/// [`newton`] with the Jacobian `last_jac` at a previous point `last_move` (max(|dH|, |dV|), N)
+/// away from (H, V), for the curvature estimate of the first tension test (NaN: none).
+#[inline(always)]
+fn newton_from(p: &Line, mut hh: f64, mut v: f64, mut last_jac: [f64; 3], mut last_move: f64) -> Attempt {
     let mut e = eval_r(p, hh, 1.0 / hh, v);
     let mut fm = fmax(&e);
     let mut iterations = 0;
-    // size of the last Newton step, N (infinite before the first), the Jacobian before it and the
-    // size of the move it made, max(|dH|, |dV|), N
+    // size of the last Newton step, N (infinite before the first); `last_jac` is the Jacobian
+    // before the last move, `last_move` its size
     let mut last_step = f64::INFINITY;
-    let mut last_jac = [f64::NAN; 3];
-    let mut last_move = f64::NAN;
     loop {
         let det = e.j11 * e.j22 - e.j12 * e.j12;
         if !(det > 0.0) || !fm.is_finite() {
@@ -593,19 +604,22 @@ fn newton(p: &Line, mut hh: f64, mut v: f64) -> Attempt {
         let step = num_h.abs().max(num_v.abs()) * idet;
         // T_p >= max(T_A, T_B) >= T_p/sqrt(2)
         let tp = hh + v.abs().max((v - p.wl).abs());
-        if fm < p.tol
-            && (step <= STEP_REL * tp
-                || predicted_error(&e, &last_jac, last_move, idet) * step * step <= STEP_REL * tp
-                || (step > 0.5 * last_step && step <= FLOOR_REL * tp))
-        {
+        let (kt, kf) = curvature(&e, &last_jac, last_move, idet);
+        let (t_after, f_after) = (kt * step * step, kf * step * step);
+        let tension_ok = step <= STEP_REL * tp || t_after <= STEP_REL * tp || (step > 0.5 * last_step && step <= FLOOR_REL * tp);
+        let hn = hh + num_h * idet;
+        if tension_ok && hn > 0.0 && (fm < p.tol || (f_after < p.tol && t_after <= STEP_REL * tp)) {
             // the final correction, not evaluated: its error is second order in `step`
-            let hn = hh + num_h * idet;
-            if hn > 0.0 {
-                hh = hn;
-                v += num_v * idet;
-                iterations += 1;
-            }
-            return Attempt { hh, v, iterations, converged: true, residual: fm, series: e.series, jac: [e.j11, e.j12, e.j22] };
+            let residual = fm.min(f_after);
+            return Attempt {
+                hh: hn,
+                v: v + num_v * idet,
+                iterations: iterations + 1,
+                converged: true,
+                residual,
+                series: e.series,
+                jac: [e.j11, e.j12, e.j22],
+            };
         }
         if iterations >= MAX_ITERATIONS {
             // the position residual is met but the tension step stalls above 1e-10 of the
@@ -675,7 +689,7 @@ fn seed(p: &Line) -> (f64, f64) {
     let sq = (p.len * p.len - p.h * p.h).sqrt();
     let u = (p.len - chord) * (p.len + chord) / (p.l * (sq + p.l));
     let q = 1.0 + u;
-    let t = u.ln_1p();
+    let t = ln_1p_pos(u);
     let mut lambda = (t * (6.0 + 1.2 * t)).sqrt();
     if lambda > 0.5 && lambda < 30.0 {
         // one Newton step on sinh(lambda) - q lambda
@@ -686,16 +700,23 @@ fn seed(p: &Line) -> (f64, f64) {
     if !(lambda > 0.0 && lambda.is_finite()) {
         return (floor.max(f64::MIN_POSITIVE), 0.5 * p.wl);
     }
-    let mut h0 = aw * p.l / (2.0 * lambda);
+    let h0 = aw * p.l / (2.0 * lambda);
     if u < 0.1 {
         // near taut the elastic stretch takes over: T <= T_c
         let hc = tc3().cbrt() * p.l / chord;
-        h0 = h0.min(hc);
+        if hc < h0 || h0 < floor {
+            let h0 = hc.min(h0).max(floor);
+            let lam = aw * p.l / (2.0 * h0);
+            return (h0, 0.5 * p.wl + p.h * h0 / p.l * lambda_coth(lam));
+        }
+    } else if h0 < floor {
+        let lam = aw * p.l / (2.0 * floor);
+        return (floor, 0.5 * p.wl + p.h * floor / p.l * lambda_coth(lam));
     }
-    let h0 = h0.max(floor);
-    // V + V_A = |W| h coth(lambda), with lambda from the H0 in use and coth = cosh/sinh
-    let lam = aw * p.l / (2.0 * h0);
-    (h0, 0.5 * p.wl + p.h * h0 / p.l * lambda_coth(lam))
+    // V + V_A = |W| h coth(lambda); at the root sinh(lambda) = q lambda, so
+    // (h H0/l) lambda coth(lambda) = h (|W|/2) sqrt(1 + (q lambda)^2)/(q lambda)
+    let ql = q * lambda;
+    (h0, 0.5 * p.wl + 0.5 * aw * p.h * (1.0 + ql * ql).sqrt() / ql)
 }
 
 /// lambda coth(lambda) for lambda >= 0, to about 1e-6 relative (a seed only): series below 0.5,
@@ -830,6 +851,38 @@ pub fn solve(input: &CatenaryInput, warm: Option<(f64, f64)>) -> Result<Catenary
     sol.reseeded = true;
     sol.residual = best;
     Ok(sol)
+}
+
+/// Solves the elastic catenary for `input` starting from a `previous` solution of the same line
+/// (the previous time step): the seed is [`CatenarySolution::predict_warm_start`], and the
+/// Jacobian kept with `previous` gives the curvature for the tension test at the first iterate
+/// (module docs), so a well-predicted solve takes one evaluation. Falls back to
+/// [`solve`] with the previous (H, V) (or cold) when W or EA changed or `previous` is not a Newton
+/// solution. Same errors and guarantees as [`solve`].
+#[inline]
+pub fn solve_next(input: &CatenaryInput, previous: &CatenarySolution) -> Result<CatenarySolution, CatenaryError> {
+    let same_line = input.weight == previous.input.weight && input.ea == previous.input.ea;
+    let newton_prev = matches!(previous.branch, CatenaryBranch::General | CatenaryBranch::Series);
+    if !(same_line && newton_prev) || input.validate().is_err() || weightless(input) || input.span <= VERTICAL_RATIO * input.height.abs() {
+        return solve(input, previous.warm_start());
+    }
+    let Some((h0, v0)) = previous.predict_warm_start(input) else {
+        return solve(input, None);
+    };
+    if !(h0 > 0.0 && h0.is_finite() && v0.is_finite()) {
+        return solve(input, previous.warm_start());
+    }
+    let p = Line::new(input);
+    let moved = (h0 - previous.horizontal_tension).abs().max((v0 - previous.vertical_tension_b).abs());
+    let first = newton_from(&p, h0, v0, previous.jacobian, moved);
+    if first.converged {
+        return Ok(finish(input, &first, false));
+    }
+    solve(input, None).map(|mut s| {
+        s.iterations += first.iterations;
+        s.reseeded = true;
+        s
+    })
 }
 
 fn finish(input: &CatenaryInput, a: &Attempt, reseeded: bool) -> CatenarySolution {
@@ -1579,7 +1632,7 @@ mod tests {
     /// of the peak (first-order error from the independent residual).
     fn property(label: &str, gen_: fn(&mut Rng) -> CatenaryInput, n: usize, seed: u64) {
         let mut rng = Rng(seed);
-        let mut stats = [0u64; 5]; // iterations cold, warm, reseeded, series, predicted
+        let mut stats = [0u64; 6]; // iterations cold, warm, reseeded, series, predicted, next
         let (mut worst, mut worst_t) = (0.0_f64, 0.0_f64);
         let mut branches = std::collections::HashMap::new();
         for _ in 0..n {
@@ -1634,12 +1687,21 @@ mod tests {
             let ep = tension_error(&i, &wp);
             assert!(ep < 1e-9, "predicted tension error {ep:e} for {i:?}: {wp:?}");
             stats[4] += u64::from(wp.iterations);
+            // and by solve_next from the neighbour's solution
+            let wn = solve_next(&i, &sn).expect("valid");
+            assert!(wn.converged && !wn.is_fallback(), "next fallback for {i:?}");
+            let rn = residual_ref(&i, wn.horizontal_tension, wn.vertical_tension_b);
+            assert!(rn[0].abs().max(rn[1].abs()) < tol, "next residual {rn:?} for {i:?}");
+            let en = tension_error(&i, &wn);
+            assert!(en < 1e-9, "next tension error {en:e} for {i:?}: {wn:?}");
+            stats[5] += u64::from(wn.iterations);
         }
         eprintln!(
-            "property {label}: {n} cases, mean iterations cold {:.2}, warm {:.2}, predicted {:.2}, reseeded {}, series {}, worst residual/tol {worst:.2e}, worst tension error/peak {worst_t:.2e}, branches {branches:?}",
+            "property {label}: {n} cases, mean iterations cold {:.2}, warm {:.2}, predicted {:.2}, next {:.2}, reseeded {}, series {}, worst residual/tol {worst:.2e}, worst tension error/peak {worst_t:.2e}, branches {branches:?}",
             stats[0] as f64 / n as f64,
             stats[1] as f64 / n as f64,
             stats[4] as f64 / n as f64,
+            stats[5] as f64 / n as f64,
             stats[2],
             stats[3]
         );

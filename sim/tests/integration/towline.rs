@@ -156,7 +156,7 @@ mod reference {
     //! The catenary solver against the 50-digit reference of `sim/tests/fixtures/catenary_mp50.csv`
     //! (written by `scripts/catenary_reference.py` with mpmath from the equations of models.md §6.2).
 
-    use tugsim_sim::towline::catenary::{CatenaryBranch, CatenaryInput, CatenarySolution, solve};
+    use tugsim_sim::towline::catenary::{CatenaryBranch, CatenaryInput, CatenarySolution, solve, solve_next};
 
     /// Tension error allowed, relative to the peak tension max(T_A, T_B) of the reference.
     const TENSION_REL: f64 = 1e-9;
@@ -202,10 +202,12 @@ mod reference {
         for row in rows.iter().filter(|r| r.input.ea.is_finite()) {
             let i = row.input;
             let cold = solve(&i, None).expect("valid");
-            // warm starts from a neighbour 1 cm away (previous step) and its first-order prediction
+            // warm starts from a neighbour 1 cm away (previous step), its first-order prediction, and
+            // `solve_next` from it
             let nb = solve(&CatenaryInput { span: i.span + 0.01, height: i.height - 0.005, ..i }, None).expect("valid");
             let warm = solve(&i, nb.warm_start()).expect("valid");
             let pred = solve(&i, nb.predict_warm_start(&i)).expect("valid");
+            let next = solve_next(&i, &nb).expect("valid");
             // The tensions of a line within ~1e-6 of taut are ill-conditioned in f64: the residual F
             // rounds to eps l, which the stiffness K_B = J^-1 multiplies into the tensions. The
             // near-taut rows at chord/L - 1 = +-1e-7 are held to that bound instead (4 eps l |K_B|);
@@ -216,7 +218,7 @@ mod reference {
             let conditioning = 4.0 * f64::EPSILON * i.length * kmax / peak;
             let ill = row.family == "near_taut" && (i.span.hypot(i.height) / i.length - 1.0).abs() < 2e-7;
             let allowed = if ill { TENSION_REL.max(conditioning) } else { TENSION_REL };
-            for (mode, s) in [("cold", cold), ("warm", warm), ("predicted", pred)] {
+            for (mode, s) in [("cold", cold), ("warm", warm), ("predicted", pred), ("next", next)] {
                 assert!(s.converged && !s.is_fallback(), "{} {mode} {i:?}: {s:?}", row.family);
                 let e = error(&s, &row.reference);
                 if e > 1e-10 {
