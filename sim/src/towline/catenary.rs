@@ -198,7 +198,20 @@ impl CatenaryInput {
     }
 
     /// Checks the domain: all finite, l >= 0, L > 0, EA > 0.
+    #[inline]
     pub fn validate(&self) -> Result<(), CatenaryError> {
+        // fast path: straight-line checks, the details only on failure
+        let finite =
+            self.span.is_finite() && self.height.is_finite() && self.length.is_finite() && self.weight.is_finite() && self.ea.is_finite();
+        if finite && self.span >= 0.0 && self.length > 0.0 && self.ea > 0.0 {
+            return Ok(());
+        }
+        self.domain_error()
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn domain_error(&self) -> Result<(), CatenaryError> {
         let fields = [("span", self.span), ("height", self.height), ("length", self.length), ("weight", self.weight), ("ea", self.ea)];
         for (field, value) in fields {
             if !value.is_finite() {
@@ -585,7 +598,7 @@ fn newton_from(p: &Line, mut hh: f64, mut v: f64, mut last_jac: [f64; 3], mut la
     let mut last_step = f64::INFINITY;
     loop {
         let det = e.j11 * e.j22 - e.j12 * e.j12;
-        if !(det > 0.0) || !fm.is_finite() {
+        if det.is_nan() || det <= 0.0 || !fm.is_finite() {
             let converged = fm < p.tol;
             return Attempt { hh, v, iterations, converged, residual: fm, series: e.series, jac: [e.j11, e.j12, e.j22] };
         }
