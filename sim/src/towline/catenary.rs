@@ -93,17 +93,17 @@
 //! * Converged when both
 //!   * the tensions: with T_p = H + max(|V|, |V_A|) (>= the peak tension) and |d| the size
 //!     max(|dH|, |dV|) of the Newton step from the current iterate x, |d| <= 1e-12 T_p; or the
-//!     Kantorovich bound of the error left after the step, k_t |d|^2 <= 1e-12 T_p, with the
+//!     Kantorovich estimate of the error left after the step, k_t |d|^2 <= 1e-12 T_p, with the
 //!     curvature from the Jacobians at x and at the previous iterate x_prev,
 //!     k_t = ||J^-1 (J - J_prev)||_inf / (2 |x - x_prev|); or, once |d| no longer halves (the
 //!     round-off floor), |d| <= 1e-10 T_p; and
 //!   * the position residual max(|F1|, |F2|) < 1e-9 max(L, 1 m) (models.md 6.4) at x, or after the
-//!     step by the same bound, k_f |d|^2 with k_f = ||J - J_prev||_inf / (2 |x - x_prev|).
+//!     step by the same estimate, k_f |d|^2 with k_f = ||J - J_prev||_inf / (2 |x - x_prev|).
 //!
 //!   The position residual alone does not bound the tensions of stiff, nearly taut lines (their
 //!   stiffness K_B = J^-1 reaches EA/L); the step does. The last step is then applied without a
 //!   new evaluation (its error is second order in |d|): `residual` is that of the last evaluated
-//!   iterate, or the bound after the step when smaller. [`solve_next`] starts from the prediction
+//!   iterate, or the estimate after the step when smaller. [`solve_next`] starts from the prediction
 //!   with J_prev the Jacobian kept with the previous solution, so a well-predicted step is accepted
 //!   after one evaluation. At most 50 iterations; an attempt that meets the position residual but not the
 //!   tension test within them (or whose line search stalls there) is converged at the round-off
@@ -296,7 +296,7 @@ pub struct CatenarySolution {
     pub reseeded: bool,
     /// Branch that produced the result.
     pub branch: CatenaryBranch,
-    /// Final residual max(|F1|, |F2|), m: at the last evaluated iterate, or its bound after the final
+    /// Final residual max(|F1|, |F2|), m: at the last evaluated iterate, or its estimate after the final
     /// (unevaluated) Newton correction when smaller (module docs); 0 for the analytic branches.
     pub residual: f64,
     /// Jacobian (dF1/dH, dF1/dV, dF2/dV) at the solution, m/N (Newton branches; zero otherwise).
