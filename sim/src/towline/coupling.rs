@@ -15,7 +15,7 @@
 
 use glam::DVec3;
 
-use super::catenary::{CatenaryBranch, CatenaryInput, CatenarySolution, TangentStiffness, solve};
+use super::catenary::{CatenaryBranch, CatenaryInput, CatenarySolution, TangentStiffness, solve, solve_next};
 use super::lumped::LumpedLine;
 use super::properties::LineProperties;
 use super::winch::Winch;
@@ -261,8 +261,12 @@ impl Towline {
             }
             LineModel::Catenary => {
                 let input = CatenaryInput { span, height, length: self.length_m(), weight: self.weight_n_m, ea: self.props.ea_n };
-                let warm = self.warm.as_ref().and_then(|w| w.predict_warm_start(&input).or_else(|| w.warm_start()));
-                let sol = match solve(&input, warm) {
+                // From the previous solution: predicted (one evaluation when well predicted), or cold.
+                let solved = match self.warm.as_ref() {
+                    Some(previous) => solve_next(&input, previous),
+                    None => solve(&input, None),
+                };
+                let sol = match solved {
                     Ok(s) => s,
                     // Inputs outside the domain (cannot happen for a finite world state): no force.
                     Err(_) => return LineState::zero(),
