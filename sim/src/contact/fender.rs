@@ -64,8 +64,11 @@ impl Fender {
         if delta_m <= 0.0 {
             return 0.0;
         }
-        let mut knots: Vec<f64> = self.compression.iter().map(|c| c * self.height_m).filter(|d| *d < delta_m).collect();
-        knots.push(delta_m);
+        // The curve's knots below δ: the table's up to the limit, the limit (where steel takes
+        // over, linear beyond), then δ itself.
+        let lim = self.limit_m();
+        let table = self.compression.iter().map(|c| c * self.height_m).filter(move |d| *d < delta_m.min(lim));
+        let knots = table.chain((lim < delta_m).then_some(lim)).chain(std::iter::once(delta_m));
         let mut e = 0.0;
         let mut prev = 0.0;
         for d in knots {
@@ -135,6 +138,9 @@ mod tests {
         // Energy to 0.5 m: triangle ½·0.5·1e6; to 0.6 m add the trapezoid 0.1·1.5e6.
         assert!((f.energy_j_m(0.5) - 0.25e6).abs() < 1e-6);
         assert!((f.energy_j_m(0.6) - 0.40e6).abs() < 1e-6);
+        // Beyond the limit the steel adds ½·k·(δ − δ_lim)² on top of the reaction at the limit.
+        let beyond = 0.40e6 + 2.0e6 * 0.1 + 0.5 * 1.0e8 * 0.01;
+        assert!((f.energy_j_m(0.7) - beyond).abs() < 1e-3, "{}", f.energy_j_m(0.7));
         assert!(f.validate().is_ok());
     }
 }

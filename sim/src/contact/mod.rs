@@ -118,10 +118,12 @@ impl ContactHull {
         let eta_b = [xb[0], xb[1], xb[2], xb[3], xb[4], xb[5]];
         let nu_b = [xb[6], xb[7], xb[8], xb[9], xb[10], xb[11]];
         let rb_t = rb.transpose();
+        let (half_breadth, x_aft, x_fwd) = (other.outline.max_half_breadth(), other.outline.x_aft(), other.outline.x_fwd());
         for k in &self.points {
             let p = pa + ra * k.position_m;
             let s = rb_t * (p - pb);
-            if s.z < other.z_top_m || s.z > other.z_bottom_m {
+            // Cheap rejects before the outline look-up: the band, then the outline's box.
+            if s.z < other.z_top_m || s.z > other.z_bottom_m || s.y.abs() >= half_breadth || s.x <= x_aft || s.x >= x_fwd {
                 continue;
             }
             let Some(pen) = other.outline.penetration(DVec2::new(s.x, s.y)) else { continue };
@@ -129,7 +131,8 @@ impl ContactHull {
             let n = rb * DVec3::new(pen.normal.x, pen.normal.y, 0.0);
             let v_rel = point_velocity_in_world(&eta_a, &nu_a, k.position_m) - point_velocity_in_world(&eta_b, &nu_b, s);
             let closing = -v_rel.dot(n);
-            let q = (f.elastic_n_m(pen.depth_m) + f.damping_n_s_m2 * closing).max(0.0);
+            let elastic = f.elastic_n_m(pen.depth_m);
+            let q = (elastic + f.damping_n_s_m2 * closing).max(0.0);
             let fn_ = q * k.length_m;
             let v_t = v_rel + n * closing;
             let slip = (v_t.length_squared() + fender::FRICTION_REGULARISATION_M_S.powi(2)).sqrt();
@@ -146,7 +149,7 @@ impl ContactHull {
             out.max_limit_fraction = out.max_limit_fraction.max(pen.depth_m / f.limit_m());
             out.closing_speed_m_s = if out.points_touching == 0 { closing } else { out.closing_speed_m_s.max(closing) };
             out.points_touching += 1;
-            out.dissipation_w += -f_t.dot(v_t) + (fn_ - f.elastic_n_m(pen.depth_m) * k.length_m) * closing;
+            out.dissipation_w += -f_t.dot(v_t) + (fn_ - elastic * k.length_m) * closing;
             out.elastic_energy_j += f.energy_j_m(pen.depth_m) * k.length_m;
         }
         out
