@@ -47,7 +47,7 @@ enum Command {
         /// Scenario file (TOML).
         scenario: PathBuf,
     },
-    /// Tug trials: bollard pull, free-running speed, drift forces, crash stop.
+    /// Tug trials: bollard pull, free-running speed, drift forces, crash stop, righting arm.
     Trial {
         #[command(subcommand)]
         trial: Trial,
@@ -187,6 +187,15 @@ enum Trial {
         #[arg(long)]
         json: bool,
     },
+    /// Righting arm GZ over 0–180°, GM, deck-edge, downflooding and vanishing angles.
+    Gz {
+        /// Tug file (TOML).
+        #[arg(long)]
+        tug: PathBuf,
+        /// One JSON object on stdout instead of text.
+        #[arg(long)]
+        json: bool,
+    },
     /// Full ahead to full astern by azimuth rotation: time and distance to stop.
     CrashStop {
         /// Tug file (TOML).
@@ -292,6 +301,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
                     trial::drift(&tug, speed_kn, &out, json)?
                 }
                 Trial::CrashStop { tug, json } => trial::crash_stop(&tug, json)?,
+                Trial::Gz { tug, json } => trial::gz(&tug, json)?,
             }
             Ok(ExitCode::SUCCESS)
         }

@@ -188,6 +188,7 @@ fn summary_json(s: &PolarSummary, speed_kn: f64) -> serde_json::Value {
         "capability_points": s.capability,
         "unstable_equilibria": s.unstable,
         "beyond_deck_edge": s.beyond_deck_edge,
+        "beyond_downflooding": s.beyond_downflooding,
     })
 }
 

@@ -174,6 +174,48 @@ pub fn crash_stop(path: &Path, json_out: bool) -> Result<()> {
     Ok(())
 }
 
+/// `trial gz`: the righting-arm curve over 0–180° and the stability angles.
+pub fn gz(path: &Path, json_out: bool) -> Result<()> {
+    let tug = load_tug(path)?;
+    let c = &tug.gz;
+    let restoring = &tug.body.restoring;
+    // Every whole degree, from the curve the dynamics use.
+    let heel_deg: Vec<f64> = (0..=180).map(f64::from).collect();
+    let gz_m: Vec<f64> = heel_deg.iter().map(|d| restoring.righting_lever_m(d.to_radians())).collect();
+    let deg = f64::to_degrees;
+    let value = json!({
+        "tug": tug.type_name,
+        "heel_deg": heel_deg,
+        "gz_m": gz_m,
+        "gm_m": c.gm_t_m,
+        "deck_edge_deg": deg(c.deck_edge_rad),
+        "downflooding_deg": deg(c.downflooding_rad),
+        "downflooding_point": c.downflooding_name,
+        "vanishing_deg": deg(c.vanishing_rad),
+        "max_gz_m": c.max_gz_m,
+        "angle_of_max_gz_deg": deg(c.angle_of_max_gz_rad),
+        "displacement_t": tug.body.mass.mass_kg / 1e3,
+        "kg_m": tug.particulars.draught_m - tug.body.mass.cg_m.z,
+        "method": "hull sections per strip (V bottom, wall side, flare to the deck; bulwark as in the file), constant displacement by sinkage, free trim neglected",
+    });
+    let mut s = String::new();
+    let _ = writeln!(s, "Righting arm of {} (sections at constant displacement, free trim neglected)", tug.type_name);
+    let _ = writeln!(s, "  GM_T                       {:7.3} m", c.gm_t_m);
+    let _ = writeln!(s, "  deck-edge immersion        {:7.1}°", deg(c.deck_edge_rad));
+    let _ = writeln!(s, "  downflooding               {:7.1}°   ({})", deg(c.downflooding_rad), c.downflooding_name);
+    let _ = writeln!(s, "  maximum GZ                 {:7.3} m at {:.1}°", c.max_gz_m, deg(c.angle_of_max_gz_rad));
+    let _ = writeln!(s, "  vanishing stability        {:7.1}°", deg(c.vanishing_rad));
+    let _ = writeln!(s, "  heel [deg]   GZ [m]");
+    for (h, g) in heel_deg.iter().zip(&gz_m).step_by(5) {
+        if *h > deg(c.vanishing_rad) + 10.0 {
+            break;
+        }
+        let _ = writeln!(s, "  {h:8.0}   {g:7.3}");
+    }
+    emit(json_out, value, s);
+    Ok(())
+}
+
 /// Default output folder of the drift trial.
 pub fn default_drift_out(tug: &Path) -> PathBuf {
     PathBuf::from("runs").join(format!("drift_{}", tug.file_stem().map_or_else(|| "tug".into(), |s| s.to_string_lossy().to_string())))

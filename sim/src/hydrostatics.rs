@@ -8,10 +8,97 @@
 //! GZ(φ) = GM_T sin φ                                     (linear)
 //! GZ(φ) = sin φ (GM_T + ½ BM_T tan² φ)                   (wall-sided, to deck-edge immersion)
 //! GZ(φ) = GZ_ws(φ_de)·sin φ / sin φ_de   for |φ| > φ_de  (placeholder beyond, models.md §4.5 [A])
+//! GZ(φ) = sign φ · GZ_table(|φ|)                         (tabulated over 0–180°, e.g. the tug's
+//!                                                         section-integrated curve, `tug::gz`)
 //! ```
+//! The tabulated curve is a cubic Hermite interpolant (C¹) of equally spaced values with
+//! finite-difference slopes and the slope GM_T at upright; its potential ∫₀^φ GZ dφ is integrated
+//! exactly per interval, so the roll restoring stays the gradient of the potential.
 //! ζ is the vertical displacement of CO from its equilibrium (positive down).
 
+use std::sync::Arc;
+
 use crate::linalg::Vec6;
+
+/// A righting-arm curve tabulated at equal heel steps from 0 to its last heel, odd in φ, held at
+/// its end value beyond.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GzTable {
+    step_rad: f64,
+    gz_m: Vec<f64>,
+    slope_m: Vec<f64>,
+    integral_m_rad: Vec<f64>,
+}
+
+impl GzTable {
+    /// A table from GZ values at heels 0, h, 2h, … [m] and the upright slope GM_T [m/rad].
+    /// The value at 0 is taken as 0 (odd curve). Needs at least two values and h > 0.
+    pub fn new(step_rad: f64, mut gz_m: Vec<f64>, gm_t_m: f64) -> Self {
+        let h = if step_rad > 0.0 { step_rad } else { 1.0 };
+        if gz_m.len() < 2 {
+            gz_m.resize(2, 0.0);
+        }
+        gz_m[0] = 0.0;
+        let n = gz_m.len();
+        let mut slope = vec![0.0; n];
+        slope[0] = gm_t_m;
+        for k in 1..n - 1 {
+            slope[k] = (gz_m[k + 1] - gz_m[k - 1]) / (2.0 * h);
+        }
+        slope[n - 1] = (gz_m[n - 1] - gz_m[n - 2]) / h;
+        let mut integral = vec![0.0; n];
+        for k in 1..n {
+            // ∫ of the Hermite cubic over one interval: h (y0 + y1)/2 + h² (m0 − m1)/12.
+            integral[k] = integral[k - 1] + h * 0.5 * (gz_m[k - 1] + gz_m[k]) + h * h * (slope[k - 1] - slope[k]) / 12.0;
+        }
+        Self { step_rad: h, gz_m, slope_m: slope, integral_m_rad: integral }
+    }
+
+    /// Largest tabulated heel [rad].
+    pub fn end_rad(&self) -> f64 {
+        self.step_rad * (self.gz_m.len() - 1) as f64
+    }
+
+    fn locate(&self, a: f64) -> (usize, f64) {
+        let n = self.gz_m.len();
+        let i = ((a / self.step_rad).floor() as usize).min(n - 2);
+        (i, (a - i as f64 * self.step_rad) / self.step_rad)
+    }
+
+    /// GZ(φ) [m], odd in φ.
+    pub fn gz_m(&self, phi: f64) -> f64 {
+        let a = phi.abs();
+        let v = if a >= self.end_rad() {
+            self.gz_m[self.gz_m.len() - 1]
+        } else {
+            let (i, t) = self.locate(a);
+            let h = self.step_rad;
+            let (t2, t3) = (t * t, t * t * t);
+            (2.0 * t3 - 3.0 * t2 + 1.0) * self.gz_m[i]
+                + (t3 - 2.0 * t2 + t) * h * self.slope_m[i]
+                + (-2.0 * t3 + 3.0 * t2) * self.gz_m[i + 1]
+                + (t3 - t2) * h * self.slope_m[i + 1]
+        };
+        if phi < 0.0 { -v } else { v }
+    }
+
+    /// ∫₀^φ GZ dφ [m·rad], even in φ (exact for the interpolant).
+    pub fn integral_m_rad(&self, phi: f64) -> f64 {
+        let a = phi.abs();
+        let n = self.gz_m.len();
+        if a >= self.end_rad() {
+            return self.integral_m_rad[n - 1] + self.gz_m[n - 1] * (a - self.end_rad());
+        }
+        let (i, t) = self.locate(a);
+        let h = self.step_rad;
+        let (t2, t3, t4) = (t * t, t * t * t, t * t * t * t);
+        self.integral_m_rad[i]
+            + h * ((0.5 * t4 - t3 + t) * self.gz_m[i]
+                + (0.25 * t4 - 2.0 * t3 / 3.0 + 0.5 * t2) * h * self.slope_m[i]
+                + (-0.5 * t4 + t3) * self.gz_m[i + 1]
+                + (0.25 * t4 - t3 / 3.0) * h * self.slope_m[i + 1])
+    }
+}
 
 /// How the roll restoring moment depends on heel.
 #[derive(Clone, Debug, PartialEq)]
@@ -25,6 +112,8 @@ pub enum RollRestoring {
         /// Deck-edge immersion angle φ_de [rad] (`f64::INFINITY` if the deck edge never immerses).
         deck_edge_rad: f64,
     },
+    /// A tabulated curve over the whole heel range (the tug's section-integrated GZ).
+    Tabulated(Arc<GzTable>),
 }
 
 /// Hydrostatic restoring coefficients of one vessel.
@@ -47,9 +136,10 @@ pub struct Restoring {
 impl Restoring {
     /// Righting lever GZ(φ) [m].
     pub fn righting_lever_m(&self, phi: f64) -> f64 {
-        match self.roll {
+        match &self.roll {
             RollRestoring::Linear => self.gm_t_m * phi.sin(),
-            RollRestoring::WallSided { bm_t_m, deck_edge_rad } => {
+            RollRestoring::Tabulated(t) => t.gz_m(phi),
+            &RollRestoring::WallSided { bm_t_m, deck_edge_rad } => {
                 let wall_sided = |f: f64| f.sin() * (self.gm_t_m + 0.5 * bm_t_m * f.tan().powi(2));
                 if phi.abs() <= deck_edge_rad { wall_sided(phi) } else { wall_sided(deck_edge_rad) * phi.sin() / deck_edge_rad.sin() }
             }
@@ -76,11 +166,15 @@ impl Restoring {
     }
 
     /// Potential energy of the restoring field [J] (used by the energy-conservation checks).
-    /// Exact for the linear terms; the roll part integrates GZ numerically (Simpson, 64 panels).
+    /// Exact for the linear terms and for a tabulated roll curve; otherwise the roll part
+    /// integrates GZ numerically (Simpson, 64 panels).
     pub fn potential_energy_j(&self, eta: &Vec6) -> f64 {
         let (z, th) = (eta[2], eta[4]);
         let linear = 0.5 * self.g33_n_m * z * z + self.g35_n * z * th + 0.5 * self.g55_nm * th * th;
         let phi = eta[3];
+        if let RollRestoring::Tabulated(t) = &self.roll {
+            return linear + self.displacement_weight_n * t.integral_m_rad(phi);
+        }
         let n = 64;
         let h = phi / f64::from(n);
         let mut s = self.righting_lever_m(0.0) + self.righting_lever_m(phi);
@@ -118,6 +212,43 @@ mod tests {
         assert!((r.righting_lever_m(1e-4) / 1e-4 - 2.18).abs() < 1e-6);
         // Odd in heel.
         assert!((r.righting_lever_m(0.3) + r.righting_lever_m(-0.3)).abs() < 1e-15);
+    }
+
+    fn tabulated() -> Restoring {
+        let r = tug_like();
+        let h = 0.5f64.to_radians();
+        let gz: Vec<f64> = (0..=360).map(|k| r.righting_lever_m(k as f64 * h) * (1.0 - k as f64 / 360.0)).collect();
+        Restoring { roll: RollRestoring::Tabulated(Arc::new(GzTable::new(h, gz, r.gm_t_m))), ..r }
+    }
+
+    #[test]
+    fn tabulated_gz_interpolates_is_odd_and_has_the_upright_slope() {
+        let r = tabulated();
+        let w = tug_like();
+        assert!((r.righting_lever_m(1e-5) / 1e-5 - 2.18).abs() < 1e-6);
+        assert!((r.righting_lever_m(0.2) + r.righting_lever_m(-0.2)).abs() < 1e-15);
+        // Between knots, close to the curve it was sampled from (C¹ cubic).
+        let phi = 0.123;
+        let want = w.righting_lever_m(phi) * (1.0 - phi / std::f64::consts::PI);
+        assert!((r.righting_lever_m(phi) - want).abs() < 1e-4, "{} vs {want}", r.righting_lever_m(phi));
+        // Held beyond the end.
+        assert_eq!(r.righting_lever_m(4.0), r.righting_lever_m(std::f64::consts::PI));
+    }
+
+    #[test]
+    fn tabulated_restoring_is_the_gradient_of_the_potential() {
+        let r = tabulated();
+        let h = 1e-6;
+        for phi in [-2.0, -0.7, 0.0, 0.1, 0.2185, 0.9, 3.0, 3.3] {
+            let eta = [0.0, 0.0, 0.0, phi, 0.0, 0.0];
+            let mut a = eta;
+            let mut b = eta;
+            a[3] += h;
+            b[3] -= h;
+            let d = (r.potential_energy_j(&a) - r.potential_energy_j(&b)) / (2.0 * h);
+            let g = r.forces(&eta)[3];
+            assert!((d - g).abs() < 1e-5 * r.g44_nm(), "φ {phi}: {d} vs {g}");
+        }
     }
 
     #[test]

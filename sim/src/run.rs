@@ -92,6 +92,10 @@ impl Run {
             ("steps".into(), (self.world.step_index() as f64).into()),
             ("completed".into(), SummaryValue::Bool(self.done())),
         ];
+        // Capsize of any tug (tug::gz): the earliest time, null when none capsized.
+        let capsized = (0..self.world.vessels().len()).filter_map(|i| self.world.capsized(i)).reduce(f64::min);
+        s.push(("capsized".into(), SummaryValue::Bool(capsized.is_some())));
+        s.push(("capsized_at_s".into(), capsized.map_or(SummaryValue::Null, SummaryValue::Number)));
         if let Some(m) = &self.manoeuvre {
             s.extend(m.summary());
         }

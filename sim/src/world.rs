@@ -509,6 +509,7 @@ impl World {
         }
         self.step_index += 1;
         self.time_s = self.step_index as f64 * self.dt_s;
+        self.watch_stability();
         self.refresh_line_states();
         for (k, line) in self.towlines.iter_mut().enumerate() {
             for m in line.after_step(self.dt_s, &self.line_states[k]) {
@@ -519,6 +520,37 @@ impl World {
             }
         }
         Ok(())
+    }
+
+    /// Heel alarms and capsize of every tug after a step (`tug::gz`): events, and on capsize
+    /// every towline attached to the tug is released (its engines are stopped by the tug).
+    fn watch_stability(&mut self) {
+        for i in 0..self.vessels.len() {
+            let (a, b) = (self.offsets[i], self.offsets[i + 1]);
+            let p_before = self.previous[a + 9];
+            let v = &mut self.vessels[i];
+            let crate::vessel::VesselModel::Tug(t) = &mut v.model else { continue };
+            let report = t.watch_stability(&mut self.state[a..b], p_before, self.dt_s, self.time_s);
+            for m in report.messages {
+                self.events.push(WorldEvent { time_s: self.time_s, message: format!("{}: {m}", v.name) });
+            }
+            if report.capsized_now {
+                use crate::towline::coupling::LineEnd;
+                let attached = |e: &LineEnd| matches!(e, LineEnd::Vessel { index, .. } if *index == i);
+                for line in self.towlines.iter_mut().filter(|l| !l.broken && (attached(&l.a) || attached(&l.b))) {
+                    line.part();
+                    self.events.push(WorldEvent { time_s: self.time_s, message: format!("{}: released (tug {} capsized)", line.name, v.name) });
+                }
+            }
+        }
+    }
+
+    /// Time [s] at which vessel `i` (a tug) capsized, if it did.
+    pub fn capsized(&self, vessel_index: usize) -> Option<f64> {
+        match self.vessels.get(vessel_index).map(|v| &v.model) {
+            Some(crate::vessel::VesselModel::Tug(t)) => t.stability_watch.capsized_at_s,
+            _ => None,
+        }
     }
 
     /// Column names of all output channels, prefixed by vessel or towline name (`tanker_u_m_s`).

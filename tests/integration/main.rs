@@ -5,6 +5,7 @@
 
 mod cli_core;
 mod cli_escort;
+mod cli_gz;
 mod cli_tug_towline;
 mod support;
 mod telemetry;

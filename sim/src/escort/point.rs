@@ -78,6 +78,8 @@ pub struct EscortPoint {
     pub critical_mode_period_s: f64,
     /// Heel beyond deck-edge immersion.
     pub beyond_deck_edge: bool,
+    /// Heel beyond the downflooding angle (the tug would capsize: never in the capability).
+    pub beyond_downflooding: bool,
     /// The tug's towing point is abaft the ship's.
     pub abaft: bool,
     /// The line is in tension (more than 1 % of the bollard pull).
@@ -116,15 +118,17 @@ impl EscortPoint {
             max_growth_rate_1_s: f64::NAN,
             critical_mode_period_s: f64::NAN,
             beyond_deck_edge: false,
+            beyond_downflooding: false,
             abaft: false,
             line_taut: false,
         }
     }
 
     /// True if the point belongs to the escort capability (models.md §7.1 item 1): a statically
-    /// stable equilibrium with the line in tension and the tug abaft the ship's towing point.
+    /// stable equilibrium with the line in tension and the tug abaft the ship's towing point,
+    /// heeled less than the downflooding angle (beyond it the tug capsizes, `tug::gz`).
     pub fn in_capability(&self) -> bool {
-        self.converged && self.statically_stable && self.line_taut && self.abaft
+        self.converged && self.statically_stable && self.line_taut && self.abaft && !self.beyond_downflooding
     }
 
     /// Describes the equilibrium at pose `eta` (tug moving with the ship at velocity `nu`).
@@ -173,6 +177,7 @@ impl EscortPoint {
             p.critical_mode_period_s = s.critical_mode_period_s;
         }
         p.beyond_deck_edge = eta[3].abs() > rig.tug.particulars.deck_edge_rad;
+        p.beyond_downflooding = eta[3].abs() >= rig.tug.gz.downflooding_rad;
         p.abaft = pb.x < rig.ship_point_ned().x;
         p.line_taut = cat.tension_a.max(cat.tension_b) > 0.01 * bp;
         p

@@ -45,6 +45,8 @@ pub struct PolarSummary {
     pub unstable: usize,
     /// Equilibria beyond deck-edge immersion.
     pub beyond_deck_edge: usize,
+    /// Equilibria beyond the downflooding angle (never in the capability).
+    pub beyond_downflooding: usize,
 }
 
 /// Horizontal span between the towing points at which the line's horizontal tension is
@@ -340,5 +342,6 @@ pub fn summarize(rig: &EscortRig, points: &[EscortPoint]) -> PolarSummary {
         capability: cap.len(),
         unstable: points.iter().filter(|p| p.converged && !p.dynamically_stable).count(),
         beyond_deck_edge: points.iter().filter(|p| p.converged && p.beyond_deck_edge).count(),
+        beyond_downflooding: points.iter().filter(|p| p.converged && p.beyond_downflooding).count(),
     }
 }

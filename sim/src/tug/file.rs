@@ -10,6 +10,7 @@ use glam::DVec3;
 
 use super::asd::{AsdUnit, AzimuthDrive, Engine, Interaction, NozzleForce, ShaftLine, UnitControl};
 use super::geometry::{HullGeometry, Hydrostatics, Table1d};
+use super::gz::{DownfloodingPoint, GzCurve, SectionSpec, StabilityWatch};
 use super::hull::{CrossFlowTable, HeelDerivatives, Resistance, TugHull};
 use super::{Tug, TugParticulars};
 use crate::body::Body6;
@@ -226,6 +227,26 @@ pub fn read_tug(root: &Table<'_>) -> Option<Tug> {
     let heel_limit = lim.number("escort_heel_limit_deg", Check::Range(1.0, 45.0));
     lim.finish();
 
+    let st = root.table("stability")?;
+    let bulwark = st.number("bulwark_height_m", Check::Range(0.0, 3.0));
+    let bulwark_buoyant = st.bool_or("bulwark_buoyant", false);
+    let df_name = st.string("downflooding_point").map(str::to_string);
+    let df_pos = st.point("downflooding_position_m");
+    if let Some(p) = df_pos {
+        if p.z >= 0.0 {
+            st.report("downflooding_position_m", format!("the downflooding point must be above the waterline (z < 0, z is down), got z = {} m", p.z));
+        }
+        if let Some(b) = beam
+            && p.y.abs() > 0.5 * b
+        {
+            st.report("downflooding_position_m", format!("the downflooding point is outside the hull: |y| = {} m > half the moulded beam {} m", p.y.abs(), 0.5 * b));
+        }
+        if p.x.abs() > 0.5 * loa.unwrap_or(f64::INFINITY) {
+            st.report("downflooding_position_m", format!("the downflooding point is outside the hull: |x| = {} m > LOA/2", p.x.abs()));
+        }
+    }
+    st.finish();
+
     let tp = root.table("towing_points")?;
     let mut towing_points = Vec::new();
     for k in tp.keys() {
@@ -254,15 +275,35 @@ pub fn read_tug(root: &Table<'_>) -> Option<Tug> {
         return None;
     }
     let weight = rho * GRAVITY * nabla;
-    let freeboard = depth? - th;
-    let deck_edge = (freeboard / (0.5 * bwl)).atan();
+    // Righting arm over the whole heel range from the sections (tug::gz); the dynamics use it.
+    let spec = SectionSpec {
+        depth_m: depth?,
+        canoe_draught_m: th,
+        beam_wl_m: bwl,
+        deck_beam_m: beam?,
+        bulwark_height_m: bulwark?,
+        bulwark_buoyant,
+        kg_m: kg?,
+        displacement_m3: nabla,
+        gm_t_m: gm_t,
+        kb_m: hs.kb_m,
+        downflooding: DownfloodingPoint { name: df_name?, position_m: df_pos? },
+    };
+    let gz = match GzCurve::compute(&strips_geo, &spec) {
+        Ok(c) => c,
+        Err(err) => {
+            root.report("stability", format!("righting-arm curve: {err}"));
+            return None;
+        }
+    };
+    let deck_edge = gz.deck_edge_rad;
     let restoring = Restoring {
         g33_n_m: rho * GRAVITY * hs.waterplane_area_m2,
         g35_n: -rho * GRAVITY * hs.waterplane_area_m2 * hs.lcf_m,
         g55_nm: weight * gm_l + rho * GRAVITY * hs.waterplane_area_m2 * hs.lcf_m * hs.lcf_m,
         displacement_weight_n: weight,
         gm_t_m: gm_t,
-        roll: RollRestoring::WallSided { bm_t_m: hs.bm_t_m, deck_edge_rad: deck_edge },
+        roll: RollRestoring::Tabulated(Arc::new(gz.table())),
     };
     let cross = cross?;
     let cross_table = match CrossFlowTable::from_toml_str(&cross) {
@@ -426,6 +467,8 @@ pub fn read_tug(root: &Table<'_>) -> Option<Tug> {
             heel_limit_rad: heel_limit?.to_radians(),
         },
         towing_points,
+        gz: Arc::new(gz),
+        stability_watch: StabilityWatch::default(),
     })
 }
 

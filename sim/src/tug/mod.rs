@@ -10,6 +10,7 @@
 pub mod asd;
 mod file;
 pub mod geometry;
+pub mod gz;
 pub mod hull;
 
 pub use file::read_tug;
@@ -64,6 +65,10 @@ pub struct Tug {
     pub particulars: TugParticulars,
     /// Named towing points [m].
     pub towing_points: Vec<(String, glam::DVec3)>,
+    /// Righting-arm curve and stability angles (the roll restoring of `body` is this curve).
+    pub gz: std::sync::Arc<gz::GzCurve>,
+    /// Heel alarms and capsize state.
+    pub stability_watch: gz::StabilityWatch,
 }
 
 /// Most propulsion units a tug model carries.
@@ -165,6 +170,27 @@ impl Tug {
             }
         }
         events
+    }
+
+    /// Stops every engine and declutches it (as the engine-failure fault does).
+    pub fn stop_engines(&mut self, x: &mut [f64]) {
+        for (k, un) in self.units.iter().enumerate() {
+            let ctl = &mut self.controls[k];
+            ctl.engine_running = false;
+            un.set_clutch(&mut x[Self::unit_range(k)], ctl, false);
+        }
+    }
+
+    /// The stability watch after a step (heel alarms, capsize): `p_before` is the roll rate
+    /// before the step of length `dt_s`, `t_s` the time after it. On capsize the engines stop;
+    /// the world releases the towlines.
+    pub fn watch_stability(&mut self, x: &mut [f64], p_before: f64, dt_s: f64, t_s: f64) -> gz::WatchReport {
+        let p_dot = if dt_s > 0.0 { (x[9] - p_before) / dt_s } else { 0.0 };
+        let report = self.stability_watch.check(&self.gz, t_s, x[3], x[9], p_dot);
+        if report.capsized_now {
+            self.stop_engines(x);
+        }
+        report
     }
 
     /// Writes a steady straight-run initial state at surge speed u with both units at azimuth 0

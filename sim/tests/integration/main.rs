@@ -5,6 +5,7 @@
 mod body;
 mod common;
 mod escort;
+mod gz;
 mod tanker;
 mod towline;
 mod tug;
