@@ -539,7 +539,8 @@ impl World {
                 let attached = |e: &LineEnd| matches!(e, LineEnd::Vessel { index, .. } if *index == i);
                 for line in self.towlines.iter_mut().filter(|l| !l.broken && (attached(&l.a) || attached(&l.b))) {
                     line.part();
-                    self.events.push(WorldEvent { time_s: self.time_s, message: format!("{}: released (tug {} capsized)", line.name, v.name) });
+                    self.events
+                        .push(WorldEvent { time_s: self.time_s, message: format!("{}: released (tug {} capsized)", line.name, v.name) });
                 }
             }
         }

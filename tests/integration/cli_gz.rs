@@ -72,10 +72,15 @@ fn trial_gz_reports_a_bad_downflooding_point_with_its_place() {
     assert!(t.contains("stability.downflooding_point") && t.contains("missing"), "{t}");
 }
 
-/// A tug girted on a bollard line made fast 8 m above the waterline at midship, both units
+/// A tug girted on a bollard line made fast 8 m above the waterline abreast of the units, both units
 /// thrusting to starboard at full power against it: it capsizes, and the run says so.
 fn girting_scenario(dir: &std::path::Path, power: bool) -> std::path::PathBuf {
-    let tug = variant_tug(dir, |s| s.replace("[towing_points]", "[towing_points]\nhook = [0.0, 0.0, -8.0]   # test rig: a hook 8 m above the waterline"));
+    let tug = variant_tug(dir, |s| {
+        s.replace(
+            "[towing_points]",
+            "[towing_points]\nhook = [-12.0, 0.0, -8.0]   # test rig: a hook 8 m above the waterline, abreast of the units (no yaw couple)",
+        )
+    });
     let line = asset("towlines/hmpe_80mm.toml");
     let events = if power {
         "[[event]]\nt_s = 0.0\ntype = \"set_azimuth\"\nvessel = \"tug\"\nunit = 0\ndeg = 90.0\n\
@@ -87,7 +92,7 @@ fn girting_scenario(dir: &std::path::Path, power: bool) -> std::path::PathBuf {
     };
     let body = format!(
         "[scenario]\nname = \"girting\"\nduration_s = {}\ndt_s = 0.02\n\n[[vessel]]\nname = \"tug\"\nfile = \"{}\"\n[vessel.initial]\nspeed_kn = 0.0\npropeller_rpm = 110.0\n\n\
-         [[towline]]\nname = \"line\"\nfile = \"{}\"\nfrom = {{ point_ned_m = [0.0, -59.8, -8.0] }}\nto = {{ vessel = \"tug\", point = \"hook\" }}\n\
+         [[towline]]\nname = \"line\"\nfile = \"{}\"\nfrom = {{ point_ned_m = [-12.0, -59.8, -8.0] }}\nto = {{ vessel = \"tug\", point = \"hook\" }}\n\
          length_m = 60.0\nmodel = \"catenary\"\nweight = \"air\"\nwinch = false\n\n{events}",
         if power { 150.0 } else { 10.0 },
         tug.display(),

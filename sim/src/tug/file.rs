@@ -234,12 +234,18 @@ pub fn read_tug(root: &Table<'_>) -> Option<Tug> {
     let df_pos = st.point("downflooding_position_m");
     if let Some(p) = df_pos {
         if p.z >= 0.0 {
-            st.report("downflooding_position_m", format!("the downflooding point must be above the waterline (z < 0, z is down), got z = {} m", p.z));
+            st.report(
+                "downflooding_position_m",
+                format!("the downflooding point must be above the waterline (z < 0, z is down), got z = {} m", p.z),
+            );
         }
         if let Some(b) = beam
             && p.y.abs() > 0.5 * b
         {
-            st.report("downflooding_position_m", format!("the downflooding point is outside the hull: |y| = {} m > half the moulded beam {} m", p.y.abs(), 0.5 * b));
+            st.report(
+                "downflooding_position_m",
+                format!("the downflooding point is outside the hull: |y| = {} m > half the moulded beam {} m", p.y.abs(), 0.5 * b),
+            );
         }
         if p.x.abs() > 0.5 * loa.unwrap_or(f64::INFINITY) {
             st.report("downflooding_position_m", format!("the downflooding point is outside the hull: |x| = {} m > LOA/2", p.x.abs()));

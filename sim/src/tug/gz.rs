@@ -104,7 +104,9 @@ pub struct SectionSpec {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum GzError {
     /// The V-bottom sections cannot carry the displacement with the file's tables.
-    #[error("the section coefficient ∇/ΣBTΔx = {0:.3} is outside [0.5, 1]: the V-bottom sections cannot carry the displacement with these B(x), T(x) tables")]
+    #[error(
+        "the section coefficient ∇/ΣBTΔx = {0:.3} is outside [0.5, 1]: the V-bottom sections cannot carry the displacement with these B(x), T(x) tables"
+    )]
     SectionCoefficient(f64),
     /// The whole closed hull displaces less than ∇.
     #[error("the closed hull up to the deck displaces {0:.1} m³, less than ∇ = {1:.1} m³")]
@@ -194,9 +196,12 @@ fn clipped_moments(points: &[(f64, f64)], sin: f64, cos: f64, s: f64) -> (f64, f
 impl SectionHull {
     /// Builds the sections from the strips of the force model.
     pub fn new(strips: &Strips, spec: &SectionSpec) -> Result<Self, GzError> {
-        let finite = [spec.depth_m, spec.canoe_draught_m, spec.beam_wl_m, spec.deck_beam_m, spec.bulwark_height_m, spec.kg_m, spec.displacement_m3];
+        let finite =
+            [spec.depth_m, spec.canoe_draught_m, spec.beam_wl_m, spec.deck_beam_m, spec.bulwark_height_m, spec.kg_m, spec.displacement_m3];
         if finite.iter().any(|v| !v.is_finite() || *v < 0.0) || spec.depth_m <= spec.canoe_draught_m || spec.beam_wl_m <= 0.0 {
-            return Err(GzError::Input(format!("section model needs finite positive dimensions with depth above the draught, got {spec:?}")));
+            return Err(GzError::Input(format!(
+                "section model needs finite positive dimensions with depth above the draught, got {spec:?}"
+            )));
         }
         let bt: f64 = strips.beam.iter().zip(&strips.draught).map(|(b, t)| b * t * strips.dx).sum();
         let cs = spec.displacement_m3 / bt;

@@ -257,7 +257,8 @@ fn a_tug_girted_by_a_taut_line_abeam_capsizes_releases_the_line_and_stops_its_en
         LineModel::Catenary,
         None,
     );
-    let mut world = World::with_towlines(0.02, vec![(Vessel { name: "tug".into(), model: VesselModel::Tug(Box::new(tug)) }, x)], vec![line]);
+    let mut world =
+        World::with_towlines(0.02, vec![(Vessel { name: "tug".into(), model: VesselModel::Tug(Box::new(tug)) }, x)], vec![line]);
     let mut events = Vec::new();
     let mut max_heel: f64 = 0.0;
     for _ in 0..(180.0 / 0.02) as usize {
