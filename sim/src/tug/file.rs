@@ -309,7 +309,7 @@ pub fn read_tug(root: &Table<'_>) -> Option<Tug> {
         g55_nm: weight * gm_l + rho * GRAVITY * hs.waterplane_area_m2 * hs.lcf_m * hs.lcf_m,
         displacement_weight_n: weight,
         gm_t_m: gm_t,
-        roll: RollRestoring::Tabulated(Arc::new(gz.table())),
+        roll: RollRestoring::Tabulated(gz.table.clone()),
     };
     let cross = cross?;
     let cross_table = match CrossFlowTable::from_toml_str(&cross) {

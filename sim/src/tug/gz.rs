@@ -44,8 +44,9 @@
 //! image for heel to port) reaches it. Vanishing stability: the first zero of GZ beyond upright.
 //!
 //! **Capsize** ([`StabilityWatch`]): heel beyond the downflooding angle, beyond the angle of
-//! vanishing stability, or past the angle of maximum GZ while still heeling further and
-//! accelerating (the heeling moment exceeds what the falling branch of the curve can balance).
+//! vanishing stability, or past the angle of maximum GZ while still heeling further with more
+//! energy (roll kinetic energy plus the work of the present heeling moment) than the rest of the
+//! curve up to the downflooding angle can absorb (dynamic stability, energy balance [A]).
 //! Alarms at deck-edge immersion and at 80 % of the downflooding angle, once per crossing, with a
 //! 1° hysteresis [A].
 
@@ -141,6 +142,8 @@ pub struct GzCurve {
     pub max_gz_m: f64,
     /// Heel of the largest GZ [rad].
     pub angle_of_max_gz_rad: f64,
+    /// The interpolated curve the dynamics use.
+    pub table: std::sync::Arc<GzTable>,
 }
 
 /// One transverse section polygon (y, z) at a strip.
@@ -335,7 +338,9 @@ impl GzCurve {
                 max_gz = b - 0.25 * (a - c) * off;
             }
         }
+        let table = std::sync::Arc::new(GzTable::new(GZ_STEP_RAD, gz.clone(), spec.gm_t_m));
         Ok(Self {
+            table,
             heel_rad: heel,
             gz_m: gz,
             sinkage_m: sink,
@@ -352,7 +357,7 @@ impl GzCurve {
 
     /// The interpolated, odd curve the dynamics use (slope GM_T at upright).
     pub fn table(&self) -> GzTable {
-        GzTable::new(GZ_STEP_RAD, self.gz_m.clone(), self.gm_t_m)
+        (*self.table).clone()
     }
 }
 
@@ -363,7 +368,8 @@ pub enum CapsizeCause {
     Downflooding,
     /// Heel beyond the angle of vanishing stability.
     Vanishing,
-    /// Past the angle of maximum GZ, still heeling further under a moment the curve cannot balance.
+    /// Past the angle of maximum GZ, still heeling further, with more energy than the rest of the
+    /// curve can absorb.
     PastMaxGz,
 }
 
@@ -386,8 +392,16 @@ pub struct WatchReport {
 }
 
 impl StabilityWatch {
-    /// Checks heel φ [rad], roll rate p [rad/s] and roll acceleration ṗ [rad/s²] at time `t_s`.
-    pub fn check(&mut self, curve: &GzCurve, t_s: f64, phi: f64, p: f64, p_dot: f64) -> WatchReport {
+    /// Checks heel φ [rad], roll rate p [rad/s] and roll acceleration ṗ [rad/s²] at time `t_s`,
+    /// for a tug of roll inertia I₄₄ (rigid body + added) [kg·m²] and weight ρ g ∇ [N].
+    ///
+    /// Past the angle of maximum GZ and still heeling further, the tug capsizes when its energy
+    /// balance reaches the downflooding (or vanishing) angle φ_lim with the heeling moment of the
+    /// moment held constant (dynamic stability, Moseley; e.g. Rawson & Tupper §4): with
+    /// M_h = I₄₄ ṗ + ρ g ∇ GZ(φ) (damping lumped into M_h [A]),
+    /// `½ I₄₄ p² + M_h (φ_lim − φ) − ρ g ∇ ∫_φ^φ_lim GZ dφ > 0` (all in the sense of the heel).
+    #[allow(clippy::too_many_arguments)] // the state and the two constants of the energy balance
+    pub fn check(&mut self, curve: &GzCurve, t_s: f64, phi: f64, p: f64, p_dot: f64, inertia_kg_m2: f64, weight_n: f64) -> WatchReport {
         let mut r = WatchReport::default();
         if self.capsized_at_s.is_some() {
             return r;
@@ -395,11 +409,18 @@ impl StabilityWatch {
         let a = phi.abs();
         let deg = |x: f64| x.to_degrees();
         let heeling_further = phi * p > 0.0;
+        let sign = phi.signum();
+        let lim = curve.downflooding_rad.min(curve.vanishing_rad);
+        let energy_surplus = || {
+            let (pa, pdot_a) = (sign * p, sign * p_dot);
+            let m_h = inertia_kg_m2 * pdot_a + weight_n * curve.table.gz_m(a);
+            0.5 * inertia_kg_m2 * pa * pa + m_h * (lim - a) - weight_n * (curve.table.integral_m_rad(lim) - curve.table.integral_m_rad(a))
+        };
         let cause = if a >= curve.downflooding_rad {
             Some(CapsizeCause::Downflooding)
         } else if a >= curve.vanishing_rad {
             Some(CapsizeCause::Vanishing)
-        } else if a > curve.angle_of_max_gz_rad && heeling_further && phi * p_dot > 0.0 {
+        } else if a > curve.angle_of_max_gz_rad && heeling_further && energy_surplus() > 0.0 {
             Some(CapsizeCause::PastMaxGz)
         } else {
             None
@@ -409,7 +430,7 @@ impl StabilityWatch {
                 CapsizeCause::Downflooding => format!("downflooding {:.1}°, {}", deg(curve.downflooding_rad), curve.downflooding_name),
                 CapsizeCause::Vanishing => format!("beyond the angle of vanishing stability {:.1}°", deg(curve.vanishing_rad)),
                 CapsizeCause::PastMaxGz => format!(
-                    "past the angle of maximum GZ {:.1}° and still heeling: the heeling moment exceeds the righting moment",
+                    "past the angle of maximum GZ {:.1}° and still heeling, more energy than the curve can absorb",
                     deg(curve.angle_of_max_gz_rad)
                 ),
             };

@@ -186,7 +186,9 @@ impl Tug {
     /// the world releases the towlines.
     pub fn watch_stability(&mut self, x: &mut [f64], p_before: f64, dt_s: f64, t_s: f64) -> gz::WatchReport {
         let p_dot = if dt_s > 0.0 { (x[9] - p_before) / dt_s } else { 0.0 };
-        let report = self.stability_watch.check(&self.gz, t_s, x[3], x[9], p_dot);
+        let inertia = self.body.total_mass_matrix()[3][3];
+        let weight = self.body.restoring.displacement_weight_n;
+        let report = self.stability_watch.check(&self.gz, t_s, x[3], x[9], p_dot, inertia, weight);
         if report.capsized_now {
             self.stop_engines(x);
         }

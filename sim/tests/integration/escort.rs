@@ -58,9 +58,16 @@ fn direct_solver_and_time_domain_agree_on_a_sample_of_the_sweep() {
     assert!(stable.len() >= 7, "only {} of {} sample points are stable equilibria", stable.len(), direct.len());
     for d in stable {
         let cmd = MimicCommand { azimuth_rad: d.azimuth_deg.to_radians(), propeller_rpm: d.propeller_rpm_cmd };
-        let m = Marcher::new(&rig, MarchOptions::default()).point(&cmd, None);
+        // A 120 s ramp from stand-by (not the default 30 s): with the tug's real GZ curve (maximum
+        // at 21.5° for the RAstar) the 30 s ramp to full power at 105° heels it past the angle of
+        // maximum GZ in the transient and it capsizes (tug::gz), although the equilibrium is at 9°.
+        let m = Marcher::new(&rig, MarchOptions { ramp_s: 120.0, ..MarchOptions::default() }).point(&cmd, None);
         let m = m.expect("marching runs");
-        assert!(m.converged, "marching did not settle at az {} rpm {:.0}", d.azimuth_deg, d.propeller_rpm_cmd);
+        assert!(
+            m.converged,
+            "marching did not settle at az {} rpm {:.0}; heel direct {} marching {} tension {}",
+            d.azimuth_deg, d.propeller_rpm_cmd, d.heel_deg, m.heel_deg, d.tension_t
+        );
         let line_force = d.steering_t.hypot(d.braking_t);
         let at = format!("az {} rpm {:.0}", d.azimuth_deg, d.propeller_rpm_cmd);
         assert!(

@@ -201,28 +201,30 @@ fn static_sweep_of_heeling_moment_reproduces_the_gz_curve() {
 fn heel_alarms_sound_once_per_crossing() {
     let t = load_tug("vessels/tugs/rastar_3200w.toml");
     let c = &t.gz;
+    let (inertia, weight) = (t.body.total_mass_matrix()[3][3], t.body.restoring.displacement_weight_n);
     let mut w = StabilityWatch::default();
     let de = c.deck_edge_rad;
     let mut alarms = 0;
     for (k, phi) in [de - 0.02, de + 0.002, de - 0.004, de + 0.003, de - 0.001, de + 0.004].iter().enumerate() {
-        alarms += w.check(c, k as f64, *phi, 0.0, 0.0).messages.len();
+        alarms += w.check(c, k as f64, *phi, 0.0, 0.0, inertia, weight).messages.len();
     }
     assert_eq!(alarms, 1, "oscillating within the hysteresis band: one alarm");
-    let _ = w.check(c, 10.0, de - 0.03, 0.0, 0.0);
-    assert_eq!(w.check(c, 11.0, -(de + 0.01), 0.0, 0.0).messages.len(), 1, "a new crossing (to port): a new alarm");
-    let r = w.check(c, 12.0, 0.81 * c.downflooding_rad, 0.0, 0.0);
+    let _ = w.check(c, 10.0, de - 0.03, 0.0, 0.0, inertia, weight);
+    assert_eq!(w.check(c, 11.0, -(de + 0.01), 0.0, 0.0, inertia, weight).messages.len(), 1, "a new crossing (to port): a new alarm");
+    let r = w.check(c, 12.0, 0.81 * c.downflooding_rad, 0.0, 0.0, inertia, weight);
     assert!(r.messages.iter().any(|m| m.contains("80 % of the downflooding")), "{:?}", r.messages);
-    let r = w.check(c, 13.0, c.downflooding_rad + 0.01, 0.1, 0.0);
+    let r = w.check(c, 13.0, c.downflooding_rad + 0.01, 0.1, 0.0, inertia, weight);
     assert!(r.capsized_now && r.messages[0].contains("TUG CAPSIZED"), "{:?}", r.messages);
     assert_eq!(w.capsized_at_s, Some(13.0));
-    assert!(w.check(c, 14.0, 0.0, 0.0, 0.0).messages.is_empty());
-    // Past the angle of maximum GZ: capsize only while still heeling further and accelerating.
+    assert!(w.check(c, 14.0, 0.0, 0.0, 0.0, inertia, weight).messages.is_empty());
+    // Past the angle of maximum GZ: capsize only while still heeling further with more energy
+    // than the rest of the curve absorbs.
     let mut w = StabilityWatch::default();
     let past = 0.5 * (c.angle_of_max_gz_rad + c.downflooding_rad.min(c.vanishing_rad));
     if past > c.angle_of_max_gz_rad + 1e-3 {
-        assert!(!w.check(c, 0.0, past, -0.1, 0.5).capsized_now, "coming back: no capsize");
-        assert!(!w.check(c, 0.1, past, 0.1, -0.5).capsized_now, "still heeling but decelerating: no capsize yet");
-        assert!(w.check(c, 0.2, past, 0.1, 0.5).capsized_now, "heeling further and accelerating: capsize");
+        assert!(!w.check(c, 0.0, past, -0.1, 0.5, inertia, weight).capsized_now, "coming back: no capsize");
+        assert!(!w.check(c, 0.1, past, 0.1, -0.5, inertia, weight).capsized_now, "still heeling but decelerating: no capsize yet");
+        assert!(w.check(c, 0.2, past, 0.1, 0.5, inertia, weight).capsized_now, "heeling further and accelerating hard: capsize");
     }
 }
 
