@@ -125,6 +125,10 @@ impl Run {
             ("max_contact_force_t".into(), t(contact.max_force_n).into()),
             ("max_closing_speed_m_s".into(), contact.max_closing_speed_m_s.into()),
         ];
+        // Capsize of any tug (tug::gz): the earliest time, null when none capsized.
+        let capsized = (0..self.world.vessels().len()).filter_map(|i| self.world.capsized(i)).reduce(f64::min);
+        s.push(("capsized".into(), SummaryValue::Bool(capsized.is_some())));
+        s.push(("capsized_at_s".into(), capsized.map_or(SummaryValue::Null, SummaryValue::Number)));
         if let Some(m) = &self.manoeuvre {
             for (k, v) in m.summary() {
                 match s.iter_mut().find(|(key, _)| *key == k) {

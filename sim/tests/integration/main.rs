@@ -6,6 +6,7 @@ mod body;
 mod common;
 mod contact;
 mod escort;
+mod gz;
 mod tanker;
 mod towline;
 mod tug;
