@@ -10,10 +10,37 @@ use crate::{assets, bench, escort_cli, headless, towline_cli, trainer, trial};
 
 /// Real-time escort-tug handling trainer and fast-time escort simulator.
 #[derive(Parser, Debug)]
-#[command(name = "tugsim", version, about, long_about = None)]
+#[command(name = "tugsim", version, about, long_about = None, args_conflicts_with_subcommands = true)]
 pub struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
+    /// With no subcommand: the options of `tugsim run`, for the default scenario.
+    #[command(flatten)]
+    run: RunArgs,
+}
+
+/// The options of `tugsim run` (also taken by the bare `tugsim`).
+#[derive(clap::Args, Debug, Default)]
+struct RunArgs {
+    /// Run without a window, in fast time.
+    #[arg(long)]
+    headless: bool,
+    /// Output folder (default: runs/<scenario name>).
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Prints the peak resident memory of the process at the end (Linux), for memory checks.
+    #[arg(long, hide = true)]
+    print_peak_memory: bool,
+    /// Trainer benchmark: closes after N frames and prints frames per second, frame times,
+    /// physics step jitter (p50/p99) and resident memory.
+    #[arg(long, value_name = "N")]
+    bench_frames: Option<u32>,
+    /// Records the run for the Rerun viewer to FILE.rrd.
+    #[arg(long, value_name = "FILE.rrd")]
+    record: Option<PathBuf>,
+    /// Streams the run to a Rerun viewer (connects to a running one or starts `rerun`).
+    #[arg(long)]
+    rerun: bool,
 }
 
 #[derive(Subcommand, Debug)]
@@ -22,25 +49,8 @@ enum Command {
     Run {
         /// Scenario file (TOML).
         scenario: PathBuf,
-        /// Run without a window, in fast time.
-        #[arg(long)]
-        headless: bool,
-        /// Output folder (default: runs/<scenario name>).
-        #[arg(long)]
-        out: Option<PathBuf>,
-        /// Prints the peak resident memory of the process at the end (Linux), for memory checks.
-        #[arg(long, hide = true)]
-        print_peak_memory: bool,
-        /// Trainer benchmark: closes after N frames and prints frames per second, frame times,
-        /// physics step jitter (p50/p99) and resident memory.
-        #[arg(long, value_name = "N")]
-        bench_frames: Option<u32>,
-        /// Records the run for the Rerun viewer to FILE.rrd.
-        #[arg(long, value_name = "FILE.rrd")]
-        record: Option<PathBuf>,
-        /// Streams the run to a Rerun viewer (connects to a running one or starts `rerun`).
-        #[arg(long)]
-        rerun: bool,
+        #[command(flatten)]
+        args: RunArgs,
     },
     /// Checks a scenario file (and the vessel files it names) and prints every problem.
     Check {
@@ -211,21 +221,9 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
                     "cannot find the default scenario assets/scenarios/escort_standby_10kn.toml (set TUGSIM_ASSETS to the assets folder)"
                 );
             };
-            open_or_headless(&scenario, None, &headless::TelemetryOptions::default(), None)
+            run_scenario(&scenario, cli.run)
         }
-        Some(Command::Run { scenario, headless, out, print_peak_memory, record, rerun, bench_frames }) => {
-            let telemetry = headless::TelemetryOptions { record, viewer: rerun };
-            let code = if headless {
-                let out = out.unwrap_or_else(|| default_out(&scenario));
-                headless::run_scenario(&scenario, &out, &telemetry)
-            } else {
-                open_or_headless(&scenario, out, &telemetry, bench_frames)
-            };
-            if print_peak_memory {
-                println!("peak_rss_kb {}", peak_rss_kb().map_or_else(|| "unknown".to_string(), |k| k.to_string()));
-            }
-            code
-        }
+        Some(Command::Run { scenario, args }) => run_scenario(&scenario, args),
         Some(Command::Check { scenario }) => match tugsim_sim::scenario::read_scenario(&scenario) {
             Ok(s) => {
                 println!(
@@ -298,6 +296,22 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
     }
 }
 
+/// `tugsim run SCENARIO ...` (and the bare `tugsim` on the default scenario).
+fn run_scenario(scenario: &std::path::Path, args: RunArgs) -> Result<ExitCode> {
+    let RunArgs { headless, out, print_peak_memory, bench_frames, record, rerun } = args;
+    let telemetry = headless::TelemetryOptions { record, viewer: rerun };
+    let code = if headless {
+        let out = out.unwrap_or_else(|| default_out(scenario));
+        headless::run_scenario(scenario, &out, &telemetry)
+    } else {
+        open_or_headless(scenario, out, &telemetry, bench_frames)
+    };
+    if print_peak_memory {
+        println!("peak_rss_kb {}", peak_rss_kb().map_or_else(|| "unknown".to_string(), |k| k.to_string()));
+    }
+    code
+}
+
 /// The trainer on `scenario`, or, with no display, the same scenario headless (said in one line).
 fn open_or_headless(
     scenario: &std::path::Path,
@@ -310,6 +324,7 @@ fn open_or_headless(
         println!("no display found (DISPLAY/WAYLAND_DISPLAY unset): running {} headless into {}", scenario.display(), out.display());
         return headless::run_scenario(scenario, &out, telemetry);
     }
+    trainer::runtime_dir::ensure()?;
     trainer::run(scenario, trainer::TrainerOptions { out_dir: out, telemetry: telemetry.clone(), bench_frames })
 }
 

@@ -191,19 +191,19 @@ mod tests {
             arrows: vec![Arrow { origin_ned_m: [0.0; 3], vector_ned_m: [0.0, 20.0, 0.0], colour: [1.0, 1.0, 0.0] }],
             tracks: vec![Track { points_ned_m: vec![[0.0; 3], [1.0, 0.0, 0.0], [2.0, 1.0, 0.0]], colour: [1.0, 1.0, 1.0] }],
             camera: Camera::default(),
-            night: false,
+            lighting: crate::Lighting::Day,
             time_s: 0.0,
         };
         let rig = CameraRig::new(&frame.camera, 320, 240);
         let mut mesh = FrameMesh::default();
         let mut cache = HullCache::default();
-        let day = build_frame(&mut mesh, &mut cache, &frame, &rig, &Palette::new(false));
+        let day = build_frame(&mut mesh, &mut cache, &frame, &rig, &Palette::new(crate::Lighting::Day));
         assert!(day.arrows.start > 0 && day.arrows.end == day.opaque.end && day.arrows.end > day.arrows.start);
         let n = mesh.vertices.len() as u32;
         assert!(mesh.indices.iter().all(|&i| i < n));
         let day_vertices = mesh.vertices.len();
-        let night = SceneFrame { night: true, ..frame };
-        build_frame(&mut mesh, &mut cache, &night, &rig, &Palette::new(true));
+        let night = SceneFrame { lighting: crate::Lighting::Night, ..frame };
+        build_frame(&mut mesh, &mut cache, &night, &rig, &Palette::new(crate::Lighting::Night));
         assert!(mesh.vertices.len() > day_vertices, "night adds navigation lights");
     }
 }

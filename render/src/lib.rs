@@ -25,7 +25,7 @@
 //! * [`camera`]: eye placement, matrices, and [`project_to_pixel`].
 //! * `hull`: procedural body-frame meshes of the tanker and the tug.
 //! * `mesh`: vertex format and primitive shapes; `geometry`: per-frame geometry.
-//! * `palette`: day and night colours and lighting, [`tension_colour`].
+//! * `palette`: day, dusk, night and bright colours and lighting ([`Lighting`]), [`tension_colour`].
 //! * [`SceneRenderer`]: pipelines and targets on any device; [`HeadlessRenderer`],
 //!   [`render_to_rgba`], [`render_to_png`]: offscreen.
 //!
@@ -52,7 +52,7 @@ pub mod scene;
 pub use camera::{NEAR_PLANE_M, PERSPECTIVE_FOV_Y_DEG, project_to_pixel};
 pub use error::RenderError;
 pub use headless::{HeadlessRenderer, render_to_png, render_to_rgba, write_png};
-pub use palette::tension_colour;
+pub use palette::{Lighting, tension_colour};
 pub use renderer::{COLOR_FORMAT, DEPTH_FORMAT, SceneRenderer};
 pub use scene::{Arrow, Camera, HullKind, HullShape, SceneFrame, Towline, Track, VesselInstance};
 

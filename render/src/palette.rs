@@ -1,5 +1,6 @@
-//! Day and night palettes: sky, sea, light, fog, and the colours of vessel parts, lights,
-//! towline and overlays.
+//! Day, dusk, night and bright palettes ([`Lighting`]): sky, sea, light, fog, and the colours of
+//! vessel parts, lights, towline and overlays. The trainer picks the one of its console palette,
+//! so the 3D view and the instruments are lit alike.
 //!
 //! Colours are written here in sRGB (as a designer picks them) and handed to the GPU in linear
 //! light; the alpha channel of a vertex colour is its emissive fraction (1 = unlit).
@@ -11,9 +12,31 @@ use crate::frames::srgb_to_linear;
 use crate::frames::srgb3_to_linear;
 use crate::hull::{LightKind, Role};
 
+/// The light of a scene, after the console palettes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Lighting {
+    /// Daylight: blue sky, the sun high in the south-east.
+    #[default]
+    Day,
+    /// Dusk: the sun just above the western horizon, a dim warm light, navigation lights on.
+    Dusk,
+    /// Night: dark sea and sky, moonlight, navigation lights and lit wheelhouse windows.
+    Night,
+    /// Bright sunlight: the day scene with stronger light.
+    Bright,
+}
+
+impl Lighting {
+    /// Navigation lights and wheelhouse windows are lit (dusk and night).
+    pub fn lights_on(self) -> bool {
+        matches!(self, Lighting::Dusk | Lighting::Night)
+    }
+}
+
 /// Lighting and colours of one frame.
 #[derive(Clone, Debug)]
 pub(crate) struct Palette {
+    /// Lights on, overlays made emissive (dusk and night).
     pub night: bool,
     /// Linear sky colour straight up.
     pub sky_zenith: [f32; 3],
@@ -41,34 +64,58 @@ fn sun_direction(azimuth_deg: f64, elevation_deg: f64) -> DVec3 {
 }
 
 impl Palette {
-    /// The palette for a day or night frame.
-    pub fn new(night: bool) -> Self {
-        if night {
-            Self {
-                night,
-                sky_zenith: srgb3_to_linear([0.012, 0.018, 0.04]),
-                sky_horizon: srgb3_to_linear([0.06, 0.075, 0.11]),
-                sea: srgb3_to_linear([0.01, 0.025, 0.045]),
-                sun_dir_ned: sun_direction(225.0, 30.0),
-                sun_colour: [0.55, 0.6, 0.75],
-                sun_intensity: 0.10,
-                ambient: [0.018, 0.022, 0.035],
-                fog_density: 1.0 / 4000.0,
-                ripple: 0.03,
-            }
-        } else {
-            Self {
-                night,
-                sky_zenith: srgb3_to_linear([0.28, 0.5, 0.84]),
-                sky_horizon: srgb3_to_linear([0.78, 0.85, 0.92]),
-                sea: srgb3_to_linear([0.04, 0.17, 0.27]),
-                sun_dir_ned: sun_direction(135.0, 38.0),
-                sun_colour: [1.0, 0.95, 0.86],
-                sun_intensity: 1.0,
-                ambient: [0.30, 0.33, 0.38],
-                fog_density: 1.0 / 9000.0,
-                ripple: 0.035,
-            }
+    /// The palette of a frame lit as `lighting`.
+    pub fn new(lighting: Lighting) -> Self {
+        match lighting {
+            Lighting::Night => Self::night(),
+            Lighting::Dusk => Self::dusk(),
+            Lighting::Day => Self::day(),
+            Lighting::Bright => Self { sun_intensity: 1.15, ambient: [0.36, 0.39, 0.44], ..Self::day() },
+        }
+    }
+
+    fn night() -> Self {
+        Self {
+            night: true,
+            sky_zenith: srgb3_to_linear([0.012, 0.018, 0.04]),
+            sky_horizon: srgb3_to_linear([0.06, 0.075, 0.11]),
+            sea: srgb3_to_linear([0.01, 0.025, 0.045]),
+            sun_dir_ned: sun_direction(225.0, 30.0),
+            sun_colour: [0.55, 0.6, 0.75],
+            sun_intensity: 0.10,
+            ambient: [0.018, 0.022, 0.035],
+            fog_density: 1.0 / 4000.0,
+            ripple: 0.03,
+        }
+    }
+
+    fn dusk() -> Self {
+        Self {
+            night: true,
+            sky_zenith: srgb3_to_linear([0.07, 0.09, 0.19]),
+            sky_horizon: srgb3_to_linear([0.42, 0.27, 0.22]),
+            sea: srgb3_to_linear([0.02, 0.05, 0.08]),
+            sun_dir_ned: sun_direction(260.0, 4.0),
+            sun_colour: [1.0, 0.62, 0.38],
+            sun_intensity: 0.35,
+            ambient: [0.07, 0.065, 0.08],
+            fog_density: 1.0 / 6000.0,
+            ripple: 0.03,
+        }
+    }
+
+    fn day() -> Self {
+        Self {
+            night: false,
+            sky_zenith: srgb3_to_linear([0.28, 0.5, 0.84]),
+            sky_horizon: srgb3_to_linear([0.78, 0.85, 0.92]),
+            sea: srgb3_to_linear([0.04, 0.17, 0.27]),
+            sun_dir_ned: sun_direction(135.0, 38.0),
+            sun_colour: [1.0, 0.95, 0.86],
+            sun_intensity: 1.0,
+            ambient: [0.30, 0.33, 0.38],
+            fog_density: 1.0 / 9000.0,
+            ripple: 0.035,
         }
     }
 

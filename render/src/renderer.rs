@@ -364,7 +364,7 @@ impl SceneRenderer {
     /// before rendering another frame.
     pub fn render(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, encoder: &mut wgpu::CommandEncoder, frame: &SceneFrame) {
         let rig = CameraRig::new(&frame.camera, self.width, self.height);
-        let palette = Palette::new(frame.night);
+        let palette = Palette::new(frame.lighting);
         let t0 = std::time::Instant::now();
         let ranges: Ranges = build_frame(&mut self.mesh, &mut self.hulls, frame, &rig, &palette);
         if std::env::var_os("TUGSIM_PROFILE").is_some() {

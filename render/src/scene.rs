@@ -164,8 +164,9 @@ pub struct SceneFrame {
     pub tracks: Vec<Track>,
     /// Viewpoint.
     pub camera: Camera,
-    /// Night palette: dark sea and sky, dim light, navigation lights and lit wheelhouse windows.
-    pub night: bool,
+    /// The light: day, dusk, night (dark sea and sky, navigation lights, lit wheelhouse
+    /// windows) or bright, after the console palette.
+    pub lighting: crate::Lighting,
     /// Time (s) that animates the sea ripples; a fixed value gives a fixed picture.
     pub time_s: f64,
 }

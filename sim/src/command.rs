@@ -151,8 +151,31 @@ pub enum Command {
     },
 }
 
+/// A drive unit's name in event text: "port", "starboard", then "unit 3", "unit 4", … (index
+/// 0 = port, 1 = starboard, as everywhere in the model and the trainer).
+pub fn unit_name(unit: usize) -> String {
+    match unit {
+        0 => "port".to_string(),
+        1 => "starboard".to_string(),
+        n => format!("unit {}", n + 1),
+    }
+}
+
+impl WinchAction {
+    /// Short human description, e.g. "pay out 0.50 m/s".
+    pub fn describe(&self) -> String {
+        match self {
+            WinchAction::PayOut { speed_m_s } => format!("pay out {speed_m_s:.2} m/s"),
+            WinchAction::HeaveIn { speed_m_s } => format!("heave in {speed_m_s:.2} m/s"),
+            WinchAction::Hold => "hold on the brake".to_string(),
+            WinchAction::Render { set_tension_t, dead_band_t } => format!("render at {set_tension_t:.0} t (± {dead_band_t:.0} t)"),
+            WinchAction::EmergencyRelease => "emergency release".to_string(),
+        }
+    }
+}
+
 impl Command {
-    /// Short human description, for event logs.
+    /// Short human description, for event logs. Drive units are named "port" / "starboard".
     pub fn describe(&self) -> String {
         match self {
             Command::SetRudder { vessel, deg } => format!("{vessel}: rudder {deg:.1}°"),
@@ -161,15 +184,15 @@ impl Command {
                 format!("{vessel}: engine order {order:+.2}")
             }
             Command::SetAzimuth { vessel, unit, deg } => {
-                format!("{vessel}: unit {unit} azimuth {deg:.0}°")
+                format!("{vessel}: {} drive azimuth {deg:.0}°", unit_name(*unit))
             }
             Command::SetThrottle { vessel, unit, frac } => {
-                format!("{vessel}: unit {unit} throttle {:.0} %", frac * 100.0)
+                format!("{vessel}: {} drive throttle {:.0} %", unit_name(*unit), frac * 100.0)
             }
             Command::SetClutch { vessel, unit, engaged } => {
-                format!("{vessel}: unit {unit} clutch {}", if *engaged { "in" } else { "out" })
+                format!("{vessel}: {} drive clutch {}", unit_name(*unit), if *engaged { "in" } else { "out" })
             }
-            Command::Winch { line, action } => format!("{line}: winch {action:?}"),
+            Command::Winch { line, action } => format!("{line}: winch {}", action.describe()),
             Command::SetEscortController { vessel, enabled } => {
                 format!("{vessel}: escort controller {}", if *enabled { "on" } else { "off" })
             }
@@ -189,9 +212,9 @@ impl Fault {
             Fault::TankerSteering { vessel } => {
                 format!("{vessel} steering failure (rudder jammed)")
             }
-            Fault::TugEngine { vessel, unit } => format!("{vessel} engine {unit} lost"),
-            Fault::WinchBrake { line } => format!("{line} winch brake failure"),
-            Fault::TowlineBreak { line } => format!("{line} towline parted"),
+            Fault::TugEngine { vessel, unit } => format!("{vessel} {} engine lost", unit_name(*unit)),
+            Fault::WinchBrake { line } => format!("{line}: winch brake failure"),
+            Fault::TowlineBreak { line } => format!("{line} parted"),
         }
     }
 }

@@ -19,12 +19,13 @@ use std::path::PathBuf;
 use anyhow::Result;
 use egui_wgpu::wgpu;
 use tugsim_render::SceneRenderer;
+use tugsim_ui::input::FrameClock;
 use tugsim_ui::input::gamepad::GilrsSource;
-use tugsim_ui::{ConsoleView, ControlEvent, Controls, KeyState, Mapping, PaletteKind, UiAction, UiState, console_ui, scene_placeholder_ui};
+use tugsim_ui::{ConsoleView, ControlEvent, Controls, KeyState, LogKind, LogLine, Mapping, UiAction, UiState, console_ui, scene_placeholder_ui};
 
 use super::bench::{BenchReport, FrameBench};
 use super::physics::{Pacing, PhysicsConfig, PhysicsHandle, PhysicsReport, When, step_time_scale};
-use super::scene::{CameraMode, OrbitState, scene_frame};
+use super::scene::{CameraMode, OrbitState, lighting, scene_frame};
 use super::snapshot::Snapshot;
 use super::view::{History, console_view};
 use crate::headless::TelemetryOptions;
@@ -106,13 +107,14 @@ pub struct TrainerApp {
     render_state: Option<egui_wgpu::RenderState>,
     scene: Option<SceneTarget>,
     controls: Controls,
+    frame_clock: FrameClock,
     ui_state: UiState,
     history: History,
     view: ConsoleView,
     camera: CameraMode,
     orbit: OrbitState,
     time_scale: f64,
-    local_events: Vec<(f64, String)>,
+    local_events: Vec<LogLine>,
     synced: bool,
     frames: u64,
     bench: Option<FrameBench>,
@@ -142,7 +144,7 @@ impl TrainerApp {
         let (mapping, warning) = load_mapping(&options.mapping);
         if let Some(w) = warning {
             eprintln!("warning: {w}");
-            local_events.push((0.0, w));
+            local_events.push(LogLine::new(0.0, LogKind::Info, w));
         }
         let snap = physics.latest().clone();
         let history = History::default();
@@ -150,7 +152,7 @@ impl TrainerApp {
         let line = snap.line.as_ref().map(|l| l.name.clone()).unwrap_or_default();
         let controls = if options.gamepad { Controls::new(mapping, &tug, &line) } else { Controls::keyboard_only(mapping, &tug, &line) };
         if let Some(e) = controls.source.as_ref().and_then(GilrsSource::error) {
-            local_events.push((0.0, format!("{e}; keyboard only")));
+            local_events.push(LogLine::new(0.0, LogKind::Info, format!("{e}; keyboard only")));
         }
         let ui_state = UiState { mapping, ..UiState::default() };
         let view = console_view(&snap, &history, controls.pad_status(), &local_events);
@@ -159,6 +161,7 @@ impl TrainerApp {
             render_state: cc.wgpu_render_state.clone(),
             scene: None,
             controls,
+            frame_clock: FrameClock::default(),
             ui_state,
             history,
             view,
@@ -245,7 +248,7 @@ impl TrainerApp {
             }
             UiAction::SwitchPadMode(mode) => {
                 let t = self.view.sim_time_s;
-                self.local_events.push((t, format!("pad mode: {}", mode.label())));
+                self.local_events.push(LogLine::new(t, LogKind::Info, format!("pad mode: {}", mode.label())));
             }
             UiAction::ToggleHelp | UiAction::ToggleInstructor | UiAction::CyclePalette | UiAction::ToggleMapOrientation => {}
         }
@@ -257,7 +260,7 @@ impl TrainerApp {
             match e {
                 ControlEvent::Sim(cmd) => {
                     if let Some(p) = &self.physics {
-                        p.send(When::Now, cmd);
+                        let _ = p.send(When::Now, cmd);
                     }
                 }
                 ControlEvent::Ui(a) => self.handle_action(a),
@@ -271,7 +274,7 @@ impl TrainerApp {
         let snap = p.latest();
         if self.history.observe(snap) {
             self.synced = false;
-            self.local_events.retain(|(t, _)| *t <= snap.time_s);
+            self.local_events.retain(|l| l.t_s <= snap.time_s);
         }
         self.time_scale = snap.pacing.time_scale;
         self.view = console_view(snap, &self.history, self.controls.pad_status(), &self.local_events);
@@ -294,8 +297,7 @@ impl TrainerApp {
             return;
         }
         let snap = p.current();
-        let night = self.ui_state.palette == PaletteKind::Night;
-        let frame = scene_frame(snap, &self.history, self.camera, &self.orbit, night);
+        let frame = scene_frame(snap, &self.history, self.camera, &self.orbit, lighting(self.ui_state.palette));
         let target = match &mut self.scene {
             Some(t) => {
                 if t.renderer.size() != (w, h) {
@@ -370,9 +372,10 @@ impl TrainerApp {
 impl eframe::App for TrainerApp {
     fn logic(&mut self, ctx: &egui::Context, _frame: &mut eframe::Frame) {
         self.refresh();
-        let dt = ctx.input(|i| i.stable_dt).clamp(0.0, 0.1);
+        let dt = self.frame_clock.tick(ctx.input(|i| i.time));
         let keys = KeyState::from_ctx(ctx);
-        let events = self.controls.update(&keys, dt);
+        self.controls.levers.frozen = self.view.paused;
+        let events = self.controls.update(&keys, dt as f32);
         self.handle_events(events);
         ctx.request_repaint();
     }
@@ -383,6 +386,9 @@ impl eframe::App for TrainerApp {
         if let Some(p) = &self.physics {
             for (at, cmd) in out.commands {
                 p.send(at.map_or(When::Now, When::AtTime), cmd);
+            }
+            for id in out.cancels {
+                p.cancel(id);
             }
         }
         for a in out.actions {

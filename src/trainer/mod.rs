@@ -18,10 +18,12 @@
 //!
 //! * [`physics`]: the thread, its handle, pacing, stamping, outputs and reset.
 //! * [`snapshot`]: the plain data the thread publishes.
+//! * [`event_tail`]: the event log the trainer shows (typed lines, lever movements coalesced).
 //! * [`view`]: snapshot → [`tugsim_ui::ConsoleView`] (sailor's units), tracks and trends.
 //! * [`scene`]: snapshot → [`tugsim_render::SceneFrame`], cameras.
 //! * [`app`]: the [`eframe::App`].
 //! * [`bench`]: `--bench-frames` measurements.
+//! * [`runtime_dir`]: a private `XDG_RUNTIME_DIR` when the session has none.
 //!
 //! The run folder is the headless runner's, so `tugsim replay RUN_DIR` reproduces a trainer
 //! run: the scenario's own events, the manoeuvre's commands and every lever, pad and instructor
@@ -29,7 +31,9 @@
 
 pub mod app;
 pub mod bench;
+pub mod event_tail;
 pub mod physics;
+pub mod runtime_dir;
 pub mod scene;
 pub mod snapshot;
 pub mod view;

@@ -12,7 +12,10 @@
 //!   world: [`When::Now`] is the step about to be integrated, [`When::AtStep`] a given step and
 //!   [`When::AtTime`] the step nearest a sim time (past steps mean "now"). The world records the
 //!   step each command was applied at in its journal, which `run.json` carries for
-//!   `tugsim replay`.
+//!   `tugsim replay`. A command for a later step is held by the thread (listed in
+//!   [`Snapshot::pending`]) and handed to the world at the start of its step, so that
+//!   [`PhysicsHandle::cancel`] can withdraw it before then: a cancelled command never reaches
+//!   the world or its journal.
 //! * **Pacing** ([`Pacing::RealTime`]): tick `i` of an exercise segment is due at
 //!   `origin + i·dt/scale` of wall time. The thread sleeps (in `recv_deadline`, so a command
 //!   wakes it at once) until the next tick, then runs the steps that are due, at most
@@ -36,6 +39,7 @@
 //! * **Telemetry** (Rerun, optional) is logged from this thread at the output interval.
 
 use std::collections::VecDeque;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::path::{Path, PathBuf};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
@@ -46,7 +50,9 @@ use tugsim_sim::command::Command;
 use tugsim_sim::run::Run;
 use tugsim_sim::scenario::Scenario;
 
-use super::snapshot::{EVENT_TAIL, PacingStats, Snapshot};
+use super::event_tail::EventTail;
+use super::snapshot::{PacingStats, PendingCommand, Snapshot};
+use tugsim_ui::LogKind;
 use crate::headless::TelemetryOptions;
 use crate::output::RunRecord;
 use crate::run_folder::RunFolder;
@@ -135,7 +141,8 @@ pub struct PhysicsReport {
 }
 
 enum Msg {
-    Command(When, Command),
+    Command(u64, When, Command),
+    Cancel(u64),
     SetPaused(bool),
     TogglePause,
     SetTimeScale(f64),
@@ -148,6 +155,7 @@ enum Msg {
 /// The UI side of the physics thread.
 pub struct PhysicsHandle {
     tx: Sender<Msg>,
+    next_id: AtomicU64,
     snapshots: triple_buffer::Output<Snapshot>,
     thread: Option<JoinHandle<Result<PhysicsReport>>>,
     pacing: Pacing,
@@ -189,7 +197,7 @@ impl PhysicsHandle {
             .name("tugsim-physics".into())
             .spawn(move || PhysicsThread::new(config, scenario, text, rx, input)?.run())
             .context("cannot start the physics thread")?;
-        let mut handle = Self { tx, snapshots, thread: Some(thread), pacing };
+        let mut handle = Self { tx, next_id: AtomicU64::new(1), snapshots, thread: Some(thread), pacing };
         if !handle.sync(Duration::from_secs(60)) {
             let e = handle.join().err().unwrap_or_else(|| anyhow!("the physics thread did not start"));
             return Err(e);
@@ -202,9 +210,18 @@ impl PhysicsHandle {
         self.pacing
     }
 
-    /// Sends a command for the model, to apply at `when`.
-    pub fn send(&self, when: When, command: Command) {
-        let _ = self.tx.send(Msg::Command(when, command));
+    /// Sends a command for the model, to apply at `when`. Returns its id, which
+    /// [`Self::cancel`] takes while the command is pending (due at a later step).
+    pub fn send(&self, when: When, command: Command) -> u64 {
+        let id = self.next_id.fetch_add(1, Ordering::Relaxed);
+        let _ = self.tx.send(Msg::Command(id, when, command));
+        id
+    }
+
+    /// Withdraws a pending command (one sent for a later step that has not come yet); it will
+    /// not be applied nor journaled. A command already applied stays applied.
+    pub fn cancel(&self, id: u64) {
+        let _ = self.tx.send(Msg::Cancel(id));
     }
 
     /// Pauses or resumes.
@@ -322,15 +339,27 @@ impl Attempt {
         if self.closed {
             return Ok(());
         }
+        let journaled = self.run.world.journal().len();
         if let Err(e) = self.run.step() {
             let message = format!("the simulation stopped: {e}");
-            tail.push(self.run.world.time_s(), message);
+            tail.push(self.run.world.time_s(), LogKind::Fault, message);
             self.failure = Some(e.to_string());
             return self.close();
         }
-        self.folder.after_step(&mut self.run, telemetry, |t, m| tail.push(t, m.to_string()))?;
+        // The commands applied in this step, in the order their events come.
+        let mut applied: VecDeque<(String, Command)> =
+            self.run.world.journal()[journaled..].iter().map(|c| (c.command.describe(), c.command.clone())).collect();
+        self.folder.after_step(&mut self.run, telemetry, |t, m| {
+            if applied.front().is_some_and(|(text, _)| text == m)
+                && let Some((_, command)) = applied.pop_front()
+            {
+                tail.command(t, &command);
+            } else {
+                tail.push(t, LogKind::Fault, m.to_string());
+            }
+        })?;
         if self.run.done() {
-            tail.push(self.run.world.time_s(), format!("exercise complete: outputs in {}", self.out_dir.display()));
+            tail.push(self.run.world.time_s(), LogKind::Info, format!("exercise complete: outputs in {}", self.out_dir.display()));
             self.close()?;
         }
         Ok(())
@@ -343,21 +372,11 @@ impl Attempt {
     }
 }
 
-/// The last event-log lines.
-#[derive(Default)]
-struct EventTail {
-    lines: VecDeque<(f64, String)>,
-    total: u64,
-}
-
-impl EventTail {
-    fn push(&mut self, t: f64, s: String) {
-        if self.lines.len() >= EVENT_TAIL {
-            self.lines.pop_front();
-        }
-        self.lines.push_back((t, s));
-        self.total += 1;
-    }
+/// A command held until its step.
+struct Scheduled {
+    id: u64,
+    step: u64,
+    command: Command,
 }
 
 /// Wake-up lateness samples and their cached percentiles.
@@ -432,6 +451,8 @@ struct PhysicsThread {
     run_dirs: Vec<PathBuf>,
     telemetry: Option<Telemetry>,
     tail: EventTail,
+    /// Commands for later steps, by (step, id), not yet handed to the world.
+    scheduled: Vec<Scheduled>,
     paused: bool,
     scale: f64,
     clock: Clock,
@@ -463,7 +484,7 @@ impl PhysicsThread {
         let mut telemetry = match config.telemetry.start() {
             Ok(t) => t,
             Err(e) => {
-                tail.push(0.0, format!("telemetry unavailable: {e:#}"));
+                tail.push(0.0, LogKind::Info, format!("telemetry unavailable: {e:#}"));
                 None
             }
         };
@@ -482,6 +503,7 @@ impl PhysicsThread {
             attempt_no: 0,
             telemetry,
             tail,
+            scheduled: Vec::new(),
             scale,
             clock: Clock::new(dt, scale),
             jitter: Jitter::new(),
@@ -525,10 +547,11 @@ impl PhysicsThread {
             if self.attempt.stopped() {
                 break;
             }
+            self.release_due();
             if let Err(e) = self.attempt.step(&mut self.telemetry, &mut self.tail) {
                 // An output that cannot be written stops the exercise; the UI shows why.
                 let message = format!("{e:#}");
-                self.tail.push(self.attempt.run.world.time_s(), format!("outputs failed, simulation stopped: {message}"));
+                self.tail.push(self.attempt.run.world.time_s(), LogKind::Fault, format!("outputs failed, simulation stopped: {message}"));
                 self.attempt.failure = Some(message);
                 self.attempt.closed = true;
                 self.attempt.folder.abandon();
@@ -545,7 +568,8 @@ impl PhysicsThread {
         let dir = attempt_dir(&self.config.out_dir, self.attempt_no);
         self.tail = EventTail::default();
         self.attempt = Attempt::open(&self.scenario, &self.base, dir.clone(), &mut self.telemetry)?;
-        self.tail.push(0.0, format!("exercise reset (attempt {}): outputs in {}", self.attempt_no + 1, dir.display()));
+        self.tail.push(0.0, LogKind::Info, format!("exercise reset (attempt {}): outputs in {}", self.attempt_no + 1, dir.display()));
+        self.scheduled.clear();
         self.run_dirs.push(dir);
         self.restart_clock();
         Ok(())
@@ -554,17 +578,8 @@ impl PhysicsThread {
     /// Handles one message; `Ok(false)` ends the thread.
     fn handle(&mut self, msg: Msg, replies: &mut Vec<Sender<()>>) -> Result<bool> {
         match msg {
-            Msg::Command(when, command) => {
-                let world = &mut self.attempt.run.world;
-                let now = world.step_index();
-                let step = match when {
-                    When::Now => now,
-                    When::AtStep(k) => k,
-                    When::AtTime(t) if t.is_finite() && t > 0.0 => (t / world.dt_s()).round() as u64,
-                    When::AtTime(_) => now,
-                };
-                world.submit(step.max(now), command);
-            }
+            Msg::Command(id, when, command) => self.stamp(id, when, command),
+            Msg::Cancel(id) => self.scheduled.retain(|c| c.id != id),
             Msg::SetPaused(p) => self.set_paused(p),
             Msg::TogglePause => self.set_paused(!self.paused),
             Msg::SetTimeScale(s) => {
@@ -580,6 +595,35 @@ impl PhysicsThread {
             Msg::Shutdown => return Ok(false),
         }
         Ok(true)
+    }
+
+    /// Stamps a command with its step: now goes to the world, a later step waits in
+    /// [`Self::scheduled`].
+    fn stamp(&mut self, id: u64, when: When, command: Command) {
+        let world = &mut self.attempt.run.world;
+        let now = world.step_index();
+        let step = match when {
+            When::Now => now,
+            When::AtStep(k) => k,
+            When::AtTime(t) if t.is_finite() && t > 0.0 => (t / world.dt_s()).round() as u64,
+            When::AtTime(_) => now,
+        };
+        if step <= now {
+            world.submit(now, command);
+            return;
+        }
+        let at = self.scheduled.partition_point(|c| c.step <= step);
+        self.scheduled.insert(at, Scheduled { id, step, command });
+    }
+
+    /// Hands the commands due at the current step to the world, in (step, arrival) order.
+    fn release_due(&mut self) {
+        let world = &mut self.attempt.run.world;
+        let now = world.step_index();
+        let due = self.scheduled.partition_point(|c| c.step <= now);
+        for c in self.scheduled.drain(..due) {
+            world.submit(now, c.command);
+        }
     }
 
     fn set_paused(&mut self, p: bool) {
@@ -621,11 +665,19 @@ impl PhysicsThread {
         snap.finished = self.attempt.run.done();
         snap.failure.clone_from(&self.attempt.failure);
         snap.pacing = pacing;
-        if snap.events_total != self.tail.total || snap.events.len() != self.tail.lines.len() {
+        if snap.events_total != self.tail.revision || snap.events.len() != self.tail.lines().len() {
             snap.events.clear();
-            snap.events.extend(self.tail.lines.iter().cloned());
-            snap.events_total = self.tail.total;
+            snap.events.extend(self.tail.lines().cloned());
+            snap.events_total = self.tail.revision;
         }
+        let dt = self.scenario.dt_s;
+        snap.pending.clear();
+        snap.pending.extend(self.scheduled.iter().map(|c| PendingCommand {
+            id: c.id,
+            step: c.step,
+            time_s: c.step as f64 * dt,
+            text: c.command.describe(),
+        }));
         if snap.out_dir != self.attempt.out_dir {
             snap.out_dir.clone_from(&self.attempt.out_dir);
         }

@@ -16,8 +16,9 @@
 //!
 //! Both tracks are drawn on the water in the orbit and plan views.
 
-use tugsim_render::{Arrow, Camera, HullKind, HullShape, SceneFrame, Towline, Track, VesselInstance};
+use tugsim_render::{Arrow, Camera, HullKind, HullShape, Lighting, SceneFrame, Towline, Track, VesselInstance};
 use tugsim_sim::units::TONNE_FORCE;
+use tugsim_ui::PaletteKind;
 
 use super::snapshot::{Snapshot, VesselKind, VesselSnap, body_to_ned};
 use super::view::History;
@@ -131,9 +132,19 @@ fn lifted(p: [f64; 3], z: f64) -> [f64; 3] {
     [p[0], p[1], z]
 }
 
-/// The scene for a snapshot.
-pub fn scene_frame(s: &Snapshot, history: &History, mode: CameraMode, orbit: &OrbitState, night: bool) -> SceneFrame {
-    let mut frame = SceneFrame { night, time_s: s.time_s, ..SceneFrame::default() };
+/// The scene's light for a console palette: the 3D view follows the instruments.
+pub fn lighting(palette: PaletteKind) -> Lighting {
+    match palette {
+        PaletteKind::Day => Lighting::Day,
+        PaletteKind::Dusk => Lighting::Dusk,
+        PaletteKind::Night => Lighting::Night,
+        PaletteKind::Bright => Lighting::Bright,
+    }
+}
+
+/// The scene for a snapshot, lit as `lighting`.
+pub fn scene_frame(s: &Snapshot, history: &History, mode: CameraMode, orbit: &OrbitState, lighting: Lighting) -> SceneFrame {
+    let mut frame = SceneFrame { lighting, time_s: s.time_s, ..SceneFrame::default() };
     for v in &s.vessels {
         let colour = match v.kind {
             VesselKind::Tanker => TANKER_COLOUR,

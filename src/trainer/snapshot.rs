@@ -15,11 +15,25 @@ use tugsim_sim::tug::Tug;
 use tugsim_sim::tug::asd::{AZIMUTH, ENGINE, SHAFT};
 use tugsim_sim::vessel::VesselModel;
 use tugsim_sim::world::World;
+use tugsim_ui::LogLine;
 
 /// Number of points along the towline's drawn shape.
 pub const LINE_SHAPE_POINTS: usize = 24;
 /// Number of event-log lines kept in a snapshot.
 pub const EVENT_TAIL: usize = 120;
+
+/// A command held by the physics thread until its step (the instructor can cancel it).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PendingCommand {
+    /// Id returned by [`super::PhysicsHandle::send`].
+    pub id: u64,
+    /// Step it applies at.
+    pub step: u64,
+    /// Sim time of that step [s].
+    pub time_s: f64,
+    /// The command in words.
+    pub text: String,
+}
 
 /// What kind of vessel a snapshot entry is.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -96,6 +110,10 @@ pub struct TugSnap {
     pub hull_force_ned_n: [f64; 3],
     /// Wheelhouse eye point in the body frame [m] (for the wheelhouse camera).
     pub wheelhouse_in_body_m: [f64; 3],
+    /// Clearance between the tug's hull and the ship's [m], when the world computes it.
+    pub clearance_m: Option<f64>,
+    /// Closing speed of the two hulls [m/s], positive when closing, when the world computes it.
+    pub closing_speed_m_s: Option<f64>,
 }
 
 /// The escorted ship's steering and propulsion.
@@ -171,6 +189,12 @@ pub struct LineSnap {
     pub braking_n: f64,
     /// The winch, if the line has one.
     pub winch: Option<WinchSnap>,
+    /// Horizontal direction of the line from end A relative to the heading of A's vessel [rad],
+    /// −π … π, 0 = ahead, +π/2 = to starboard, ±π = straight astern (the output channel
+    /// `bearing_from_A_deg`).
+    pub bearing_from_a_rad: f64,
+    /// Vertical angle of the line at end B (the tug) [rad] (the output channel `alpha_v_B_deg`).
+    pub alpha_v_b_rad: f64,
 }
 
 /// Pacing statistics of the physics thread.
@@ -234,10 +258,13 @@ pub struct Snapshot {
     pub line: Option<LineSnap>,
     /// Number of commands in the journal.
     pub journal_len: usize,
-    /// Latest event-log lines (sim time [s], text), oldest first.
-    pub events: Vec<(f64, String)>,
-    /// Number of events logged in this attempt (the tail's end).
+    /// Latest event-log lines, oldest first, lever movements coalesced (the run folder's
+    /// `events.log` and the journal keep every command).
+    pub events: Vec<LogLine>,
+    /// Revision of the event tail in this attempt (grows with every line added or updated).
     pub events_total: u64,
+    /// Commands scheduled for a later step and not applied yet, soonest first.
+    pub pending: Vec<PendingCommand>,
     /// Where this attempt's run folder is.
     pub out_dir: std::path::PathBuf,
 }
@@ -324,6 +351,9 @@ impl Snapshot {
         snap.deck_edge_rad = t.particulars.deck_edge_rad;
         snap.heel_limit_rad = t.particulars.heel_limit_rad;
         snap.hull_force_ned_n = world.hull_force_ned(i).to_array();
+        // Hull proximity comes from the world's contact model (`World::proximity(i)`, with
+        // `clearance_m` and `closing_speed_m_s`) once it has one; until then it is unknown.
+        (snap.clearance_m, snap.closing_speed_m_s) = (None, None);
         // Eye height: the wheelhouse deck some 6 m above the main deck, a little forward of midships.
         let deck_z = -(t.particulars.depth_m - t.particulars.draught_m);
         snap.wheelhouse_in_body_m = [0.12 * t.particulars.loa_m, 0.0, deck_z - 6.0];
@@ -385,6 +415,12 @@ impl Snapshot {
                 LineEnd::Fixed { point_ned } => (point_ned.to_array(), None),
             }
         };
+        let heading_a = match &line.a {
+            LineEnd::Vessel { index, .. } => world.vessel_state(*index)[5],
+            LineEnd::Fixed { .. } => 0.0,
+        };
+        s.bearing_from_a_rad = tugsim_sim::units::wrap_to_pi(st.alpha_h_rad - heading_a);
+        s.alpha_v_b_rad = st.alpha_v_b_rad();
         let (a, a_vessel) = end(&line.a);
         s.a_ned_m = a;
         s.a_vessel = a_vessel;

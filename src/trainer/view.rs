@@ -14,7 +14,7 @@ use tugsim_ui::input::wrap_deg;
 use tugsim_ui::view::{
     DriveView, MapView, PadStatus, ShipForcesView, ShipView, TREND_WINDOW_S, TowlineView, TrendSample, Trends, TugAttitudeView, WinchView,
 };
-use tugsim_ui::{Alert, AlertLevel, ConsoleView, derive_alerts};
+use tugsim_ui::{Alert, AlertLevel, ConsoleView, LeadView, LogLine, PendingView, derive_alerts};
 
 use super::snapshot::{Snapshot, UnitSnap, VesselSnap};
 
@@ -182,7 +182,7 @@ pub fn propulsion_text(shaft: ShaftState, rpm: f64) -> (String, bool) {
 
 /// The console view of a snapshot. `extra_events` are the UI's own log lines (merged by time);
 /// `north_up` is the mini-map's default orientation.
-pub fn console_view(s: &Snapshot, history: &History, pad: PadStatus, extra_events: &[(f64, String)]) -> ConsoleView {
+pub fn console_view(s: &Snapshot, history: &History, pad: PadStatus, extra_events: &[LogLine]) -> ConsoleView {
     let tug_v = s.tug_vessel();
     let ship_v = s.tanker_vessel();
     let units = s.tug.as_ref().map(|t| t.units.as_slice()).unwrap_or_default();
@@ -258,8 +258,9 @@ pub fn console_view(s: &Snapshot, history: &History, pad: PadStatus, extra_event
         line,
         north_up: true,
     };
-    let mut events: Vec<(f64, String)> = s.events.iter().chain(extra_events).cloned().collect();
-    events.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut events: Vec<LogLine> = s.events.iter().chain(extra_events).cloned().collect();
+    events.sort_by(|a, b| a.t_s.total_cmp(&b.t_s));
+    let pending = s.pending.iter().map(|p| PendingView { id: p.id, t_s: p.time_s, text: p.text.clone() }).collect();
     let mut view = ConsoleView {
         sim_time_s: s.time_s,
         time_scale: s.pacing.time_scale,
@@ -276,6 +277,7 @@ pub fn console_view(s: &Snapshot, history: &History, pad: PadStatus, extra_event
             brake_failed: winch.is_some_and(|w| w.brake_failed),
             line_speed_m_s: winch.map_or(0.0, |w| w.speed_m_s),
             line_speed_max_m_s: winch.map_or(1.0, |w| w.max_speed_m_s.max(0.1)),
+            parted: broken,
         },
         towline: TowlineView { tension_t, swl_t, mbl_t, pct_mbl: pct, broken },
         ship,
@@ -285,10 +287,31 @@ pub fn console_view(s: &Snapshot, history: &History, pad: PadStatus, extra_event
         alerts: Vec::new(),
         trends: history.trends.clone(),
         pad,
+        lead: lead_view(s),
         events,
+        pending,
     };
     view.alerts = alerts(&view, s);
     view
+}
+
+/// Angle of a line off the stern [°] from its bearing relative to the ship's heading [rad]:
+/// 0 = straight astern, positive when it leads to starboard of the stern.
+pub fn off_stern_deg(bearing_rad: f64) -> f64 {
+    let b = bearing_rad.to_degrees();
+    let off = 180.0 - b.abs();
+    if b >= 0.0 { off } else { -off }
+}
+
+/// The line's lead (while it is fast) and the hull proximity (when the world reports it).
+fn lead_view(s: &Snapshot) -> LeadView {
+    let line = s.line.as_ref().filter(|l| !l.broken);
+    LeadView {
+        line_off_stern_deg: line.map(|l| off_stern_deg(l.bearing_from_a_rad)),
+        line_vertical_at_tug_deg: line.map(|l| -l.alpha_v_b_rad.to_degrees()),
+        clearance_m: s.tug.as_ref().and_then(|t| t.clearance_m),
+        closing_speed_m_s: s.tug.as_ref().and_then(|t| t.closing_speed_m_s),
+    }
 }
 
 /// The standard alerts plus the trainer's own (simulation stopped, exercise complete).
@@ -317,6 +340,14 @@ mod tests {
         // One point every TRACK_INTERVAL_S.
         let pts: Vec<_> = t.points().copied().collect();
         assert!((pts[1][0] - pts[0][0] - TRACK_INTERVAL_S).abs() < 1e-9);
+    }
+
+    #[test]
+    fn line_angle_off_the_stern() {
+        assert!((off_stern_deg(std::f64::consts::PI) - 0.0).abs() < 1e-9, "straight astern");
+        assert!((off_stern_deg(155f64.to_radians()) - 25.0).abs() < 1e-9, "to starboard of the stern");
+        assert!((off_stern_deg(-155f64.to_radians()) + 25.0).abs() < 1e-9, "to port of the stern");
+        assert!((off_stern_deg(90f64.to_radians()) - 90.0).abs() < 1e-9, "abeam to starboard");
     }
 
     #[test]

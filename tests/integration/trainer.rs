@@ -300,7 +300,7 @@ fn app_runs_headless_throttle_and_instructor_fault() {
     assert!(!matches!(t.shaft, tugsim_sim::tanker::ShaftState::Driven));
     assert!(!h.state().view().ship.propulsion_ok);
     assert!(h.state().view().alerts.iter().any(|a| a.text == "TANKER PROPULSION LOST"));
-    assert!(s.events.iter().any(|(_, e)| e.contains("propulsion lost")), "{:?}", s.events);
+    assert!(s.events.iter().any(|l| l.text.contains("propulsion lost")), "{:?}", s.events);
 
     // The whole window: instruments, the 3D view and the instructor station.
     h.step();
@@ -369,7 +369,7 @@ fn app_survives_missing_mapping_file_and_gamepad() {
     }
     let app = h.state();
     assert_eq!(app.controls().mapping, tugsim_ui::Mapping::default());
-    let warned = app.view().events.iter().any(|(_, e)| e.contains("no_such_mapping.toml") && e.contains("default mapping"));
+    let warned = app.view().events.iter().any(|l| l.text.contains("no_such_mapping.toml") && l.text.contains("default mapping"));
     assert!(warned, "{:?}", app.view().events);
     assert!(!app.view().pad.connected);
     // Pause from the keyboard reaches the physics thread.
@@ -378,4 +378,194 @@ fn app_survives_missing_mapping_file_and_gamepad() {
     assert!(h.state().physics().unwrap().sync(SYNC));
     h.step();
     assert!(h.state().snapshot().unwrap().paused);
+}
+
+/// Continuous lever work as the trainer does it: held keys mapped by `Controls` at an uneven
+/// frame rate, each frame's commands sent now, the physics stepped between frames.
+#[test]
+fn continuous_lever_work_replays_byte_for_byte() {
+    use tugsim_ui::input::{KeyControl as K, KeyState};
+    let dir = support::scratch("trainer-levers");
+    let scenario = standby(&dir, 30.0);
+    let out = dir.join("run");
+    let mut p = manual(&scenario, &out);
+    let mut controls = tugsim_ui::Controls::keyboard_only(tugsim_ui::Mapping::default(), "tug", "towline");
+    let mut sent = Vec::new();
+    let patterns: [&[K]; 5] = [&[K::PortSlewRight, K::StbdSlewRight], &[K::PortThrottleUp, K::StbdSlewLeft], &[], &[K::PortSlewLeft, K::StbdThrottleUp], &[K::WinchPayOut]];
+    let mut steps = 0u64;
+    for frame in 0..600u32 {
+        let keys = KeyState::holding(patterns[(frame / 45) as usize % patterns.len()]);
+        // 13 to 23 ms frames: the set-points take many-digit values.
+        let dt = 0.013 + 0.001 * f64::from(frame % 11);
+        for e in controls.map_frame(&tugsim_ui::PadState::default(), &keys, dt as f32) {
+            if let tugsim_ui::ControlEvent::Sim(c) = e {
+                p.send(When::Now, c.clone());
+                sent.push(c);
+            }
+        }
+        p.advance(1);
+        steps += 1;
+    }
+    assert!(p.sync(SYNC));
+    let s = p.latest().clone();
+    assert_eq!(s.step, steps);
+    let azimuths = s.events.iter().filter(|l| l.text.contains("drive azimuth")).count();
+    assert!(azimuths <= 8, "lever movements are coalesced in the trainer's log: {:?}", s.events);
+    p.shutdown().unwrap();
+    // The journal carries exactly the values applied, bit for bit.
+    let j: Vec<Command> = journal(&out).into_iter().map(|(_, c)| c).collect();
+    assert!(sent.len() > 100, "only {} commands", sent.len());
+    assert_eq!(j.len(), sent.len());
+    for (a, b) in j.iter().zip(&sent) {
+        match (a, b) {
+            (Command::SetAzimuth { deg: x, .. }, Command::SetAzimuth { deg: y, .. }) => assert_eq!(x.to_bits(), y.to_bits(), "{x} vs {y}"),
+            (Command::SetThrottle { frac: x, .. }, Command::SetThrottle { frac: y, .. }) => assert_eq!(x.to_bits(), y.to_bits()),
+            _ => assert_eq!(a, b),
+        }
+    }
+    let replay = dir.join("replayed");
+    let o = support::run(&["replay", out.to_str().unwrap(), "--out", replay.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", support::text(&o));
+    for file in ["timeseries.csv", "events.log", "summary.json"] {
+        let a = std::fs::read(out.join(file)).unwrap();
+        let b = std::fs::read(replay.join(file)).unwrap();
+        assert!(a == b, "{file} differs between the trainer run and its replay");
+    }
+}
+
+#[test]
+fn a_cancelled_fault_is_never_applied_nor_journaled() {
+    use tugsim_sim::command::Fault;
+    let dir = support::scratch("trainer-pending");
+    let scenario = standby(&dir, 30.0);
+    let out = dir.join("run");
+    let mut p = manual(&scenario, &out);
+    let brake = Command::Fail { fault: Fault::WinchBrake { line: "towline".into() } };
+    let part = Command::Fail { fault: Fault::TowlineBreak { line: "towline".into() } };
+    let kept = p.send(When::AtTime(4.0), brake.clone());
+    let cancelled = p.send(When::AtTime(6.0), part);
+    p.advance(50);
+    assert!(p.sync(SYNC));
+    let pending: Vec<_> = p.latest().pending.iter().map(|c| (c.id, c.step)).collect();
+    assert_eq!(pending, vec![(kept, 200), (cancelled, 300)], "both pending, with their steps");
+    assert!((p.latest().pending[1].time_s - 6.0).abs() < 1e-9);
+    p.cancel(cancelled);
+    p.advance(500);
+    assert!(p.sync(SYNC));
+    let s = p.latest().clone();
+    assert!(s.pending.is_empty());
+    assert!(!s.line.as_ref().unwrap().broken, "the cancelled break never happened");
+    assert!(s.line.as_ref().unwrap().winch.as_ref().unwrap().brake_failed, "the other fault applied");
+    p.shutdown().unwrap();
+    assert_eq!(journal(&out), vec![(200, brake)]);
+}
+
+/// Holds D and L (both drives slewing to starboard) for `hold_s` in the app at `fps`; returns the
+/// two azimuth set-points.
+fn hold_slew_keys(fps: f32, hold_s: f32, tag: &str) -> [f64; 2] {
+    let dir = support::scratch(&format!("trainer-keys-{tag}"));
+    let scenario = support::asset("scenarios/escort_standby_10kn.toml");
+    let options = AppOptions { pacing: Pacing::Manual, mapping: MappingSource::Builtin, gamepad: false, ..AppOptions::new(scenario, dir.join("run")) };
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 720.0))
+        .with_step_dt(1.0 / fps)
+        .wgpu()
+        .build_eframe(move |cc| TrainerApp::new(cc, options).expect("trainer app"));
+    h.step();
+    let start = h.state().controls().levers.units.map(|u| u.azimuth_deg);
+    assert_eq!(start, [0.0, 0.0]);
+    h.key_down(egui::Key::D);
+    h.key_down(egui::Key::L);
+    let frames = (hold_s * fps).round() as u32;
+    for _ in 0..frames {
+        h.step();
+    }
+    h.key_up(egui::Key::D);
+    h.key_up(egui::Key::L);
+    h.step();
+    let end = h.state().controls().levers.units.map(|u| u.azimuth_deg);
+    h.state_mut().shutdown();
+    end
+}
+
+#[test]
+fn held_keys_slew_at_the_same_rate_at_5_and_60_fps() {
+    let slow = hold_slew_keys(5.0, 2.0, "5fps");
+    let fast = hold_slew_keys(60.0, 2.0, "60fps");
+    // 30 °/s for 2 s.
+    for (name, [port, stbd]) in [("5 fps", slow), ("60 fps", fast)] {
+        assert!((port - 60.0).abs() < 0.01, "{name}: port {port}°");
+        assert!((port - stbd).abs() < 1e-9, "{name}: both drives held together end equal: {port} vs {stbd}");
+    }
+    assert!((slow[0] - fast[0]).abs() < 0.01, "{} vs {}", slow[0], fast[0]);
+}
+
+#[test]
+fn keys_pressed_while_paused_do_nothing() {
+    let dir = support::scratch("trainer-pause-keys");
+    let scenario = support::asset("scenarios/escort_standby_10kn.toml");
+    let out = dir.join("run");
+    let mut h = harness(&scenario, &out, MappingSource::Builtin, false);
+    advance(&mut h, 10);
+    h.key_press(egui::Key::Space);
+    h.step();
+    assert!(h.state().physics().unwrap().sync(SYNC));
+    h.step();
+    assert!(h.state().view().paused);
+    let before = h.state().controls().levers.units;
+    h.key_down(egui::Key::D);
+    h.key_down(egui::Key::W);
+    for _ in 0..40 {
+        h.step();
+    }
+    h.key_up(egui::Key::D);
+    h.key_up(egui::Key::W);
+    h.key_press(egui::Key::B);
+    h.step();
+    assert_eq!(h.state().controls().levers.units, before, "set-points held while paused");
+    assert!(h.state().controls().levers.winch_brake, "the brake toggle is held too");
+    // The camera still cycles, and resuming applies nothing that was pressed while paused.
+    h.key_press(egui::Key::C);
+    h.step();
+    assert_eq!(h.state().camera(), CameraMode::Wheelhouse);
+    h.key_press(egui::Key::Space);
+    h.step();
+    advance(&mut h, 20);
+    advance(&mut h, 1);
+    let s = h.state().snapshot().unwrap().clone();
+    assert!(!s.paused);
+    assert_eq!(s.journal_len, 0, "no command queued while paused: {:?}", s.events);
+    h.state_mut().shutdown();
+}
+
+#[test]
+fn the_scene_follows_the_console_palette() {
+    let dir = support::scratch("trainer-palette");
+    let scenario = support::asset("scenarios/escort_standby_10kn.toml");
+    let mut h = harness(&scenario, &dir.join("run"), MappingSource::Builtin, false);
+    advance(&mut h, 5);
+    let mut brightness = Vec::new();
+    for kind in [tugsim_ui::PaletteKind::Day, tugsim_ui::PaletteKind::Dusk, tugsim_ui::PaletteKind::Night] {
+        h.state_mut().ui_state_mut().palette = kind;
+        h.step();
+        h.step();
+        let img = h.render().expect("render");
+        let w = img.width();
+        let rgba = img.as_raw();
+        let mut sum = 0u64;
+        let mut n = 0u64;
+        // The 3D view's upper part (sky and sea), away from the instruments.
+        for y in 60..300 {
+            for x in 200..900 {
+                let i = ((y * w + x) * 4) as usize;
+                sum += u64::from(rgba[i]) + u64::from(rgba[i + 1]) + u64::from(rgba[i + 2]);
+                n += 1;
+            }
+        }
+        brightness.push(sum / n);
+    }
+    let [day, dusk, night] = [brightness[0], brightness[1], brightness[2]];
+    assert!(dusk * 2 < day, "dusk {dusk} is not much darker than day {day}");
+    assert!(night < dusk, "night {night} darker than dusk {dusk}");
+    h.state_mut().shutdown();
 }

@@ -8,7 +8,7 @@
 //! | tension above SWL | caution | `TOWLINE 45 % MBL — ABOVE SWL` |
 //! | heel beyond the escort heel limit | alarm | `HEEL 16° — GIRTING RISK` |
 //! | heel beyond deck-edge immersion | warning | `HEEL 14° — GIRTING RISK` |
-//! | tug engine stopped | alarm | `ENGINE 1 LOST` (1 = port, 2 = starboard) |
+//! | tug engine stopped | alarm | `PORT ENGINE LOST`, `STBD ENGINE LOST` |
 //! | winch brake failure | alarm | `WINCH BRAKE FAILURE` |
 //! | tanker propulsion lost | warning | `TANKER PROPULSION LOST` |
 //! | tanker steering failure | warning | `TANKER STEERING FAILURE` |
@@ -51,9 +51,9 @@ pub fn derive_alerts(view: &ConsoleView) -> Vec<Alert> {
         alerts.push(Alert::new(AlertLevel::Warning, heel_text));
     }
 
-    for (i, unit) in view.units.iter().enumerate() {
+    for unit in &view.units {
         if !unit.engine_running {
-            alerts.push(Alert::new(AlertLevel::Alarm, format!("ENGINE {} LOST", i + 1)));
+            alerts.push(Alert::new(AlertLevel::Alarm, format!("{} ENGINE LOST", unit.name)));
         }
     }
     if view.winch.brake_failed {

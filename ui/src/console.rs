@@ -1,7 +1,8 @@
 //! The console layout: a top bar (sim clock, alert banner, pad state, palette, help and
 //! instructor buttons), a bottom strip (port drive and engine, towline tension, winch, starboard
 //! engine and drive: port on the left, starboard on the right, as the hands are), a narrow right
-//! column (ship, line force on the ship, tug attitude, mini-map, force plot), the instructor
+//! column (ship, line force on the ship, tug attitude, line lead and hull clearance, mini-map,
+//! force plot), the instructor
 //! station on the left when shown, and the help overlay. The central area stays free for the 3D
 //! view; [`console_ui`] returns its rect.
 
@@ -32,6 +33,8 @@ pub struct ConsoleOutput {
     pub scene_rect: Rect,
     /// Instructor commands with the sim time to apply them at (`None` = now).
     pub commands: Vec<(Option<f64>, Command)>,
+    /// Pending instructor commands to cancel (ids of [`crate::view::PendingView`]).
+    pub cancels: Vec<u64>,
     /// Actions for the trainer from the console's buttons (pause, time scale).
     pub actions: Vec<UiAction>,
 }
@@ -56,7 +59,7 @@ pub fn console_ui(ui: &mut Ui, view: &ConsoleView, state: &mut UiState) -> Conso
     let pal = state.pal();
     pal.apply(ui.ctx());
     ui.style_mut().visuals = pal.visuals();
-    let mut out = ConsoleOutput { scene_rect: Rect::NOTHING, commands: Vec::new(), actions: Vec::new() };
+    let mut out = ConsoleOutput { scene_rect: Rect::NOTHING, commands: Vec::new(), cancels: Vec::new(), actions: Vec::new() };
 
     egui::Panel::top("tugsim_top_bar")
         .exact_size(TOP_BAR_HEIGHT)
@@ -113,6 +116,9 @@ pub fn console_ui(ui: &mut Ui, view: &ConsoleView, state: &mut UiState) -> Conso
             card(ui, &pal, vec2(w, 112.0), |ui| {
                 instruments::attitude_ui(ui, &view.tug, &pal);
             });
+            card(ui, &pal, vec2(w, 68.0), |ui| {
+                instruments::lead_ui(ui, &view.lead, &pal);
+            });
             let rest = ui.available_height();
             let map_h = ((rest - 4.0) * 0.56).max(110.0);
             card(ui, &pal, vec2(w, map_h), |ui| {
@@ -168,7 +174,9 @@ pub fn console_ui(ui: &mut Ui, view: &ConsoleView, state: &mut UiState) -> Conso
             .frame(panel_frame(&pal, Margin::symmetric(10, 8)).fill(pal.surface))
             .show(ui, |ui| {
                 let pal = state.pal();
-                out.commands = instructor_ui(ui, view, &mut state.instructor, &pal);
+                let station = instructor_ui(ui, view, &mut state.instructor, &pal);
+                out.commands = station.commands;
+                out.cancels = station.cancels;
             });
     }
 

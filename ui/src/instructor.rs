@@ -1,10 +1,13 @@
 //! Instructor station: trigger faults now or at a set sim time, restore them, and read the event
 //! log. Faults: tanker propulsion failure (shaft locked or windmilling), tanker steering failure
-//! (rudder jam), loss of tug engine 1 or 2, winch brake failure, towline break.
+//! (rudder jam), loss of the tug's port or starboard engine, winch brake failure, towline break.
 //!
 //! The station returns `(at sim time, command)` pairs (`None` = now) with `Command::Fail` /
 //! `Command::Restore` addressed to the vessel and line names of the view; the trainer stamps and
-//! sends them. Each button's text is its accessibility label.
+//! sends them. Faults set for a later sim time are listed as PENDING with their time and a
+//! Cancel button (the station returns the ids to cancel; a cancelled fault is never applied).
+//! The event log can be filtered (faults and alarms, commands, all) and wraps long lines. Each
+//! button's text is its accessibility label.
 
 use egui::{Color32, RichText, Ui};
 use tugsim_sim::command::{Command, Fault};
@@ -12,8 +15,8 @@ use tugsim_sim::tanker::ShaftFailureMode;
 
 use crate::instruments::clock::format_sim_time;
 use crate::palette::{Palette, mix};
-use crate::state::InstructorState;
-use crate::view::ConsoleView;
+use crate::state::{InstructorState, LogFilter};
+use crate::view::{ConsoleView, LogKind, LogLine};
 
 /// A fault row of the station.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -22,9 +25,9 @@ pub enum FaultKind {
     TankerPropulsion,
     /// Tanker steering failure.
     TankerSteering,
-    /// Tug engine 1 (port) loss.
+    /// Tug port engine loss.
     TugEngine1,
-    /// Tug engine 2 (starboard) loss.
+    /// Tug starboard engine loss.
     TugEngine2,
     /// Winch brake failure.
     WinchBrake,
@@ -48,8 +51,8 @@ impl FaultKind {
         match self {
             FaultKind::TankerPropulsion => "Tanker propulsion failure",
             FaultKind::TankerSteering => "Tanker steering failure",
-            FaultKind::TugEngine1 => "Tug engine 1 loss",
-            FaultKind::TugEngine2 => "Tug engine 2 loss",
+            FaultKind::TugEngine1 => "Tug port engine loss",
+            FaultKind::TugEngine2 => "Tug starboard engine loss",
             FaultKind::WinchBrake => "Winch brake failure",
             FaultKind::TowlineBreak => "Towline break",
         }
@@ -60,8 +63,8 @@ impl FaultKind {
         match self {
             FaultKind::TankerPropulsion => "Restore tanker propulsion",
             FaultKind::TankerSteering => "Restore tanker steering",
-            FaultKind::TugEngine1 => "Restore tug engine 1",
-            FaultKind::TugEngine2 => "Restore tug engine 2",
+            FaultKind::TugEngine1 => "Restore tug port engine",
+            FaultKind::TugEngine2 => "Restore tug starboard engine",
             FaultKind::WinchBrake => "Restore winch brake",
             FaultKind::TowlineBreak => "Restore towline",
         }
@@ -80,10 +83,18 @@ impl FaultKind {
     }
 }
 
-/// Paints the station; returns the commands to send, each with the sim time to apply it at
-/// (`None` = now).
-pub fn instructor_ui(ui: &mut Ui, view: &ConsoleView, state: &mut InstructorState, pal: &Palette) -> Vec<(Option<f64>, Command)> {
-    let mut out = Vec::new();
+/// What the station asks for in a frame.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct InstructorOutput {
+    /// Commands to send, each with the sim time to apply it at (`None` = now).
+    pub commands: Vec<(Option<f64>, Command)>,
+    /// Pending commands to cancel, by [`crate::view::PendingView::id`].
+    pub cancels: Vec<u64>,
+}
+
+/// Paints the station; returns the commands to send and the pending ones to cancel.
+pub fn instructor_ui(ui: &mut Ui, view: &ConsoleView, state: &mut InstructorState, pal: &Palette) -> InstructorOutput {
+    let mut out = InstructorOutput::default();
     ui.horizontal(|ui| {
         ui.label(RichText::new("INSTRUCTOR STATION").strong().color(pal.regular));
         ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
@@ -128,31 +139,74 @@ pub fn instructor_ui(ui: &mut Ui, view: &ConsoleView, state: &mut InstructorStat
             let fail =
                 egui::Button::new(RichText::new(kind.fail_label()).color(fail_text)).fill(fail_fill).min_size(egui::vec2(170.0, 24.0));
             if ui.add(fail).clicked() {
-                out.push((when, Command::Fail { fault: kind.fault(view, state.propulsion_mode) }));
+                out.commands.push((when, Command::Fail { fault: kind.fault(view, state.propulsion_mode) }));
             }
             if ui.add(egui::Button::new(kind.restore_label()).min_size(egui::vec2(150.0, 24.0))).clicked() {
-                out.push((when, Command::Restore { fault: kind.fault(view, state.propulsion_mode) }));
+                out.commands.push((when, Command::Restore { fault: kind.fault(view, state.propulsion_mode) }));
             }
             ui.end_row();
         }
     });
     ui.add_space(6.0);
+    pending_ui(ui, view, pal, &mut out.cancels);
     ui.separator();
+    event_log_ui(ui, view, state, pal);
+    out
+}
 
-    ui.label(RichText::new("EVENT LOG").small().color(pal.dim));
+/// The faults (and other commands) set for a later sim time, each with a Cancel button.
+fn pending_ui(ui: &mut Ui, view: &ConsoleView, pal: &Palette, cancels: &mut Vec<u64>) {
+    if view.pending.is_empty() {
+        return;
+    }
+    ui.separator();
+    ui.label(RichText::new("PENDING").small().color(pal.dim));
+    for p in &view.pending {
+        ui.horizontal(|ui| {
+            if ui.button("Cancel").clicked() {
+                cancels.push(p.id);
+            }
+            ui.label(RichText::new(format_sim_time(p.t_s)).monospace().color(pal.caution));
+            ui.add(egui::Label::new(RichText::new(&p.text).color(pal.regular)).wrap());
+        });
+    }
+}
+
+/// The event log: a filter selector and the lines, wrapped at the station's width.
+fn event_log_ui(ui: &mut Ui, view: &ConsoleView, state: &mut InstructorState, pal: &Palette) {
+    ui.horizontal(|ui| {
+        ui.label(RichText::new("EVENT LOG").small().color(pal.dim));
+        ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+            for f in LogFilter::ALL.iter().rev() {
+                ui.selectable_value(&mut state.log_filter, *f, f.label());
+            }
+        });
+    });
+    let filter = state.log_filter;
     egui::ScrollArea::vertical().max_height(ui.available_height().max(60.0)).stick_to_bottom(true).auto_shrink([false, false]).show(
         ui,
         |ui| {
-            if view.events.is_empty() {
-                ui.label(RichText::new("no events yet").color(pal.dim));
+            let mut shown = 0;
+            for line in view.events.iter().filter(|l| filter.shows(l.kind)) {
+                log_line_ui(ui, line, pal);
+                shown += 1;
             }
-            for (t, text) in &view.events {
-                ui.horizontal(|ui| {
-                    ui.label(RichText::new(format_sim_time(*t)).monospace().color(pal.dim));
-                    ui.label(RichText::new(text).color(pal.regular));
-                });
+            if shown == 0 {
+                ui.label(RichText::new("no events yet").color(pal.dim));
             }
         },
     );
-    out
+}
+
+/// One log line: the sim time (dim, monospace), then the text in its kind's colour, wrapped.
+fn log_line_ui(ui: &mut Ui, line: &LogLine, pal: &Palette) {
+    let colour = match line.kind {
+        LogKind::Fault => pal.warning,
+        LogKind::Command => pal.regular,
+        LogKind::Info => pal.dim,
+    };
+    ui.horizontal_top(|ui| {
+        ui.label(RichText::new(format_sim_time(line.t_s)).monospace().color(pal.dim));
+        ui.add(egui::Label::new(RichText::new(&line.text).color(colour)).wrap());
+    });
 }

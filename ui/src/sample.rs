@@ -6,8 +6,8 @@
 use crate::alerts::derive_alerts;
 use crate::input::PadMode;
 use crate::view::{
-    ConsoleView, DriveView, MapView, PadStatus, ShipForcesView, ShipView, TREND_WINDOW_S, TowlineView, TrendSample, Trends,
-    TugAttitudeView, WinchView,
+    ConsoleView, DriveView, LeadView, LogKind, LogLine, MapView, PadStatus, ShipForcesView, ShipView, TREND_WINDOW_S, TowlineView,
+    TrendSample, Trends, TugAttitudeView, WinchView,
 };
 
 /// A drive from `[actual, commanded]` azimuth, propeller and engine speeds and the load.
@@ -94,6 +94,7 @@ impl ConsoleView {
                 brake_failed: false,
                 line_speed_m_s: 0.0,
                 line_speed_max_m_s: 1.0,
+                parted: false,
             },
             towline: TowlineView { tension_t: 176.0, swl_t: 165.0, mbl_t: 412.0, pct_mbl: 176.0 / 412.0 * 100.0, broken: false },
             ship: ShipView {
@@ -131,12 +132,19 @@ impl ConsoleView {
             alerts: Vec::new(),
             trends,
             pad: PadStatus { connected: true, seen: true, mode: PadMode::ThrustVector, name: "Xbox Wireless Controller".to_string() },
+            lead: LeadView {
+                line_off_stern_deg: Some(31.5),
+                line_vertical_at_tug_deg: Some(12.0),
+                clearance_m: None,
+                closing_speed_m_s: None,
+            },
             events: vec![
-                (0.0, "Scenario: escort stand-by, KVLCC2 at 10 kn".to_string()),
-                (412.0, "tug: winch hold".to_string()),
-                (560.0, "FAULT tanker propulsion lost (Locked)".to_string()),
-                (601.5, "tug: indirect mode, port quarter".to_string()),
+                LogLine::new(0.0, LogKind::Info, "Scenario: escort stand-by, KVLCC2 at 10 kn"),
+                LogLine::new(412.0, LogKind::Command, "towline: winch hold on the brake"),
+                LogLine::new(560.0, LogKind::Fault, "FAULT tanker propulsion lost (Locked)"),
+                LogLine::new(601.5, LogKind::Command, "tug: port drive azimuth 48° (from 20°)"),
             ],
+            pending: Vec::new(),
         };
         view.alerts = derive_alerts(&view);
         view

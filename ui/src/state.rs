@@ -5,6 +5,42 @@ use tugsim_sim::tanker::ShaftFailureMode;
 
 use crate::input::{Mapping, UiAction};
 use crate::palette::{Palette, PaletteKind};
+use crate::view::LogKind;
+
+/// Which event-log lines the instructor station shows.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum LogFilter {
+    /// Faults, restores and model events (line parted, brake slipping, …).
+    FaultsAndAlarms,
+    /// Commands (levers, winch, …) only.
+    Commands,
+    /// Everything.
+    #[default]
+    All,
+}
+
+impl LogFilter {
+    /// All filters, in selector order.
+    pub const ALL: [LogFilter; 3] = [LogFilter::FaultsAndAlarms, LogFilter::Commands, LogFilter::All];
+
+    /// Selector text (and accessibility label).
+    pub fn label(self) -> &'static str {
+        match self {
+            LogFilter::FaultsAndAlarms => "Faults & alarms",
+            LogFilter::Commands => "Commands",
+            LogFilter::All => "All",
+        }
+    }
+
+    /// Whether a line of this kind is shown.
+    pub fn shows(self, kind: LogKind) -> bool {
+        match self {
+            LogFilter::FaultsAndAlarms => kind == LogKind::Fault,
+            LogFilter::Commands => kind == LogKind::Command,
+            LogFilter::All => true,
+        }
+    }
+}
 
 /// The instructor station's inputs.
 #[derive(Clone, Debug, PartialEq)]
@@ -15,11 +51,13 @@ pub struct InstructorState {
     pub at_time_s: f64,
     /// What the tanker's shaft does after a propulsion failure.
     pub propulsion_mode: ShaftFailureMode,
+    /// Which event-log lines are shown.
+    pub log_filter: LogFilter,
 }
 
 impl Default for InstructorState {
     fn default() -> Self {
-        Self { at_time: false, at_time_s: 60.0, propulsion_mode: ShaftFailureMode::Locked }
+        Self { at_time: false, at_time_s: 60.0, propulsion_mode: ShaftFailureMode::Locked, log_filter: LogFilter::All }
     }
 }
 

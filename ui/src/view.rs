@@ -55,6 +55,9 @@ pub struct WinchView {
     pub line_speed_m_s: f64,
     /// Full scale of the line-speed indicator [m/s].
     pub line_speed_max_m_s: f64,
+    /// The towline has parted: nothing is on the drum's end, the panel shows "LINE PARTED"
+    /// instead of live readings.
+    pub parted: bool,
 }
 
 /// The towline's load against its limits.
@@ -255,6 +258,63 @@ impl Alert {
     }
 }
 
+/// What an event-log line is about, for the instructor's filter.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum LogKind {
+    /// A fault triggered or restored, or a model event (line parted, brake slipping, a command
+    /// refused, the simulation stopped).
+    Fault,
+    /// A command: levers (one line per lever movement, once it settles), winch, clutch, ….
+    Command,
+    /// The trainer's own notes (reset, outputs, pad mode, input mapping).
+    #[default]
+    Info,
+}
+
+/// One event-log line.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct LogLine {
+    /// Sim time [s] (for a lever movement, when it last moved).
+    pub t_s: f64,
+    /// What it is about.
+    pub kind: LogKind,
+    /// The text, in full.
+    pub text: String,
+}
+
+impl LogLine {
+    /// A new line.
+    pub fn new(t_s: f64, kind: LogKind, text: impl Into<String>) -> Self {
+        Self { t_s, kind, text: text.into() }
+    }
+}
+
+/// A command scheduled for a later sim time and not yet applied (the instructor can cancel it).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PendingView {
+    /// Handle for cancelling it.
+    pub id: u64,
+    /// Sim time it applies at [s].
+    pub t_s: f64,
+    /// What it is, in words.
+    pub text: String,
+}
+
+/// The towline's lead and the tug's distance from the ship's hull, as a tug master reads them.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct LeadView {
+    /// Horizontal angle of the line off the ship's stern [°], positive when the line leads to
+    /// starboard of the stern (the tug is on the ship's starboard quarter); `None` without a line.
+    pub line_off_stern_deg: Option<f64>,
+    /// Vertical angle of the line at the tug [°], positive when the line rises from the tug
+    /// towards the ship's tow point.
+    pub line_vertical_at_tug_deg: Option<f64>,
+    /// Clearance between the tug's and the ship's hulls [m], when known.
+    pub clearance_m: Option<f64>,
+    /// Closing speed of the hulls [m/s], positive when closing, when known.
+    pub closing_speed_m_s: Option<f64>,
+}
+
 /// Everything the console shows in one frame.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ConsoleView {
@@ -292,6 +352,10 @@ pub struct ConsoleView {
     pub trends: Trends,
     /// Gamepad status.
     pub pad: PadStatus,
-    /// Event log: (sim time [s], text), oldest first.
-    pub events: Vec<(f64, String)>,
+    /// The line's lead and the hull clearance.
+    pub lead: LeadView,
+    /// Event log, oldest first.
+    pub events: Vec<LogLine>,
+    /// Commands scheduled for a later sim time, soonest first.
+    pub pending: Vec<PendingView>,
 }

@@ -12,7 +12,7 @@ use std::sync::Mutex;
 use std::time::Instant;
 
 use tugsim_render::{
-    Arrow, Camera, HeadlessRenderer, HullShape, RenderError, SceneFrame, Towline, Track, VesselInstance, project_to_pixel, render_to_png,
+    Arrow, Camera, HeadlessRenderer, HullShape, Lighting, RenderError, SceneFrame, Towline, Track, VesselInstance, project_to_pixel, render_to_png,
     render_to_rgba, tension_colour,
 };
 
@@ -110,7 +110,7 @@ fn escort_frame(camera: Camera, tension: f32) -> SceneFrame {
             },
         ],
         camera,
-        night: false,
+        lighting: Lighting::Day,
         time_s: 12.5,
     }
 }
@@ -307,14 +307,17 @@ fn night_is_dark_with_lights() {
     let Some(mut r) = headless(w, h) else { return };
     let cam = Camera::Orbit { target_ned_m: tug_position(), azimuth_rad: 200f64.to_radians(), elevation_rad: 0.25, distance_m: 90.0 };
     let day = escort_frame(cam, 0.5);
-    let night = SceneFrame { night: true, ..day.clone() };
+    let night = SceneFrame { lighting: Lighting::Night, ..day.clone() };
+    let dusk = SceneFrame { lighting: Lighting::Dusk, ..day.clone() };
     let mean =
         |img: &[u8]| img.chunks(4).map(|p| u64::from(p[0]) + u64::from(p[1]) + u64::from(p[2])).sum::<u64>() / (img.len() as u64 / 4);
     let day_img = r.render_rgba(&day).unwrap();
     let night_img = r.render_rgba(&night).unwrap();
     let (d, n) = (mean(&day_img), mean(&night_img));
-    println!("mean brightness: day {d}, night {n}");
+    let k = mean(&r.render_rgba(&dusk).unwrap());
+    println!("mean brightness: day {d}, dusk {k}, night {n}");
     assert!(n * 4 < d, "night {n} not much darker than day {d}");
+    assert!(k * 2 < d && k > n, "dusk {k} lies between night {n} and day {d}, well below day");
     // navigation lights: a few bright pixels stand out of the dark
     let bright = night_img.chunks(4).filter(|p| p.iter().take(3).any(|&c| c > 200)).count();
     assert!(bright > 3, "no navigation lights at night ({bright} bright pixels)");
@@ -431,7 +434,7 @@ fn example_images() {
     ];
     for (name, camera, night) in views {
         let mut frame = escort_frame(camera, 0.55);
-        frame.night = night;
+        frame.lighting = if night { Lighting::Night } else { Lighting::Day };
         let rgba = r.render_rgba(&frame).unwrap();
         let path = dir.join(name);
         tugsim_render::write_png(&path, w, h, &rgba).unwrap();

@@ -102,6 +102,8 @@ pub struct LeverState {
     pub paused: bool,
     /// Number of camera-cycle presses (the trainer takes it modulo its camera count).
     pub camera: usize,
+    /// Input to the model is held (the simulation is paused): see [`Controls::map_frame`].
+    pub frozen: bool,
     /// The keyboard drives the winch (PgUp / PgDn held at the last frame).
     pub(crate) keyboard_winch: bool,
     sent: Sent,
@@ -151,6 +153,7 @@ impl LeverState {
             pad_seen: false,
             paused: false,
             camera: 0,
+            frozen: false,
             keyboard_winch: false,
             checked: sent.clone(),
             sent,
@@ -264,6 +267,27 @@ fn winch_differs(now: &WinchAction, sent: &WinchAction, settled: bool) -> bool {
     }
 }
 
+/// Longest frame gap counted as holding a key [s]: a longer stall (the window dragged or
+/// hidden) counts as this much, so a held key cannot jump a lever across its range.
+pub const MAX_FRAME_DT_S: f64 = 0.5;
+
+/// Frame time for the held-key and stick rates, from the UI's clock (wall time in the trainer,
+/// simulated time in tests): the difference of successive frame times, so the held time adds
+/// up to the wall time whatever the frame rate (bounded by [`MAX_FRAME_DT_S`] per frame).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FrameClock {
+    last_s: Option<f64>,
+}
+
+impl FrameClock {
+    /// The time since the previous frame [s] for a frame at `now_s`; 0 on the first frame.
+    pub fn tick(&mut self, now_s: f64) -> f64 {
+        let dt = self.last_s.map_or(0.0, |l| now_s - l);
+        self.last_s = Some(now_s);
+        if dt.is_finite() { dt.clamp(0.0, MAX_FRAME_DT_S) } else { 0.0 }
+    }
+}
+
 /// Everything the trainer needs for input in one place: the mapping, the levers, the last pad
 /// state and the gamepad (if any).
 pub struct Controls {
@@ -293,12 +317,37 @@ impl Controls {
         Self { levers: LeverState::new(vessel, line, &mapping), mapping, prev_pad: PadState::default(), source: None }
     }
 
-    /// One frame: polls the pad, maps pad and keys, returns the events (pad first).
+    /// One frame: polls the pad, maps pad and keys, returns the events (pad first). `dt` is the
+    /// wall time since the previous frame [s] (see [`FrameClock`]).
     pub fn update(&mut self, keys: &KeyState, dt: f32) -> Vec<ControlEvent> {
         let pad = self.source.as_mut().map(gamepad::GilrsSource::poll).unwrap_or_default();
-        let mut events = map_pad(&pad, &self.prev_pad, &self.mapping, &mut self.levers, dt);
-        self.prev_pad = pad;
-        events.extend(map_keys(keys, &self.mapping, &mut self.levers, dt));
+        self.map_frame(&pad, keys, dt)
+    }
+
+    /// [`Self::update`] with a given pad state (tests and replays of input).
+    ///
+    /// While [`LeverState::frozen`] (the simulation is paused) the levers, triggers and the
+    /// winch brake do nothing: the frame is mapped on a copy, only its UI actions (pause,
+    /// camera, help, …) and the pad's connection and mode are kept, and no command leaves. The
+    /// set-points stay where the model has them, so nothing is queued for the resume.
+    pub fn map_frame(&mut self, pad: &PadState, keys: &KeyState, dt: f32) -> Vec<ControlEvent> {
+        let frozen = self.levers.frozen;
+        let mut scratch;
+        let levers = if frozen {
+            scratch = self.levers.clone();
+            &mut scratch
+        } else {
+            &mut self.levers
+        };
+        let mut events = map_pad(pad, &self.prev_pad, &self.mapping, levers, dt);
+        events.extend(map_keys(keys, &self.mapping, levers, dt));
+        if frozen {
+            let l = &mut self.levers;
+            (l.pad_mode, l.pad_connected, l.pad_seen) = (scratch.pad_mode, scratch.pad_connected, scratch.pad_seen);
+            (l.paused, l.camera) = (scratch.paused, scratch.camera);
+            events.retain(|e| matches!(e, ControlEvent::Ui(_)));
+        }
+        self.prev_pad = *pad;
         events
     }
 

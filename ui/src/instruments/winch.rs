@@ -1,5 +1,6 @@
 //! Winch indicator: line out (m), mode, brake state and line speed (a centre-zero bar, pay-out to
-//! the right).
+//! the right). After a towline break the panel says "LINE PARTED" in the alarm colour and shows
+//! no line out or line speed: nothing is fast to the drum, so no reading pretends motion.
 
 use egui::{Align2, Rect, Stroke, Ui, pos2, vec2};
 
@@ -12,6 +13,11 @@ pub fn winch_ui(ui: &mut Ui, data: &WinchView, pal: &Palette) -> egui::Response 
     let (rect, response) = common::allocate(ui, vec2(150.0, 215.0), vec2(110.0, 160.0));
     let painter = ui.painter_at(rect);
     let body = common::title(&painter, rect, "WINCH", pal);
+    if data.parted {
+        parted_ui(&painter, body, pal);
+        common::describe(&response, "winch: line parted, no line on the drum end".to_string());
+        return response;
+    }
     let left = body.left() + 4.0;
     let right = body.right() - 4.0;
 
@@ -78,4 +84,23 @@ pub fn winch_ui(ui: &mut Ui, data: &WinchView, pal: &Palette) -> egui::Response 
         ),
     );
     response
+}
+
+/// The panel after a towline break: "LINE PARTED" and dashes for the live readings.
+fn parted_ui(painter: &egui::Painter, body: Rect, pal: &Palette) {
+    let left = body.left() + 4.0;
+    let right = body.right() - 4.0;
+    let mut y = body.top() + 4.0;
+    painter.text(pos2(left, y), Align2::LEFT_TOP, "LINE OUT", label_font(LABEL), pal.dim);
+    y += 14.0;
+    painter.text(pos2(right, y), Align2::RIGHT_TOP, "—", label_font(BIG), pal.dim);
+    y += 34.0;
+    painter.text(pos2(left, y), Align2::LEFT_TOP, "MODE", label_font(LABEL), pal.dim);
+    y += 16.0;
+    let at = pos2(body.center().x, y);
+    common::chip(painter, at, Align2::CENTER_TOP, "LINE PARTED", VALUE - 1.0, pal.alarm, pal.on_level(AlertLevel::Alarm));
+    y += 30.0;
+    painter.text(pos2(left, y), Align2::LEFT_TOP, "LINE SPEED", label_font(LABEL), pal.dim);
+    y += 14.0;
+    painter.text(pos2(right, y), Align2::RIGHT_TOP, "—", label_font(VALUE), pal.dim);
 }

@@ -74,8 +74,8 @@ fn failures_and_states_in_words() {
     let cases: Vec<Case> = vec![
         (Box::new(|v| v.ship.propulsion_ok = false), AlertLevel::Warning, "TANKER PROPULSION LOST"),
         (Box::new(|v| v.ship.steering_ok = false), AlertLevel::Warning, "TANKER STEERING FAILURE"),
-        (Box::new(|v| v.units[0].engine_running = false), AlertLevel::Alarm, "ENGINE 1 LOST"),
-        (Box::new(|v| v.units[1].engine_running = false), AlertLevel::Alarm, "ENGINE 2 LOST"),
+        (Box::new(|v| v.units[0].engine_running = false), AlertLevel::Alarm, "PORT ENGINE LOST"),
+        (Box::new(|v| v.units[1].engine_running = false), AlertLevel::Alarm, "STBD ENGINE LOST"),
         (Box::new(|v| v.winch.brake_failed = true), AlertLevel::Alarm, "WINCH BRAKE FAILURE"),
         (Box::new(|v| v.pad.connected = false), AlertLevel::Warning, "PAD DISCONNECTED — LEVERS HELD"),
         (Box::new(|v| v.running_slow = Some(0.8)), AlertLevel::Caution, "RUNNING SLOW ×0.8"),

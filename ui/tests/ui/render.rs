@@ -8,7 +8,7 @@ use tugsim_sim::command::{Command, Fault};
 use tugsim_sim::tanker::ShaftFailureMode;
 use tugsim_ui::input::bindings::{key_rows, pad_rows};
 use tugsim_ui::instruments::{self, ClockView};
-use tugsim_ui::{ConsoleOutput, ConsoleView, InstructorState, Mapping, Palette, PaletteKind, UiState};
+use tugsim_ui::{ConsoleOutput, ConsoleView, InstructorState, Mapping, Palette, PaletteKind, PendingView, UiState};
 
 /// Pixels within `tol` (per channel) of `color`.
 fn count_color(harness: &mut Harness<'_, impl Sized>, color: Color32, tol: i32) -> usize {
@@ -104,6 +104,35 @@ fn broken_line_and_failures_render_in_alarm_colours() {
     assert!(harness.query_by_label("towline parted").is_some());
 }
 
+#[test]
+fn winch_after_a_break_shows_the_line_parted_not_live_readings() {
+    let pal = Palette::night();
+    let mut v = ConsoleView::sample();
+    v.towline.broken = true;
+    v.winch.parted = true;
+    v.winch.mode = "RENDER".to_string();
+    v.winch.brake_on = false;
+    v.winch.line_speed_m_s = 0.88;
+    let winch = v.winch.clone();
+    let mut harness = Harness::builder().with_size(Vec2::new(200.0, 240.0)).build_ui(move |ui| {
+        ui.style_mut().visuals = pal.visuals();
+        instruments::winch_ui(ui, &winch, &pal);
+    });
+    harness.run();
+    assert!(harness.query_by_label("winch: line parted, no line on the drum end").is_some());
+    assert!(harness.query_by_label_contains("line speed").is_none(), "no live line speed after the break");
+    assert!(count_color(&mut harness, pal.alarm, 4) > 100, "LINE PARTED chip in the alarm colour");
+    // The same panel with the line fast reads the live values.
+    let mut live = v.winch.clone();
+    live.parted = false;
+    let mut harness = Harness::builder().with_size(Vec2::new(200.0, 240.0)).build_ui(move |ui| {
+        ui.style_mut().visuals = pal.visuals();
+        instruments::winch_ui(ui, &live, &pal);
+    });
+    harness.run();
+    assert!(harness.query_by_label_contains("line speed +0.88 m/s").is_some());
+}
+
 /// The console filling a 1280×720 window.
 fn console_harness<'a>(view: ConsoleView, state: UiState) -> Harness<'a, (UiState, Option<ConsoleOutput>)> {
     Harness::builder().with_size(Vec2::new(1280.0, 720.0)).build_ui_state(
@@ -190,7 +219,7 @@ fn instructor_harness<'a>() -> Harness<'a, (InstructorState, Sent)> {
         move |ui, (state, sent): &mut (InstructorState, Sent)| {
             let pal = Palette::night();
             ui.style_mut().visuals = pal.visuals();
-            sent.extend(tugsim_ui::instructor_ui(ui, &view, state, &pal));
+            sent.extend(tugsim_ui::instructor_ui(ui, &view, state, &pal).commands);
         },
         (InstructorState::default(), Vec::new()),
     )
@@ -220,7 +249,7 @@ fn instructor_schedules_and_restores() {
     harness.run();
     harness.get_by_label("Tanker propulsion failure").click();
     harness.run();
-    harness.get_by_label("Restore tug engine 2").click();
+    harness.get_by_label("Restore tug starboard engine").click();
     harness.run();
     harness.get_by_label("Towline break").click();
     harness.run();
@@ -236,10 +265,49 @@ fn instructor_schedules_and_restores() {
             (Some(900.0), Command::Fail { fault: Fault::TowlineBreak { line: "towline".to_string() } }),
         ]
     );
-    for label in ["Tanker steering failure", "Tug engine 1 loss", "Tug engine 2 loss", "Winch brake failure", "Restore tanker propulsion"] {
+    for label in ["Tanker steering failure", "Tug port engine loss", "Tug starboard engine loss", "Winch brake failure", "Restore tanker propulsion"] {
         assert!(harness.query_by_label(label).is_some(), "{label}");
     }
     assert!(harness.query_by_label("FAULT tanker propulsion lost (Locked)").is_some(), "event log");
+}
+
+#[test]
+fn instructor_log_filter_shows_faults_or_commands() {
+    let mut harness = instructor_harness();
+    harness.run();
+    let fault = "FAULT tanker propulsion lost (Locked)";
+    let command = "tug: port drive azimuth 48° (from 20°)";
+    assert!(harness.query_by_label(fault).is_some() && harness.query_by_label(command).is_some());
+    harness.get_by_label("Faults & alarms").click();
+    harness.run();
+    assert!(harness.query_by_label(fault).is_some());
+    assert!(harness.query_by_label(command).is_none(), "commands hidden under faults & alarms");
+    harness.get_by_label("Commands").click();
+    harness.run();
+    assert!(harness.query_by_label(fault).is_none());
+    assert!(harness.query_by_label(command).is_some());
+}
+
+#[test]
+fn instructor_lists_pending_faults_and_cancels_them() {
+    let mut view = ConsoleView::sample();
+    view.pending = vec![PendingView { id: 7, t_s: 900.0, text: "FAULT towline parted".to_string() }];
+    let mut harness = Harness::builder().with_size(Vec2::new(420.0, 620.0)).build_ui_state(
+        move |ui, cancels: &mut Vec<u64>| {
+            let pal = Palette::night();
+            ui.style_mut().visuals = pal.visuals();
+            let mut state = InstructorState::default();
+            cancels.extend(tugsim_ui::instructor_ui(ui, &view, &mut state, &pal).cancels);
+        },
+        Vec::new(),
+    );
+    harness.run();
+    assert!(harness.query_by_label("PENDING").is_some());
+    assert!(harness.query_by_label("FAULT towline parted").is_some());
+    assert!(harness.query_by_label("00:15:00.0").is_some(), "the pending fault's sim time");
+    harness.get_by_label("Cancel").click();
+    harness.run();
+    assert_eq!(harness.state(), &vec![7]);
 }
 
 #[test]
