@@ -334,3 +334,26 @@ fn peak_rss_kb() -> Option<u64> {
     let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
     line.split_whitespace().nth(1)?.parse().ok()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_bare_command_takes_the_run_options() {
+        let cli = Cli::try_parse_from(["tugsim", "--out", "runs/x", "--headless"]).unwrap();
+        assert!(cli.command.is_none());
+        assert_eq!(cli.run.out, Some(PathBuf::from("runs/x")));
+        assert!(cli.run.headless);
+        let cli = Cli::try_parse_from(["tugsim", "run", "s.toml", "--out", "runs/y", "--bench-frames", "3"]).unwrap();
+        match cli.command {
+            Some(Command::Run { scenario, args }) => {
+                assert_eq!(scenario, PathBuf::from("s.toml"));
+                assert_eq!(args.out, Some(PathBuf::from("runs/y")));
+                assert_eq!(args.bench_frames, Some(3));
+            }
+            other => panic!("{other:?}"),
+        }
+        assert!(Cli::try_parse_from(["tugsim", "--out", "x", "check", "s.toml"]).is_err(), "run options do not mix with subcommands");
+    }
+}

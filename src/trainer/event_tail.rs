@@ -99,10 +99,10 @@ impl EventTail {
             && let Some(pos) = self.lines.iter().position(|(id, _)| *id == self.open[k].line)
         {
             let _ = self.lines.remove(pos);
+            let line = LogLine::new(t, LogKind::Command, format!("{text} (from {})", self.open[k].from));
+            let id = self.push_line(line);
             let m = &mut self.open[k];
-            let line = LogLine::new(t, LogKind::Command, format!("{text} (from {})", m.from));
-            m.last_t = t;
-            m.line = self.push_line(line);
+            (m.last_t, m.line) = (t, id);
             return;
         }
         self.open.retain(|m| m.lever != lever);

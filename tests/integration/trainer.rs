@@ -474,14 +474,20 @@ fn hold_slew_keys(fps: f32, hold_s: f32, tag: &str) -> [f64; 2] {
     h.step();
     let start = h.state().controls().levers.units.map(|u| u.azimuth_deg);
     assert_eq!(start, [0.0, 0.0]);
-    h.key_down(egui::Key::D);
-    h.key_down(egui::Key::L);
+    // Both keys go down in one frame and up in one frame (kittest runs a frame per queued
+    // event, so they are put into the next frame's input together).
+    let both = |h: &mut Harness<'static, TrainerApp>, pressed: bool| {
+        for key in [egui::Key::D, egui::Key::L] {
+            let modifiers = egui::Modifiers::default();
+            h.input_mut().events.push(egui::Event::Key { key, physical_key: None, pressed, repeat: false, modifiers });
+        }
+    };
+    both(&mut h, true);
     let frames = (hold_s * fps).round() as u32;
     for _ in 0..frames {
         h.step();
     }
-    h.key_up(egui::Key::D);
-    h.key_up(egui::Key::L);
+    both(&mut h, false);
     h.step();
     let end = h.state().controls().levers.units.map(|u| u.azimuth_deg);
     h.state_mut().shutdown();

@@ -331,22 +331,19 @@ impl Controls {
     /// camera, help, …) and the pad's connection and mode are kept, and no command leaves. The
     /// set-points stay where the model has them, so nothing is queued for the resume.
     pub fn map_frame(&mut self, pad: &PadState, keys: &KeyState, dt: f32) -> Vec<ControlEvent> {
-        let frozen = self.levers.frozen;
-        let mut scratch;
-        let levers = if frozen {
-            scratch = self.levers.clone();
-            &mut scratch
-        } else {
-            &mut self.levers
-        };
-        let mut events = map_pad(pad, &self.prev_pad, &self.mapping, levers, dt);
-        events.extend(map_keys(keys, &self.mapping, levers, dt));
-        if frozen {
-            let l = &mut self.levers;
-            (l.pad_mode, l.pad_connected, l.pad_seen) = (scratch.pad_mode, scratch.pad_connected, scratch.pad_seen);
-            (l.paused, l.camera) = (scratch.paused, scratch.camera);
-            events.retain(|e| matches!(e, ControlEvent::Ui(_)));
+        if !self.levers.frozen {
+            let mut events = map_pad(pad, &self.prev_pad, &self.mapping, &mut self.levers, dt);
+            events.extend(map_keys(keys, &self.mapping, &mut self.levers, dt));
+            self.prev_pad = *pad;
+            return events;
         }
+        let mut scratch = self.levers.clone();
+        let mut events = map_pad(pad, &self.prev_pad, &self.mapping, &mut scratch, dt);
+        events.extend(map_keys(keys, &self.mapping, &mut scratch, dt));
+        let l = &mut self.levers;
+        (l.pad_mode, l.pad_connected, l.pad_seen) = (scratch.pad_mode, scratch.pad_connected, scratch.pad_seen);
+        (l.paused, l.camera) = (scratch.paused, scratch.camera);
+        events.retain(|e| matches!(e, ControlEvent::Ui(_)));
         self.prev_pad = *pad;
         events
     }

@@ -510,3 +510,51 @@ fn levers_start_from_the_model_without_sending() {
     assert!(map_keys(&KeyState::none(), &m, &mut l, DT).is_empty());
     assert!(map_pad(&PadState::default(), &PadState::default(), &m, &mut l, DT).is_empty());
 }
+
+#[test]
+fn frame_clock_adds_up_to_the_time_held_whatever_the_frame_rate() {
+    use tugsim_ui::input::{FrameClock, MAX_FRAME_DT_S};
+    let m = Mapping::default();
+    let hold = |fps: f64| {
+        let mut clock = FrameClock::default();
+        let mut l = LeverState::new("tug", "towline", &m);
+        let keys = KeyState::holding(&[KeyControl::PortSlewRight, KeyControl::StbdSlewRight, KeyControl::PortThrottleUp]);
+        assert_eq!(clock.tick(10.0), 0.0, "the first frame has no past");
+        let frames = (2.0 * fps).round() as u32;
+        for k in 1..=frames {
+            let dt = clock.tick(10.0 + f64::from(k) / fps);
+            map_keys(&keys, &m, &mut l, dt as f32);
+        }
+        l
+    };
+    let (slow, fast) = (hold(5.0), hold(60.0));
+    for l in [&slow, &fast] {
+        assert!((l.units[0].azimuth_deg - 60.0).abs() < 1e-4, "{}", l.units[0].azimuth_deg);
+        assert_eq!(l.units[0].azimuth_deg, l.units[1].azimuth_deg);
+        assert!((l.units[0].throttle - 0.5).abs() < 1e-4, "25 %/s for 2 s: {}", l.units[0].throttle);
+    }
+    let mut clock = FrameClock::default();
+    clock.tick(0.0);
+    assert_eq!(clock.tick(30.0), MAX_FRAME_DT_S, "a stalled window counts one bounded frame");
+    assert_eq!(clock.tick(29.0), 0.0, "time going back counts nothing");
+}
+
+#[test]
+fn frozen_levers_ignore_sticks_and_keys_but_keep_ui_actions() {
+    let m = Mapping::default();
+    let mut c = tugsim_ui::Controls::keyboard_only(m, "tug", "towline");
+    c.levers.frozen = true;
+    let before = c.levers.clone();
+    let mut pad = PadState { connected: true, ..PadState::default() };
+    pad.left_stick = [0.9, 0.0];
+    let keys = KeyState::holding(&[KeyControl::PortSlewRight, KeyControl::WinchBrake, KeyControl::CycleCamera]);
+    let events = c.map_frame(&pad, &keys, 0.5);
+    assert!(sim(&events).is_empty(), "{events:?}");
+    assert_eq!(ui(&events), vec![UiAction::CycleCamera]);
+    assert_eq!(c.levers.units, before.units);
+    assert_eq!(c.levers.winch_brake, before.winch_brake);
+    assert!(c.levers.pad_connected, "the pad's connection is still tracked");
+    c.levers.frozen = false;
+    let events = c.map_frame(&pad, &KeyState::holding(&[KeyControl::PortSlewRight]), 0.5);
+    assert!(!sim(&events).is_empty(), "unfrozen, the levers move again");
+}
