@@ -21,7 +21,9 @@ use egui_wgpu::wgpu;
 use tugsim_render::SceneRenderer;
 use tugsim_ui::input::FrameClock;
 use tugsim_ui::input::gamepad::GilrsSource;
-use tugsim_ui::{ConsoleView, ControlEvent, Controls, KeyState, LogKind, LogLine, Mapping, UiAction, UiState, console_ui, scene_placeholder_ui};
+use tugsim_ui::{
+    ConsoleView, ControlEvent, Controls, KeyState, LogKind, LogLine, Mapping, UiAction, UiState, console_ui, scene_placeholder_ui,
+};
 
 use super::bench::{BenchReport, FrameBench};
 use super::physics::{Pacing, PhysicsConfig, PhysicsHandle, PhysicsReport, When, step_time_scale};

@@ -39,8 +39,8 @@
 //! * **Telemetry** (Rerun, optional) is logged from this thread at the output interval.
 
 use std::collections::VecDeque;
-use std::sync::atomic::{AtomicU64, Ordering};
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
@@ -52,11 +52,11 @@ use tugsim_sim::scenario::Scenario;
 
 use super::event_tail::EventTail;
 use super::snapshot::{PacingStats, PendingCommand, Snapshot};
-use tugsim_ui::LogKind;
 use crate::headless::TelemetryOptions;
 use crate::output::RunRecord;
 use crate::run_folder::RunFolder;
 use crate::telemetry::Telemetry;
+use tugsim_ui::LogKind;
 
 /// Most steps run in one wake-up of the paced loop (the catch-up bound).
 pub const MAX_CATCH_UP: u64 = 5;

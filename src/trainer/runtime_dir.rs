@@ -23,8 +23,7 @@ fn uid() -> Option<u32> {
 
 /// Whether `dir` is usable as `XDG_RUNTIME_DIR`: absolute, a folder, ours, closed to others.
 pub fn usable(dir: &Path, uid: u32) -> bool {
-    dir.is_absolute()
-        && std::fs::metadata(dir).is_ok_and(|m| m.is_dir() && m.uid() == uid && m.permissions().mode() & 0o077 == 0)
+    dir.is_absolute() && std::fs::metadata(dir).is_ok_and(|m| m.is_dir() && m.uid() == uid && m.permissions().mode() & 0o077 == 0)
 }
 
 /// Creates (or reuses) the private folder `<temp>/tugsim-runtime-<uid>` with mode 0700.

@@ -391,7 +391,13 @@ fn continuous_lever_work_replays_byte_for_byte() {
     let mut p = manual(&scenario, &out);
     let mut controls = tugsim_ui::Controls::keyboard_only(tugsim_ui::Mapping::default(), "tug", "towline");
     let mut sent = Vec::new();
-    let patterns: [&[K]; 5] = [&[K::PortSlewRight, K::StbdSlewRight], &[K::PortThrottleUp, K::StbdSlewLeft], &[], &[K::PortSlewLeft, K::StbdThrottleUp], &[K::WinchPayOut]];
+    let patterns: [&[K]; 5] = [
+        &[K::PortSlewRight, K::StbdSlewRight],
+        &[K::PortThrottleUp, K::StbdSlewLeft],
+        &[],
+        &[K::PortSlewLeft, K::StbdThrottleUp],
+        &[K::WinchPayOut],
+    ];
     let mut steps = 0u64;
     for frame in 0..600u32 {
         let keys = KeyState::holding(patterns[(frame / 45) as usize % patterns.len()]);
@@ -465,7 +471,12 @@ fn a_cancelled_fault_is_never_applied_nor_journaled() {
 fn hold_slew_keys(fps: f32, hold_s: f32, tag: &str) -> [f64; 2] {
     let dir = support::scratch(&format!("trainer-keys-{tag}"));
     let scenario = support::asset("scenarios/escort_standby_10kn.toml");
-    let options = AppOptions { pacing: Pacing::Manual, mapping: MappingSource::Builtin, gamepad: false, ..AppOptions::new(scenario, dir.join("run")) };
+    let options = AppOptions {
+        pacing: Pacing::Manual,
+        mapping: MappingSource::Builtin,
+        gamepad: false,
+        ..AppOptions::new(scenario, dir.join("run"))
+    };
     let mut h = Harness::builder()
         .with_size(egui::vec2(1280.0, 720.0))
         .with_step_dt(1.0 / fps)

@@ -12,8 +12,8 @@ use std::sync::Mutex;
 use std::time::Instant;
 
 use tugsim_render::{
-    Arrow, Camera, HeadlessRenderer, HullShape, Lighting, RenderError, SceneFrame, Towline, Track, VesselInstance, project_to_pixel, render_to_png,
-    render_to_rgba, tension_colour,
+    Arrow, Camera, HeadlessRenderer, HullShape, Lighting, RenderError, SceneFrame, Towline, Track, VesselInstance, project_to_pixel,
+    render_to_png, render_to_rgba, tension_colour,
 };
 
 /// Tests share the two CPU cores; rendering one at a time keeps the timings meaningful.

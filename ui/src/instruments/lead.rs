@@ -53,7 +53,9 @@ pub fn lead_ui(ui: &mut Ui, data: &LeadView, pal: &Palette) -> egui::Response {
     let painter = ui.painter_at(rect);
     let (left, right) = (rect.left() + 4.0, rect.right() - 4.0);
     let line = data.line_off_stern_deg.map_or_else(|| "—".to_string(), off_stern_text);
-    let vertical = data.line_vertical_at_tug_deg.map_or_else(|| "—".to_string(), |d| format!("{:.0}° {}", d.abs(), if d >= 0.0 { "UP" } else { "DOWN" }));
+    let vertical = data
+        .line_vertical_at_tug_deg
+        .map_or_else(|| "—".to_string(), |d| format!("{:.0}° {}", d.abs(), if d >= 0.0 { "UP" } else { "DOWN" }));
     let (hull, level) = match data.clearance_m {
         Some(c) => (hull_text(c, data.closing_speed_m_s), hull_level(c, data.closing_speed_m_s)),
         None => ("—".to_string(), None),

@@ -265,7 +265,9 @@ fn instructor_schedules_and_restores() {
             (Some(900.0), Command::Fail { fault: Fault::TowlineBreak { line: "towline".to_string() } }),
         ]
     );
-    for label in ["Tanker steering failure", "Tug port engine loss", "Tug starboard engine loss", "Winch brake failure", "Restore tanker propulsion"] {
+    for label in
+        ["Tanker steering failure", "Tug port engine loss", "Tug starboard engine loss", "Winch brake failure", "Restore tanker propulsion"]
+    {
         assert!(harness.query_by_label(label).is_some(), "{label}");
     }
     assert!(harness.query_by_label("FAULT tanker propulsion lost (Locked)").is_some(), "event log");
