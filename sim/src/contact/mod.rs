@@ -34,9 +34,8 @@ pub use read::{HullDefaults, read_contact};
 
 use glam::{DVec2, DVec3};
 
-use crate::kinematics::{point_velocity_in_world, world_from_body};
+use crate::kinematics::world_from_body;
 use crate::linalg::Vec6;
-use crate::towline::coupling::body_wrench;
 
 /// A point of a vessel's fender belt (or bare hull) that can touch another hull.
 #[derive(Clone, Debug, PartialEq)]
@@ -109,19 +108,22 @@ pub fn bare_hull() -> Fender {
 
 impl ContactHull {
     /// Evaluates this hull's points (vessel state `xa`) against `other`'s outline (state `xb`).
+    /// Inside the RK4 derivative: the rotations are formed once per call and each point costs
+    /// one matrix–vector product unless it is inside the other's outline box.
     pub fn against(&self, xa: &[f64], other: &ContactHull, xb: &[f64]) -> PairContact {
         let mut out = PairContact::default();
         let (ra, rb) = (world_from_body(xa[3], xa[4], xa[5]), world_from_body(xb[3], xb[4], xb[5]));
         let (pa, pb) = (DVec3::new(xa[0], xa[1], xa[2]), DVec3::new(xb[0], xb[1], xb[2]));
-        let eta_a = [xa[0], xa[1], xa[2], xa[3], xa[4], xa[5]];
-        let nu_a = [xa[6], xa[7], xa[8], xa[9], xa[10], xa[11]];
-        let eta_b = [xb[0], xb[1], xb[2], xb[3], xb[4], xb[5]];
-        let nu_b = [xb[6], xb[7], xb[8], xb[9], xb[10], xb[11]];
-        let rb_t = rb.transpose();
+        let (va, wa) = (DVec3::new(xa[6], xa[7], xa[8]), DVec3::new(xa[9], xa[10], xa[11]));
+        let (vb, wb) = (DVec3::new(xb[6], xb[7], xb[8]), DVec3::new(xb[9], xb[10], xb[11]));
+        let (ra_t, rb_t) = (ra.transpose(), rb.transpose());
+        // s = R_bᵀ (p_a + R_a r − p_b) = M r + c
+        let m = rb_t * ra;
+        let c = rb_t * (pa - pb);
         let (half_breadth, x_aft, x_fwd) = (other.outline.max_half_breadth(), other.outline.x_aft(), other.outline.x_fwd());
+        let (mut fa, mut ma, mut fb, mut mb) = (DVec3::ZERO, DVec3::ZERO, DVec3::ZERO, DVec3::ZERO);
         for k in &self.points {
-            let p = pa + ra * k.position_m;
-            let s = rb_t * (p - pb);
+            let s = m * k.position_m + c;
             // Cheap rejects before the outline look-up: the band, then the outline's box.
             if s.z < other.z_top_m || s.z > other.z_bottom_m || s.y.abs() >= half_breadth || s.x <= x_aft || s.x >= x_fwd {
                 continue;
@@ -129,7 +131,7 @@ impl ContactHull {
             let Some(pen) = other.outline.penetration(DVec2::new(s.x, s.y)) else { continue };
             let f = &self.fenders[k.fender];
             let n = rb * DVec3::new(pen.normal.x, pen.normal.y, 0.0);
-            let v_rel = point_velocity_in_world(&eta_a, &nu_a, k.position_m) - point_velocity_in_world(&eta_b, &nu_b, s);
+            let v_rel = ra * (va + wa.cross(k.position_m)) - rb * (vb + wb.cross(s));
             let closing = -v_rel.dot(n);
             let elastic = f.elastic_n_m(pen.depth_m);
             let q = (elastic + f.damping_n_s_m2 * closing).max(0.0);
@@ -138,12 +140,13 @@ impl ContactHull {
             let slip = (v_t.length_squared() + fender::FRICTION_REGULARISATION_M_S.powi(2)).sqrt();
             let f_t = v_t * (-f.friction * fn_ / slip);
             let force = n * fn_ + f_t;
-            let wa = body_wrench(xa, k.position_m, force);
-            let wb = body_wrench(xb, s, -force);
-            for i in 0..6 {
-                out.on_points[i] += wa[i];
-                out.on_outline[i] += wb[i];
-            }
+            // The same force on A at its point and the opposite on B at the same place.
+            let on_a = ra_t * force;
+            let on_b = rb_t * -force;
+            fa += on_a;
+            ma += k.position_m.cross(on_a);
+            fb += on_b;
+            mb += s.cross(on_b);
             out.normal_force_n += fn_;
             out.max_compression_m = out.max_compression_m.max(pen.depth_m);
             out.max_limit_fraction = out.max_limit_fraction.max(pen.depth_m / f.limit_m());
@@ -152,6 +155,8 @@ impl ContactHull {
             out.dissipation_w += -f_t.dot(v_t) + (fn_ - elastic * k.length_m) * closing;
             out.elastic_energy_j += f.energy_j_m(pen.depth_m) * k.length_m;
         }
+        out.on_points = [fa.x, fa.y, fa.z, ma.x, ma.y, ma.z];
+        out.on_outline = [fb.x, fb.y, fb.z, mb.x, mb.y, mb.z];
         out
     }
 

@@ -60,13 +60,13 @@ pub fn read_tug(root: &Table<'_>) -> Option<Tug> {
     });
 
     let p = root.table("principal")?;
-    let loa = p.number("loa_m", Check::Positive);
-    let lwl = p.number("lwl_m", Check::Positive);
-    let beam = p.number("beam_m", Check::Positive);
-    let beam_wl = p.number("beam_wl_m", Check::Positive);
-    let depth = p.number("depth_m", Check::Positive);
-    let t_h = p.number("canoe_draught_m", Check::Positive);
-    let t_max = p.number("max_draught_m", Check::Positive);
+    let loa = p.number("loa_m", Check::Range(3.0, 200.0));
+    let lwl = p.number("lwl_m", Check::Range(3.0, 200.0));
+    let beam = p.number("beam_m", Check::Range(1.0, 60.0));
+    let beam_wl = p.number("beam_wl_m", Check::Range(1.0, 60.0));
+    let depth = p.number("depth_m", Check::Range(0.5, 30.0));
+    let t_h = p.number("canoe_draught_m", Check::Range(0.2, 20.0));
+    let t_max = p.number("max_draught_m", Check::Range(0.2, 25.0));
     let cb = p.number("block_coefficient", Check::Range(0.3, 0.9));
     let rho = p.number_or("rho_kg_m3", crate::units::RHO_SEA_WATER, Check::Range(990.0, 1040.0));
     if let (Some(a), Some(b)) = (t_h, t_max)
@@ -95,32 +95,32 @@ pub fn read_tug(root: &Table<'_>) -> Option<Tug> {
     g.finish();
 
     let m = root.table("mass")?;
-    let kg = m.number("kg_m", Check::Positive);
-    let x_g = m.number_or("x_g_m", 0.0, Check::Any);
+    let kg = m.number("kg_m", Check::Range(0.1, 30.0));
+    let x_g = m.number_or("x_g_m", 0.0, Check::Range(-50.0, 50.0));
     let kxx = m.number("k_xx_over_beam_wl", Check::Range(0.1, 1.0));
     let kyy = m.number("k_yy_over_lwl", Check::Range(0.1, 1.0));
     let kzz = m.number("k_zz_over_lwl", Check::Range(0.1, 1.0));
     m.finish();
 
     let a = root.table("added_mass")?;
-    let c22 = a.number("c22", Check::Positive);
-    let surge_ratio = a.number("surge_over_mass", Check::NonNegative);
-    let roll_extra = a.number("roll_extra_over_ixx", Check::NonNegative);
+    let c22 = a.number("c22", Check::Range(0.01, 5.0));
+    let surge_ratio = a.number("surge_over_mass", Check::Range(0.0, 2.0));
+    let roll_extra = a.number("roll_extra_over_ixx", Check::Range(0.0, 5.0));
     a.finish();
 
     let h = root.table("hydrodynamics")?;
     let cross = read_text(&h, "cross_flow_table");
-    let wetted = h.number("wetted_surface_m2", Check::Positive);
+    let wetted = h.number("wetted_surface_m2", Check::Range(1.0, 1e5));
     let form = h.number("form_factor", Check::Range(1.0, 2.0));
     let astern = h.number("astern_resistance_factor", Check::Range(0.5, 3.0));
-    let cr_fn = h.numbers("residuary_froude", Check::NonNegative);
-    let cr = h.numbers("residuary_cr", Check::NonNegative);
+    let cr_fn = h.numbers("residuary_froude", Check::Range(0.0, 3.0));
+    let cr = h.numbers("residuary_cr", Check::Range(0.0, 0.5));
     let heel_proj = h.bool_or("heel_projected_draught", true);
     let heel = HeelDerivatives {
-        y_phi: h.number_or("y_phi_prime", 0.0, Check::Any),
-        n_phi: h.number_or("n_phi_prime", 0.0, Check::Any),
-        k_phi: h.number_or("k_phi_prime", 0.0, Check::Any),
-        y_vvphi: h.number_or("y_vvphi_prime", 0.0, Check::Any),
+        y_phi: h.number_or("y_phi_prime", 0.0, Check::Range(-10.0, 10.0)),
+        n_phi: h.number_or("n_phi_prime", 0.0, Check::Range(-10.0, 10.0)),
+        k_phi: h.number_or("k_phi_prime", 0.0, Check::Range(-10.0, 10.0)),
+        y_vvphi: h.number_or("y_vvphi_prime", 0.0, Check::Range(-10.0, 10.0)),
     };
     h.finish();
 
@@ -129,14 +129,14 @@ pub fn read_tug(root: &Table<'_>) -> Option<Tug> {
     let zeta5 = d.number("pitch_zeta", Check::Range(0.0, 2.0));
     let cmid = d.number("midship_coefficient", Check::Range(0.5, 1.0));
     let amps = d.opt_numbers("ikeda_amplitudes_deg", Check::Range(0.1, 45.0)).unwrap_or_else(|| vec![5.0, 15.0]);
-    let speed_scale = d.number_or("ikeda_speed_scale", 1.0, Check::NonNegative);
-    let max_speed = d.number("roll_damping_table_max_speed_m_s", Check::Positive);
+    let speed_scale = d.number_or("ikeda_speed_scale", 1.0, Check::Range(0.0, 10.0));
+    let max_speed = d.number("roll_damping_table_max_speed_m_s", Check::Range(0.1, 30.0));
     d.finish();
 
     let pr = root.table("propulsion")?;
     let ka = read_text(&pr, "ka_polynomial");
     let roddy = read_text(&pr, "four_quadrant_shape");
-    let dia = pr.number("diameter_m", Check::Positive);
+    let dia = pr.number("diameter_m", Check::Range(0.1, 10.0));
     let pd = pr.number("pitch_ratio", Check::Range(0.6, 1.4));
     let q_scales = pr.opt_numbers("q2_q3_q4_thrust_scales", Check::Range(0.0, 3.0)).unwrap_or_else(|| vec![1.0, 1.0, 1.0]);
     let q_scales_q = pr.opt_numbers("q2_q3_q4_torque_scales", Check::Range(0.0, 3.0)).unwrap_or_else(|| vec![1.0, 1.0, 1.0]);
@@ -154,20 +154,20 @@ pub fn read_tug(root: &Table<'_>) -> Option<Tug> {
                 pr.number("blend_start_deg", Check::Range(0.0, 90.0))?.to_radians(),
                 pr.number("blend_end_deg", Check::Range(0.0, 180.0))?.to_radians(),
             ),
-            bollard_speed_m_s: pr.number_or("bollard_speed_m_s", 0.05, Check::Positive),
+            bollard_speed_m_s: pr.number_or("bollard_speed_m_s", 0.05, Check::Range(1e-3, 2.0)),
         })
     })();
     let nozzle = if pr.bool_or("nozzle_normal_force", true) {
         Some((
             pr.number_or("nozzle_k_n", 0.5, Check::Range(0.0, 1.0)),
-            pr.number_or("duct_cd", 1.0, Check::Positive),
-            pr.number_or("duct_length_over_diameter", 0.5, Check::Positive),
+            pr.number_or("duct_cd", 1.0, Check::Range(0.01, 5.0)),
+            pr.number_or("duct_length_over_diameter", 0.5, Check::Range(0.05, 3.0)),
         ))
     } else {
         None
     };
-    let az_rate = pr.number("azimuth_rate_deg_s", Check::Positive);
-    let az_tc = pr.number("azimuth_time_constant_s", Check::Positive);
+    let az_rate = pr.number("azimuth_rate_deg_s", Check::Range(0.1, 100.0));
+    let az_tc = pr.number("azimuth_time_constant_s", Check::Range(0.01, 60.0));
     let unit_tables = pr.tables("unit");
     let no_units = unit_tables.is_empty();
     let mut unit_specs = Vec::new();
@@ -175,6 +175,11 @@ pub fn read_tug(root: &Table<'_>) -> Option<Tug> {
         let name = ut.string("name").map(str::to_string);
         let pos = ut.point("position_m");
         let rot = ut.choice("rotation", &["clockwise", "counterclockwise"], None);
+        if let (Some(pos), Some(l), Some(b)) = (pos, loa, beam)
+            && (pos.x.abs() > 0.6 * l || pos.y.abs() > 0.6 * b)
+        {
+            ut.report("position_m", format!("the unit at {pos:?} m is outside the hull (|x| ≤ 0.6 LOA, |y| ≤ 0.6 B)"));
+        }
         if let (Some(pos), Some(dia), Some(tmax)) = (pos, dia, t_max) {
             if pos.z + 0.5 * dia > tmax + 1e-9 {
                 ut.report("position_m", format!("the propeller (D = {dia} m at z = {} m) reaches {:.2} m below the waterline, deeper than the maximum draught {tmax} m", pos.z, pos.z + 0.5 * dia));
@@ -202,20 +207,20 @@ pub fn read_tug(root: &Table<'_>) -> Option<Tug> {
     pr.finish();
 
     let e = root.table("engine")?;
-    let power = e.number("rated_power_kw", Check::Positive);
-    let rated_rpm = e.number("rated_rpm", Check::Positive);
-    let idle_rpm = e.number("idle_rpm", Check::Positive);
+    let power = e.number("rated_power_kw", Check::Range(10.0, 1e5));
+    let rated_rpm = e.number("rated_rpm", Check::Range(10.0, 10000.0));
+    let idle_rpm = e.number("idle_rpm", Check::Range(1.0, 10000.0));
     let eta_g = e.number("gear_efficiency", Check::Range(0.5, 1.0));
     let eta_s = e.number("shaft_efficiency", Check::Range(0.5, 1.0));
-    let i_p = e.number("propeller_side_inertia_kg_m2", Check::Positive);
-    let i_e = e.number("engine_side_inertia_kg_m2", Check::Positive);
+    let i_p = e.number("propeller_side_inertia_kg_m2", Check::Range(0.01, 1e6));
+    let i_e = e.number("engine_side_inertia_kg_m2", Check::Range(0.01, 1e6));
     let cv_frac = e.number("viscous_loss_fraction", Check::Range(0.0, 0.1));
-    let lag = e.number("combustion_lag_s", Check::Positive);
-    let bsfc = e.number("bsfc_g_kwh", Check::Positive);
-    let kp = e.number("governor_kp", Check::Positive);
-    let ki = e.number("governor_ki", Check::NonNegative);
+    let lag = e.number("combustion_lag_s", Check::Range(0.01, 10.0));
+    let bsfc = e.number("bsfc_g_kwh", Check::Range(50.0, 1000.0));
+    let kp = e.number("governor_kp", Check::Range(1e-3, 1000.0));
+    let ki = e.number("governor_ki", Check::Range(0.0, 1000.0));
     let hi = e.number("high_idle_fraction", Check::Range(1.0, 1.5));
-    let gear = e.opt_number("gear_ratio", Check::Positive);
+    let gear = e.opt_number("gear_ratio", Check::Range(0.1, 100.0));
     if let (Some(a), Some(b)) = (idle_rpm, rated_rpm)
         && a >= b
     {
@@ -257,6 +262,11 @@ pub fn read_tug(root: &Table<'_>) -> Option<Tug> {
     let mut towing_points = Vec::new();
     for k in tp.keys() {
         if let Some(pt) = tp.point(k) {
+            if let (Some(l), Some(b), Some(d)) = (loa, beam, depth)
+                && (pt.x.abs() > 0.6 * l || pt.y.abs() > 0.6 * b || pt.z.abs() > 2.0 * d)
+            {
+                tp.report(k, format!("the towing point {pt:?} m is not on the tug (|x| ≤ 0.6 LOA, |y| ≤ 0.6 B, |z| ≤ 2 depths)"));
+            }
             towing_points.push((k.to_string(), pt));
         }
     }

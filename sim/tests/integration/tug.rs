@@ -275,7 +275,11 @@ fn expect_problem(p: &std::path::Path, field: &str, words: &str) {
 
 #[test]
 fn impossible_tug_data_is_reported() {
-    expect_problem(&variant("neg", |s| s.replace("canoe_draught_m = 4.000", "canoe_draught_m = -4.0")), "principal.canoe_draught_m", "> 0");
+    expect_problem(
+        &variant("neg", |s| s.replace("canoe_draught_m = 4.000", "canoe_draught_m = -4.0")),
+        "principal.canoe_draught_m",
+        "must be in [0.2, 20]",
+    );
     expect_problem(
         &variant("prop", |s| s.replace("diameter_m = 3.00", "diameter_m = 6.00")),
         "position_m",
