@@ -63,7 +63,21 @@ pub struct ContactHull {
     pub points: Vec<ContactPoint>,
     /// True when the points are fenders (false: bare hull).
     pub fendered: bool,
+    /// Runs of neighbouring points with their bounding sphere, so that a run far from the other
+    /// hull is rejected with one transform instead of one per point.
+    clusters: Vec<Cluster>,
 }
+
+/// A run of consecutive contact points and the sphere (body frame) that holds them.
+#[derive(Clone, Debug, PartialEq)]
+struct Cluster {
+    center_m: DVec3,
+    radius_m: f64,
+    range: std::ops::Range<usize>,
+}
+
+/// Points per cluster (a belt run of about 4 m at the tugs' 0.5 m spacing).
+const CLUSTER_POINTS: usize = 8;
 
 /// The contact of one pair at one evaluation.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -84,7 +98,7 @@ pub struct PairContact {
     pub points_touching: usize,
     /// Energy dissipation rate by damping and friction [W] (for the energy checks).
     pub dissipation_w: f64,
-    /// Elastic energy stored in the fenders [J].
+    /// Elastic energy stored in the fenders [J] (only from [`ContactHull::against_with_energy`]).
     pub elastic_energy_j: f64,
 }
 
@@ -107,10 +121,35 @@ pub fn bare_hull() -> Fender {
 }
 
 impl ContactHull {
+    /// A hull from its parts; the point clusters are formed here.
+    pub fn new(outline: Outline, z_top_m: f64, z_bottom_m: f64, fenders: Vec<Fender>, points: Vec<ContactPoint>, fendered: bool) -> Self {
+        let clusters = (0..points.len())
+            .step_by(CLUSTER_POINTS)
+            .map(|start| {
+                let range = start..(start + CLUSTER_POINTS).min(points.len());
+                let pts = &points[range.clone()];
+                let center_m = pts.iter().map(|p| p.position_m).sum::<DVec3>() / pts.len() as f64;
+                let radius_m = pts.iter().map(|p| (p.position_m - center_m).length()).fold(0.0, f64::max);
+                Cluster { center_m, radius_m, range }
+            })
+            .collect();
+        Self { outline, z_top_m, z_bottom_m, fenders, points, fendered, clusters }
+    }
+
     /// Evaluates this hull's points (vessel state `xa`) against `other`'s outline (state `xb`).
     /// Inside the RK4 derivative: the rotations are formed once per call and each point costs
     /// one matrix–vector product unless it is inside the other's outline box.
     pub fn against(&self, xa: &[f64], other: &ContactHull, xb: &[f64]) -> PairContact {
+        self.evaluate::<false>(xa, other, xb)
+    }
+
+    /// [`ContactHull::against`] with the elastic energy stored in the fenders filled in (for
+    /// energy checks; it costs a pass over each touching fender's curve).
+    pub fn against_with_energy(&self, xa: &[f64], other: &ContactHull, xb: &[f64]) -> PairContact {
+        self.evaluate::<true>(xa, other, xb)
+    }
+
+    fn evaluate<const ENERGY: bool>(&self, xa: &[f64], other: &ContactHull, xb: &[f64]) -> PairContact {
         let mut out = PairContact::default();
         let (ra, rb) = (world_from_body(xa[3], xa[4], xa[5]), world_from_body(xb[3], xb[4], xb[5]));
         let (pa, pb) = (DVec3::new(xa[0], xa[1], xa[2]), DVec3::new(xb[0], xb[1], xb[2]));
@@ -122,10 +161,15 @@ impl ContactHull {
         let c = rb_t * (pa - pb);
         let (half_breadth, x_aft, x_fwd) = (other.outline.max_half_breadth(), other.outline.x_aft(), other.outline.x_fwd());
         let (mut fa, mut ma, mut fb, mut mb) = (DVec3::ZERO, DVec3::ZERO, DVec3::ZERO, DVec3::ZERO);
-        for k in &self.points {
+        let far = |s: DVec3, r: f64| {
+            s.z < other.z_top_m - r || s.z > other.z_bottom_m + r || s.y.abs() >= half_breadth + r || s.x <= x_aft - r || s.x >= x_fwd + r
+        };
+        let near_points =
+            self.clusters.iter().filter(|cl| !far(m * cl.center_m + c, cl.radius_m)).flat_map(|cl| &self.points[cl.range.clone()]);
+        for k in near_points {
             let s = m * k.position_m + c;
             // Cheap rejects before the outline look-up: the band, then the outline's box.
-            if s.z < other.z_top_m || s.z > other.z_bottom_m || s.y.abs() >= half_breadth || s.x <= x_aft || s.x >= x_fwd {
+            if far(s, 0.0) {
                 continue;
             }
             let Some(pen) = other.outline.penetration(DVec2::new(s.x, s.y)) else { continue };
@@ -153,7 +197,9 @@ impl ContactHull {
             out.closing_speed_m_s = if out.points_touching == 0 { closing } else { out.closing_speed_m_s.max(closing) };
             out.points_touching += 1;
             out.dissipation_w += -f_t.dot(v_t) + (fn_ - elastic * k.length_m) * closing;
-            out.elastic_energy_j += f.energy_j_m(pen.depth_m) * k.length_m;
+            if ENERGY {
+                out.elastic_energy_j += f.energy_j_m(pen.depth_m) * k.length_m;
+            }
         }
         out.on_points = [fa.x, fa.y, fa.z, ma.x, ma.y, ma.z];
         out.on_outline = [fb.x, fb.y, fb.z, mb.x, mb.y, mb.z];

@@ -196,7 +196,7 @@ pub fn read_contact(root: &Table<'_>, d: HullDefaults) -> Option<ContactHull> {
     } else {
         hull_line
     };
-    Some(ContactHull { outline: outer, z_top_m: z_top.min(belt_z), z_bottom_m: d.draught_m, fenders, points, fendered })
+    Some(ContactHull::new(outer, z_top.min(belt_z), d.draught_m, fenders, points, fendered))
 }
 
 /// +1 when the polygon's outward normal of edge e is (e.y, −e.x)/|e|, −1 otherwise.

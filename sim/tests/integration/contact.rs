@@ -215,8 +215,8 @@ fn the_contact_law_conserves_energy_without_damping_and_dissipates_what_it_repor
         let points: Vec<ContactPoint> = (0..8)
             .map(|k| ContactPoint { position_m: glam::DVec3::new(5.0, -1.75 + 0.5 * f64::from(k), 0.0), length_m: 0.5, fender: 0 })
             .collect();
-        let a = ContactHull { outline: outline.clone(), z_top_m: -5.0, z_bottom_m: 5.0, fenders: vec![fender], points, fendered: true };
-        let b = ContactHull { outline, z_top_m: -5.0, z_bottom_m: 5.0, fenders: vec![], points: vec![], fendered: false };
+        let a = ContactHull::new(outline.clone(), -5.0, 5.0, vec![fender], points, true);
+        let b = ContactHull::new(outline, -5.0, 5.0, vec![], vec![], false);
         let (ma, mb) = (1.0e6, 3.0e6);
         // 1-D: a at x, moving +x at 1 m/s towards b whose aft end is 0.1 m ahead of a's points.
         let state = |x: f64, u: f64| {
@@ -226,7 +226,7 @@ fn the_contact_law_conserves_energy_without_damping_and_dissipates_what_it_repor
             s
         };
         let force = |y: &[f64; 4]| {
-            let c = a.against(&state(y[0], y[1]), &b, &state(y[2], y[3]));
+            let c = a.against_with_energy(&state(y[0], y[1]), &b, &state(y[2], y[3]));
             (c.on_points[0], c.dissipation_w, c.elastic_energy_j)
         };
         let deriv = |y: &[f64; 4]| {
