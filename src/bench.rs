@@ -48,6 +48,54 @@ fn run_rtf_with(path: &Path, seconds: Option<f64>, contact: bool) -> Result<(f64
     Ok((scenario.duration_s / wall, wall / run.world.step_index() as f64))
 }
 
+/// Wall time of a 1-hour headless run of the tanker (outputs written) with and without 10⁵
+/// scripted rudder orders: the cost of the journal (appended, never rewritten) must stay linear.
+fn journal_times(assets: &Path) -> Result<(f64, f64)> {
+    let dir = std::env::temp_dir().join(format!("tugsim-bench-journal-{}", std::process::id()));
+    std::fs::create_dir_all(&dir)?;
+    let ship = assets.join("vessels/kvlcc2.toml");
+    let base = format!(
+        "[scenario]\nname = \"journal cost\"\nduration_s = 3600.0\ndt_s = 0.02\noutput_interval_s = 1.0\n[[vessel]]\nname = \"tanker\"\nfile = \"{}\"\n[vessel.initial]\nspeed_kn = 10.0\npropeller = \"self_propulsion\"\n",
+        ship.display()
+    );
+    let mut with_events = base.clone();
+    for k in 0..100_000u32 {
+        let _ = std::fmt::Write::write_fmt(
+            &mut with_events,
+            format_args!(
+                "[[event]]\nt_s = {}\ntype = \"set_rudder\"\nvessel = \"tanker\"\ndeg = {}\n",
+                f64::from(k) * 0.036,
+                if k % 2 == 0 { 2 } else { -2 }
+            ),
+        );
+    }
+    let mut times = [0.0; 2];
+    for (k, text) in [base, with_events].iter().enumerate() {
+        let p = dir.join(format!("s{k}.toml"));
+        std::fs::write(&p, text)?;
+        let t0 = Instant::now();
+        run_scenario_quietly(&p, &dir.join(format!("out{k}")), &TelemetryOptions::default())?;
+        times[k] = t0.elapsed().as_secs_f64();
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+    Ok((times[0], times[1]))
+}
+
+/// Longest `tugsim check` (read, build, 10 s pre-run) over the shipped scenarios [s].
+fn check_time(assets: &Path) -> Result<f64> {
+    let mut worst: f64 = 0.0;
+    for e in std::fs::read_dir(assets.join("scenarios"))?.flatten() {
+        let p = e.path();
+        if p.extension().is_some_and(|x| x == "toml") {
+            let t0 = Instant::now();
+            let s = read_scenario(&p).map_err(|e| anyhow::anyhow!("{e}"))?;
+            Run::preflight(&s).map_err(|e| anyhow::anyhow!(e))?;
+            worst = worst.max(t0.elapsed().as_secs_f64());
+        }
+    }
+    Ok(worst)
+}
+
 /// Wall time of the headless run of the default coupled scenario (the whole hour, outputs
 /// written as `tugsim run --headless` writes them), without and with a Rerun `.rrd` recording.
 fn recording_times(path: &Path) -> Result<(f64, f64)> {
@@ -161,6 +209,8 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
     let (rtf_push, _) = run_rtf_with(&pushing, Some(120.0), true).context("pushing scenario")?;
     let (rtf_push_off, _) = run_rtf_with(&pushing, Some(120.0), false).context("pushing scenario without contact")?;
     let (plain_s, recorded_s) = recording_times(&coupled).context("recording overhead")?;
+    let (journal_none_s, journal_1e5_s) = journal_times(assets).context("journal cost")?;
+    let check_s = check_time(assets).context("check time")?;
     let (rtf_tanker, step_tanker) = run_rtf(&assets.join("scenarios/kvlcc2_turning_stbd35.toml"), None).context("tanker scenario")?;
     // The tug alone, free running for 600 s: full power, both units at 20° (a steady turn).
     let mut tug = crate::trial::load_tug(&assets.join("vessels/tugs/rastar_3200w.toml"))?;
@@ -208,6 +258,8 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
         "pushing_realtime_factor_no_contact": rtf_push_off,
         "contact_cost_in_contact": rtf_push_off / rtf_push - 1.0,
         "coupled_step_us": step_coupled * 1e6,
+        "journal_1e5_events_slowdown": journal_1e5_s / journal_none_s,
+        "check_max_s": check_s,
         "recording_slowdown": recorded_s / plain_s,
         "tanker_realtime_factor": rtf_tanker,
         "tanker_step_us": step_tanker * 1e6,
@@ -243,6 +295,11 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
             "ship assist, tug pushing on the tanker (in contact): {rtf_push:.0}x real time, {rtf_push_off:.0}x without contact checking ({:+.1} %)",
             100.0 * (rtf_push_off / rtf_push - 1.0)
         );
+        println!(
+            "1-hour tanker run with 10^5 scripted commands (journal appended): {:.2}x the time without ({journal_1e5_s:.2} s vs {journal_none_s:.2} s)",
+            journal_1e5_s / journal_none_s
+        );
+        println!("tugsim check (read, build, 10 s pre-run), slowest shipped scenario: {check_s:.3} s");
         println!(
             "headless run of it (1 h, CSV etc.) with a Rerun .rrd recording:           {:.2}x the time without ({plain_s:.2} s vs {recorded_s:.2} s)",
             recorded_s / plain_s

@@ -22,6 +22,10 @@ use crate::output::RunRecord;
 use crate::run_folder::RunFolder;
 use crate::telemetry::{Sink, Telemetry};
 
+/// `journal.jsonl` is flushed at most this often while commands are applied (a kill loses at
+/// most this much wall time of journal; every flush is a write to disk).
+const JOURNAL_FLUSH_INTERVAL: Duration = Duration::from_millis(50);
+
 /// Where a run's telemetry goes (Rerun).
 #[derive(Clone, Debug, Default)]
 pub struct TelemetryOptions {
@@ -133,7 +137,7 @@ fn drive(
     let stop_at = record.stop_step;
     let mut rerun = telemetry.start()?;
     let stop = interrupt_flag();
-    let mut folder = RunFolder::open(&run, scenario, out_dir, record, Duration::ZERO, &mut rerun)?;
+    let mut folder = RunFolder::open(&run, scenario, out_dir, record, JOURNAL_FLUSH_INTERVAL, &mut rerun)?;
     let mut failure = None;
     while !run.done() && stop_at.is_none_or(|s| run.world.step_index() < s) {
         if stop.load(Ordering::Relaxed) {

@@ -191,9 +191,14 @@ impl EventLog {
         Ok(Self { path: path.to_path_buf(), out })
     }
 
-    /// One event.
+    /// One event (buffered: written out when the buffer fills, at [`EventLog::flush`] and on
+    /// drop; the run folder flushes it with the CSV rows).
     pub fn line(&mut self, t_s: f64, message: &str) -> Result<()> {
-        writeln!(self.out, "{t_s:10.2} s  {message}").with_context(|| format!("cannot write {}", self.path.display()))?;
+        writeln!(self.out, "{t_s:10.2} s  {message}").with_context(|| format!("cannot write {}", self.path.display()))
+    }
+
+    /// Writes what is buffered.
+    pub fn flush(&mut self) -> Result<()> {
         self.out.flush().with_context(|| format!("cannot write {}", self.path.display()))
     }
 }

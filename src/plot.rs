@@ -203,10 +203,15 @@ pub fn save_png(fig: &Figure, path: &Path) -> Result<()> {
         bail!("plot file {} must have a .png extension", path.display());
     }
     check_size(fig)?;
-    let root = BitMapBackend::new(path, (fig.width_px, fig.height_px)).into_drawing_area();
+    // Drawn to a temporary file beside the target and renamed into place: an interrupted run
+    // leaves the old plot or none, never half an image.
+    let stem = path.file_stem().map_or_else(|| "plot".into(), |s| s.to_string_lossy().into_owned());
+    let temp = path.with_file_name(format!(".{stem}.tmp-{}.png", std::process::id()));
+    let root = BitMapBackend::new(&temp, (fig.width_px, fig.height_px)).into_drawing_area();
     draw_figure(&root, fig)?;
     root.present().map_err(|e| anyhow!("writing plot {}: {e}", path.display()))?;
-    Ok(())
+    drop(root);
+    std::fs::rename(&temp, path).map_err(|e| anyhow!("writing plot {}: {e}", path.display()))
 }
 
 /// Renders `fig` into an RGB buffer (3 bytes a pixel, rows top to bottom),

@@ -100,6 +100,8 @@ impl RunFolder {
             self.journal_written = journal.len();
         }
         if flush_now || self.journal_written_at.elapsed() >= self.journal_interval {
+            // The event log goes out with the journal (at most every `journal_interval`).
+            self.log.flush()?;
             self.journal.flush()?;
             self.journal_written_at = Instant::now();
         }
@@ -123,14 +125,16 @@ impl RunFolder {
         if self.is_closed() {
             return Ok(());
         }
-        for e in run.world.drain_events() {
+        let events = run.world.drain_events();
+        let logged = !events.is_empty();
+        for e in events {
             self.log.line(e.time_s, &e.message)?;
             if let Some(t) = telemetry {
                 t.log_event(e.time_s, &e.message).map_err(|e| anyhow!("telemetry: {e}"))?;
             }
             on_event(e.time_s, &e.message);
         }
-        if run.world.journal().len() != self.journal_written {
+        if run.world.journal().len() != self.journal_written || (logged && self.journal_written_at.elapsed() >= self.journal_interval) {
             self.append_journal(run, false)?;
         }
         if run.output_due() {
@@ -144,18 +148,21 @@ impl RunFolder {
     pub fn close(&mut self, run: &Run, error: Option<&str>) -> Result<()> {
         let Some(csv) = self.csv.take() else { return Ok(()) };
         self.record.stop_step = (!run.done()).then(|| run.world.step_index());
-        // Everything that can be kept is written even if one part fails (a full disk).
+        // Everything that can be kept is written even if one part fails (a full disk), and the
+        // summary says what failed.
+        let log = self.log.flush();
         let journal = self.append_journal(run, true);
         let record = self.write_record(run, true);
         let rows = csv.finish();
-        journal?;
-        record?;
-        rows?;
+        let failed = [log, journal, record, rows].into_iter().find_map(Result::err);
         let mut summary = run.summary();
-        if let Some(e) = error {
-            summary.push(("error".into(), SummaryValue::Text(e.to_string())));
+        if let Some(e) = error.map(str::to_string).or_else(|| failed.as_ref().map(|e| format!("{e:#}"))) {
+            summary.push(("error".into(), SummaryValue::Text(e)));
         }
         write_summary(&self.out_dir.join("summary.json"), &summary)?;
+        if let Some(e) = failed {
+            return Err(e);
+        }
         if let Some(ManoeuvreSpec::EscortFailure { vessel, tug, line, .. }) = &self.manoeuvre {
             let lpp = run.world.vessel_index(vessel).map_or(1.0, |i| run.world.vessels()[i].length_m());
             crate::escort_plots::escort_failure_plots(&self.out_dir, vessel, tug, line, lpp)?;

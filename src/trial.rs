@@ -97,7 +97,8 @@ pub fn drift(path: &Path, speed_kn: f64, out: &Path, json_out: bool) -> Result<(
     std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
     let mut csv = String::from("drift_deg,X_N,Y_N,N_Nm,K_Nm,Y_lift_N,Y_crossflow_N,X_resistance_N,x_cp_m\n");
     for p in &pts {
-        let xcp = if p.y_n.abs() > 1e-9 { p.n_nm / p.y_n } else { f64::NAN };
+        // The centre of pressure is undefined without a side force: an empty field, not NaN.
+        let xcp = if p.y_n.abs() > 1e-9 { (p.n_nm / p.y_n).to_string() } else { String::new() };
         let _ = writeln!(
             csv,
             "{},{},{},{},{},{},{},{},{}",
@@ -105,7 +106,7 @@ pub fn drift(path: &Path, speed_kn: f64, out: &Path, json_out: bool) -> Result<(
         );
     }
     let csv_path = out.join("drift.csv");
-    std::fs::write(&csv_path, csv).with_context(|| format!("cannot write {}", csv_path.display()))?;
+    crate::files::write_atomic(&csv_path, csv.as_bytes())?;
     let t = |n: f64| n / TONNE_FORCE;
     let series = |label: &str, f: &dyn Fn(&trials::DriftPoint) -> f64, style: Style| {
         Series::new(label, pts.iter().map(|p| (p.drift_deg, f(p))).collect(), style)

@@ -106,7 +106,9 @@ pub struct World {
     state: Vec<f64>,
     previous: Vec<f64>,
     rk: Rk4,
-    pending: Vec<StampedCommand>,
+    /// Commands not yet applied, in step order (a deque: scripts submit in order at the back,
+    /// the step takes from the front, both O(1)).
+    pending: std::collections::VecDeque<StampedCommand>,
     journal: Vec<StampedCommand>,
     events: Vec<WorldEvent>,
     hulls: Vec<Option<ContactHull>>,
@@ -245,7 +247,7 @@ impl World {
             state,
             previous,
             rk,
-            pending: Vec::new(),
+            pending: std::collections::VecDeque::new(),
             journal: Vec::new(),
             events: Vec::new(),
             hulls,
@@ -634,8 +636,8 @@ impl World {
     /// Advances the world by one step: applies the commands due, integrates, applies discrete
     /// updates, and checks the state. On error the state is left as it was before the step.
     pub fn step(&mut self) -> Result<(), SimError> {
-        while self.pending.first().is_some_and(|c| c.step <= self.step_index) {
-            let c = self.pending.remove(0);
+        while self.pending.front().is_some_and(|c| c.step <= self.step_index) {
+            let Some(c) = self.pending.pop_front() else { break };
             if let Err(e) = self.apply_now(c.command.clone()) {
                 self.events.push(WorldEvent { time_s: self.time_s, message: format!("command ignored: {} ({e})", c.command.describe()) });
             }

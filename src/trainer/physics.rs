@@ -27,9 +27,10 @@
 //!   [`Pacing::Unpaced`] steps as fast as it can; [`Pacing::Manual`] only steps on
 //!   [`PhysicsHandle::advance`] (tests drive time by steps this way).
 //! * **Outputs** are those of the headless runner, written by the same
-//!   [`crate::run_folder::RunFolder`]: `timeseries.csv`, `events.log`, `run.json` (the journal
-//!   rewritten when it has grown, at most every [`JOURNAL_WRITE_INTERVAL_S`] of wall time, and at
-//!   the end with the stop step) and `summary.json` when the scenario's duration is reached, or
+//!   [`crate::run_folder::RunFolder`]: `timeseries.csv`, `events.log` and `journal.jsonl` (the
+//!   journal appended as it grows, flushed at most every [`JOURNAL_WRITE_INTERVAL_S`] of wall
+//!   time), `run.json` (at the start, and at the end with the journal and the stop step) and
+//!   `summary.json` when the scenario's duration is reached, or
 //!   when the exercise is reset or the trainer closes (`"completed": false`). Replaying the
 //!   folder with `tugsim replay` reproduces its outputs byte for byte, also for a run stopped
 //!   early (the replay stops at the same step).
