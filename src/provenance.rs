@@ -28,18 +28,23 @@ pub fn sha256_of(path: &Path) -> Result<String> {
     Ok(Sha256::digest(&bytes).iter().map(|b| format!("{b:02x}")).collect())
 }
 
-fn walk(value: &toml::Value, dir: &Path, found: &mut Vec<PathBuf>) {
+/// Collects the distinct string values of a document (each is looked up on disk once: a
+/// script of 10⁵ events repeats a handful of strings).
+fn strings<'a>(value: &'a toml::Value, out: &mut BTreeSet<&'a str>) {
     match value {
-        toml::Value::String(s) => {
-            let p = dir.join(s);
-            if s.len() < 4096 && p.is_file() {
-                found.push(p);
-            }
+        toml::Value::String(s) if s.len() < 4096 => {
+            out.insert(s);
         }
-        toml::Value::Array(items) => items.iter().for_each(|v| walk(v, dir, found)),
-        toml::Value::Table(t) => t.values().for_each(|v| walk(v, dir, found)),
+        toml::Value::Array(items) => items.iter().for_each(|v| strings(v, out)),
+        toml::Value::Table(t) => t.values().for_each(|v| strings(v, out)),
         _ => {}
     }
+}
+
+fn walk(value: &toml::Value, dir: &Path, found: &mut Vec<PathBuf>) {
+    let mut distinct = BTreeSet::new();
+    strings(value, &mut distinct);
+    found.extend(distinct.into_iter().map(|s| dir.join(s)).filter(|p| p.is_file()));
 }
 
 /// Every file reachable from the scenario (itself first), with its hash.
