@@ -53,7 +53,8 @@ fn run_rtf_with(path: &Path, seconds: Option<f64>, contact: bool) -> Result<(f64
 fn journal_times(assets: &Path) -> Result<(f64, f64)> {
     let dir = std::env::temp_dir().join(format!("tugsim-bench-journal-{}", std::process::id()));
     std::fs::create_dir_all(&dir)?;
-    let ship = assets.join("vessels/kvlcc2.toml");
+    // The scenario lives in a temporary folder: its vessel file must be named absolutely.
+    let ship = std::fs::canonicalize(assets.join("vessels/kvlcc2.toml")).context("the KVLCC2 vessel file")?;
     let base = format!(
         "[scenario]\nname = \"journal cost\"\nduration_s = 3600.0\ndt_s = 0.02\noutput_interval_s = 1.0\n[[vessel]]\nname = \"tanker\"\nfile = \"{}\"\n[vessel.initial]\nspeed_kn = 10.0\npropeller = \"self_propulsion\"\n",
         ship.display()
@@ -203,11 +204,22 @@ fn catenary_times() -> CatenaryTimes {
 /// Runs the benchmarks; prints text or one JSON object.
 pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
     let coupled = assets.join("scenarios/escort_standby_10kn.toml");
-    let (rtf, step_coupled) = run_rtf(&coupled, Some(600.0)).context("coupled scenario")?;
-    let (rtf_no_contact, _) = run_rtf_with(&coupled, Some(600.0), false).context("coupled scenario without contact")?;
     let pushing = assets.join("scenarios/ship_assist_push.toml");
-    let (rtf_push, _) = run_rtf_with(&pushing, Some(120.0), true).context("pushing scenario")?;
-    let (rtf_push_off, _) = run_rtf_with(&pushing, Some(120.0), false).context("pushing scenario without contact")?;
+    // Each configuration run three times, interleaved, keeping the fastest: the contact costs
+    // are differences of a few microseconds per step and must not carry the machine's noise.
+    let (mut rtf, mut step_coupled, mut rtf_no_contact) = (0.0f64, f64::INFINITY, 0.0f64);
+    let (mut rtf_push, mut step_push, mut rtf_push_off, mut step_push_off) = (0.0f64, f64::INFINITY, 0.0f64, f64::INFINITY);
+    for _ in 0..3 {
+        let (r, s) = run_rtf(&coupled, Some(600.0)).context("coupled scenario")?;
+        (rtf, step_coupled) = (rtf.max(r), step_coupled.min(s));
+        rtf_no_contact = rtf_no_contact.max(run_rtf_with(&coupled, Some(600.0), false).context("coupled scenario without contact")?.0);
+        let (r, s) = run_rtf_with(&pushing, Some(120.0), true).context("pushing scenario")?;
+        (rtf_push, step_push) = (rtf_push.max(r), step_push.min(s));
+        let (r, s) = run_rtf_with(&pushing, Some(120.0), false).context("pushing scenario without contact")?;
+        (rtf_push_off, step_push_off) = (rtf_push_off.max(r), step_push_off.min(s));
+    }
+    // In contact: the time contact adds to a step, as a fraction of the coupled step.
+    let contact_in_contact = (step_push - step_push_off) / step_coupled;
     let (plain_s, recorded_s) = recording_times(&coupled).context("recording overhead")?;
     let (journal_none_s, journal_1e5_s) = journal_times(assets).context("journal cost")?;
     let check_s = check_time(assets).context("check time")?;
@@ -256,7 +268,9 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
         "contact_cost_apart": rtf_no_contact / rtf - 1.0,
         "pushing_realtime_factor": rtf_push,
         "pushing_realtime_factor_no_contact": rtf_push_off,
-        "contact_cost_in_contact": rtf_push_off / rtf_push - 1.0,
+        "contact_cost_in_contact": contact_in_contact,
+        "contact_in_contact_us": (step_push - step_push_off) * 1e6,
+        "contact_cost_in_contact_of_pushing_step": rtf_push_off / rtf_push - 1.0,
         "coupled_step_us": step_coupled * 1e6,
         "journal_1e5_events_slowdown": journal_1e5_s / journal_none_s,
         "check_max_s": check_s,
@@ -292,7 +306,9 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
             100.0 * (rtf_no_contact / rtf - 1.0)
         );
         println!(
-            "ship assist, tug pushing on the tanker (in contact): {rtf_push:.0}x real time, {rtf_push_off:.0}x without contact checking ({:+.1} %)",
+            "ship assist, tug pushing on the tanker (in contact): {rtf_push:.0}x real time, {rtf_push_off:.0}x without contact checking: contact adds {:.2} µs per step, {:.1} % of the coupled step ({:+.1} % of the pushing step)",
+            (step_push - step_push_off) * 1e6,
+            100.0 * contact_in_contact,
             100.0 * (rtf_push_off / rtf_push - 1.0)
         );
         println!(

@@ -114,7 +114,37 @@ pub struct World {
     hulls: Vec<Option<ContactHull>>,
     contact_enabled: bool,
     contact_monitor: ContactMonitor,
+    /// Contacts evaluated after the last step, at the state the next step's first RK stage
+    /// starts from: that stage takes them instead of evaluating the same state again.
+    contact_cache: Vec<CachedContact>,
     stats: RunStats,
+}
+
+/// One pair's contact at a given state (both vessels' positions, attitudes and velocities).
+#[derive(Clone, Debug)]
+struct CachedContact {
+    pair: (usize, usize),
+    xa: [f64; 12],
+    xb: [f64; 12],
+    contact: PairContact,
+    on_i: Vec6,
+    on_j: Vec6,
+}
+
+impl CachedContact {
+    /// True when the cache was formed at exactly these states (bit for bit: the cached result is
+    /// then the one an evaluation would give).
+    fn holds_for(&self, pair: (usize, usize), xa: &[f64], xb: &[f64]) -> bool {
+        let same = |a: &[f64; 12], b: &[f64]| a.iter().zip(b).all(|(p, q)| p.to_bits() == q.to_bits());
+        self.pair == pair && same(&self.xa, xa) && same(&self.xb, xb)
+    }
+}
+
+/// The first 12 state values of a vessel (what contact depends on).
+fn kinematic_state(x: &[f64]) -> [f64; 12] {
+    let mut k = [0.0; 12];
+    k.copy_from_slice(&x[..12]);
+    k
 }
 
 /// Manoeuvre-independent extremes of a run, updated after every step (summary keys).
@@ -148,6 +178,7 @@ struct Dynamics<'a> {
     towlines: &'a mut [Towline],
     ext: &'a mut [Vec6],
     hulls: &'a [Option<ContactHull>],
+    contact_cache: &'a [CachedContact],
     contact_enabled: bool,
 }
 
@@ -156,10 +187,12 @@ const CONTACT_MARGIN_M: f64 = 1.0;
 
 /// Calls `f(i, j, contact)` for every pair (i < j) whose bounding circles meet, with the
 /// contact of the tested direction already mapped to (wrench on i, wrench on j).
+/// A pair found in `cache` at the same states is taken from it.
 fn for_each_contact(
     hulls: &[Option<ContactHull>],
     x: &[f64],
     offsets: &[usize],
+    cache: &[CachedContact],
     mut f: impl FnMut(usize, usize, &PairContact, Vec6, Vec6),
 ) {
     for i in 0..hulls.len() {
@@ -171,14 +204,25 @@ fn for_each_contact(
             if !crate::contact::near(a, xa, b, xb, CONTACT_MARGIN_M) {
                 continue;
             }
-            if crate::contact::points_of_first(a, b) {
-                let c = a.against(xa, b, xb);
-                f(i, j, &c, c.on_points, c.on_outline);
-            } else {
-                let c = b.against(xb, a, xa);
-                f(i, j, &c, c.on_outline, c.on_points);
+            if let Some(hit) = cache.iter().find(|c| c.holds_for((i, j), xa, xb)) {
+                f(i, j, &hit.contact, hit.on_i, hit.on_j);
+                continue;
             }
+            let (c, on_i, on_j) = pair_contact(a, xa, b, xb);
+            f(i, j, &c, on_i, on_j);
         }
+    }
+}
+
+/// The contact of a near pair (i < j) in the tested direction, with its wrenches mapped to
+/// (on i, on j).
+fn pair_contact(a: &ContactHull, xa: &[f64], b: &ContactHull, xb: &[f64]) -> (PairContact, Vec6, Vec6) {
+    if crate::contact::points_of_first(a, b) {
+        let c = a.against(xa, b, xb);
+        (c, c.on_points, c.on_outline)
+    } else {
+        let c = b.against(xb, a, xa);
+        (c, c.on_outline, c.on_points)
     }
 }
 
@@ -194,7 +238,7 @@ impl OdeSystem for Dynamics<'_> {
         }
         if self.contact_enabled {
             let ext = &mut *self.ext;
-            for_each_contact(self.hulls, x, self.offsets, |i, j, _, wi, wj| {
+            for_each_contact(self.hulls, x, self.offsets, self.contact_cache, |i, j, _, wi, wj| {
                 for k in 0..6 {
                     ext[i][k] += wi[k];
                     ext[j][k] += wj[k];
@@ -253,6 +297,7 @@ impl World {
             hulls,
             contact_enabled: true,
             contact_monitor: ContactMonitor::default(),
+            contact_cache: Vec::new(),
             stats: RunStats::default(),
         };
         w.refresh_line_states();
@@ -261,6 +306,7 @@ impl World {
 
     /// Gives vessel `i` a hull for contact with the others (without one it touches nothing).
     pub fn set_contact_hull(&mut self, i: usize, hull: ContactHull) {
+        self.contact_cache.clear();
         self.hulls[i] = Some(hull);
     }
 
@@ -288,7 +334,7 @@ impl World {
     pub fn contact_force_n(&self, i: usize) -> f64 {
         let mut total = 0.0;
         if self.contact_enabled {
-            for_each_contact(&self.hulls, &self.state, &self.offsets, |a, b, c, _, _| {
+            for_each_contact(&self.hulls, &self.state, &self.offsets, &self.contact_cache, |a, b, c, _, _| {
                 if a == i || b == i {
                     total += c.normal_force_n;
                 }
@@ -318,17 +364,19 @@ impl World {
 
     /// After a step: contact episodes and events, and the run's extremes.
     fn observe_step(&mut self) {
+        self.contact_cache.clear();
         if self.contact_enabled {
             for i in 0..self.hulls.len() {
                 for j in i + 1..self.hulls.len() {
                     let (Some(a), Some(b)) = (&self.hulls[i], &self.hulls[j]) else { continue };
                     let (xa, xb) = (&self.state[self.offsets[i]..self.offsets[i + 1]], &self.state[self.offsets[j]..self.offsets[j + 1]]);
-                    let c = if !crate::contact::near(a, xa, b, xb, CONTACT_MARGIN_M) {
-                        PairContact::default()
-                    } else if crate::contact::points_of_first(a, b) {
-                        a.against(xa, b, xb)
+                    let c = if crate::contact::near(a, xa, b, xb, CONTACT_MARGIN_M) {
+                        let (c, on_i, on_j) = pair_contact(a, xa, b, xb);
+                        let (xa, xb) = (kinematic_state(xa), kinematic_state(xb));
+                        self.contact_cache.push(CachedContact { pair: (i, j), xa, xb, contact: c, on_i, on_j });
+                        c
                     } else {
-                        b.against(xb, a, xa)
+                        PairContact::default()
                     };
                     let names = (self.vessels[i].name.as_str(), self.vessels[j].name.as_str());
                     for m in self.contact_monitor.observe((i, j), names, &c) {
@@ -528,7 +576,7 @@ impl World {
             line.add_wrenches(state, &self.state, &self.offsets, &mut ext);
         }
         if self.contact_enabled {
-            for_each_contact(&self.hulls, &self.state, &self.offsets, |a, b, _, wa, wb| {
+            for_each_contact(&self.hulls, &self.state, &self.offsets, &self.contact_cache, |a, b, _, wa, wb| {
                 for k in 0..6 {
                     ext[a][k] += wa[k];
                     ext[b][k] += wb[k];
@@ -661,6 +709,7 @@ impl World {
             towlines: &mut self.towlines,
             ext: &mut self.ext,
             hulls: &self.hulls,
+            contact_cache: &self.contact_cache,
             contact_enabled: self.contact_enabled,
         };
         self.rk.step(&mut dynamics, self.time_s, self.dt_s, &mut self.state);

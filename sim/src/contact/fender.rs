@@ -53,7 +53,11 @@ impl Fender {
         let within = delta_m.min(lim) / self.height_m;
         let (c, r) = (&self.compression, &self.reaction_n_m);
         let n = c.len();
-        let i = c.partition_point(|&v| v <= within).saturating_sub(1).min(n - 2);
+        // A short table: a scan from the start beats a binary search.
+        let mut i = 0;
+        while i + 2 < n && c[i + 1] <= within {
+            i += 1;
+        }
         let q = r[i] + (r[i + 1] - r[i]) * (within - c[i]) / (c[i + 1] - c[i]);
         q + self.hull_stiffness_n_m2 * (delta_m - lim).max(0.0)
     }

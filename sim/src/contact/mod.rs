@@ -76,8 +76,8 @@ struct Cluster {
     range: std::ops::Range<usize>,
 }
 
-/// Points per cluster (a belt run of about 4 m at the tugs' 0.5 m spacing).
-const CLUSTER_POINTS: usize = 8;
+/// Points per cluster (a belt run of about 4 m at the tugs' 1.0 m spacing).
+const CLUSTER_POINTS: usize = 4;
 
 /// The contact of one pair at one evaluation.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -155,12 +155,17 @@ impl ContactHull {
         let (pa, pb) = (DVec3::new(xa[0], xa[1], xa[2]), DVec3::new(xb[0], xb[1], xb[2]));
         let (va, wa) = (DVec3::new(xa[6], xa[7], xa[8]), DVec3::new(xa[9], xa[10], xa[11]));
         let (vb, wb) = (DVec3::new(xb[6], xb[7], xb[8]), DVec3::new(xb[9], xb[10], xb[11]));
-        let (ra_t, rb_t) = (ra.transpose(), rb.transpose());
-        // s = R_bᵀ (p_a + R_a r − p_b) = M r + c
-        let m = rb_t * ra;
-        let c = rb_t * (pa - pb);
+        // Everything per point is done in B's body frame: s = R_bᵀ (p_a + R_a r − p_b) = M r + c,
+        // and the relative velocity of the two material points there is affine in s:
+        //   v_A(s) − v_B(s) = M v_a + (M ω_a) × (s − c) − v_b − ω_b × s = v₀ + Ω × s.
+        let m = rb.transpose() * ra;
+        let c = rb.transpose() * (pa - pb);
+        let wa_in_b = m * wa;
+        let v0 = m * va - wa_in_b.cross(c) - vb;
+        let omega = wa_in_b - wb;
         let (half_breadth, x_aft, x_fwd) = (other.outline.max_half_breadth(), other.outline.x_aft(), other.outline.x_fwd());
-        let (mut fa, mut ma, mut fb, mut mb) = (DVec3::ZERO, DVec3::ZERO, DVec3::ZERO, DVec3::ZERO);
+        // Sums in B's frame of the forces on A and of their moments about B's origin.
+        let (mut sum_f, mut sum_m) = (DVec3::ZERO, DVec3::ZERO);
         let far = |s: DVec3, r: f64| {
             s.z < other.z_top_m - r || s.z > other.z_bottom_m + r || s.y.abs() >= half_breadth + r || s.x <= x_aft - r || s.x >= x_fwd + r
         };
@@ -174,8 +179,8 @@ impl ContactHull {
             }
             let Some(pen) = other.outline.penetration(DVec2::new(s.x, s.y)) else { continue };
             let f = &self.fenders[k.fender];
-            let n = rb * DVec3::new(pen.normal.x, pen.normal.y, 0.0);
-            let v_rel = ra * (va + wa.cross(k.position_m)) - rb * (vb + wb.cross(s));
+            let n = DVec3::new(pen.normal.x, pen.normal.y, 0.0);
+            let v_rel = v0 + omega.cross(s);
             let closing = -v_rel.dot(n);
             let elastic = f.elastic_n_m(pen.depth_m);
             let q = (elastic + f.damping_n_s_m2 * closing).max(0.0);
@@ -183,17 +188,15 @@ impl ContactHull {
             let v_t = v_rel + n * closing;
             let slip = (v_t.length_squared() + fender::FRICTION_REGULARISATION_M_S.powi(2)).sqrt();
             let f_t = v_t * (-f.friction * fn_ / slip);
+            // The force on A at the point (B's frame); B takes the opposite at the same place.
             let force = n * fn_ + f_t;
-            // The same force on A at its point and the opposite on B at the same place.
-            let on_a = ra_t * force;
-            let on_b = rb_t * -force;
-            fa += on_a;
-            ma += k.position_m.cross(on_a);
-            fb += on_b;
-            mb += s.cross(on_b);
+            sum_f += force;
+            sum_m += s.cross(force);
             out.normal_force_n += fn_;
             out.max_compression_m = out.max_compression_m.max(pen.depth_m);
-            out.max_limit_fraction = out.max_limit_fraction.max(pen.depth_m / f.limit_m());
+            if pen.depth_m > out.max_limit_fraction * f.limit_m() {
+                out.max_limit_fraction = pen.depth_m / f.limit_m();
+            }
             out.closing_speed_m_s = if out.points_touching == 0 { closing } else { out.closing_speed_m_s.max(closing) };
             out.points_touching += 1;
             out.dissipation_w += -f_t.dot(v_t) + (fn_ - elastic * k.length_m) * closing;
@@ -201,6 +204,10 @@ impl ContactHull {
                 out.elastic_energy_j += f.energy_j_m(pen.depth_m) * k.length_m;
             }
         }
+        // On A, in its own frame about its CO: Mᵀ Σ F and Mᵀ Σ (s − c) × F; on B the opposites.
+        let m_t = m.transpose();
+        let (fa, ma) = (m_t * sum_f, m_t * (sum_m - c.cross(sum_f)));
+        let (fb, mb) = (-sum_f, -sum_m);
         out.on_points = [fa.x, fa.y, fa.z, ma.x, ma.y, ma.z];
         out.on_outline = [fb.x, fb.y, fb.z, mb.x, mb.y, mb.z];
         out

@@ -17,6 +17,43 @@ pub struct Outline {
     x: Vec<f64>,
     b: Vec<f64>,
     radius: f64,
+    /// Per starboard side segment i (station i to i + 1): its slope db/dx, 1/|segment|² and its
+    /// outward unit normal, formed once so that the narrow phase divides and normalises nothing.
+    segments: Vec<Segment>,
+    /// The segment under the aft end of each of [`BUCKETS`] equal intervals of x: the segment
+    /// under a point is found from there in a step or two instead of a binary search.
+    buckets: Vec<usize>,
+}
+
+/// Intervals of the segment look-up.
+const BUCKETS: usize = 256;
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Segment {
+    slope: f64,
+    inv_len2: f64,
+    normal: DVec2,
+}
+
+fn buckets_of(x: &[f64]) -> Vec<usize> {
+    let (x0, span) = (x[0], x[x.len() - 1] - x[0]);
+    (0..BUCKETS)
+        .map(|k| {
+            let at = x0 + span * k as f64 / BUCKETS as f64;
+            x.partition_point(|&xi| xi <= at).saturating_sub(1).min(x.len() - 2)
+        })
+        .collect()
+}
+
+fn segments_of(x: &[f64], b: &[f64]) -> Vec<Segment> {
+    x.windows(2)
+        .zip(b.windows(2))
+        .map(|(x, b)| {
+            let e = DVec2::new(x[1] - x[0], b[1] - b[0]);
+            // Outward normal of the starboard chain (aft to forward): (−Δb, Δx).
+            Segment { slope: e.y / e.x, inv_len2: 1.0 / e.length_squared(), normal: DVec2::new(-e.y, e.x).normalize_or(DVec2::Y) }
+        })
+        .collect()
 }
 
 /// Why an outline table is not acceptable.
@@ -70,7 +107,8 @@ impl Outline {
             return Err(OutlineError::Empty);
         }
         let radius = x.iter().zip(&b).map(|(x, b)| x.hypot(*b)).fold(0.0, f64::max);
-        Ok(Self { x, b, radius })
+        let (segments, buckets) = (segments_of(&x, &b), buckets_of(&x));
+        Ok(Self { x, b, radius, segments, buckets })
     }
 
     /// The same outline grown outwards by `offset(x)` [m] along the station-wise normal (a
@@ -87,7 +125,8 @@ impl Outline {
         x[0] -= offset(self.x[0]);
         x[n - 1] += offset(self.x[n - 1]);
         let radius = x.iter().zip(&b).map(|(x, b)| x.hypot(*b)).fold(0.0, f64::max);
-        Self { x, b, radius }
+        let (segments, buckets) = (segments_of(&x, &b), buckets_of(&x));
+        Self { x, b, radius, segments, buckets }
     }
 
     fn slope_at(&self, i: usize) -> f64 {
@@ -139,12 +178,31 @@ impl Outline {
         stbd.chain(port).collect()
     }
 
+    /// Index of the segment whose stations bracket `x` (x₀ < x < xₙ): x[i] ≤ x < x[i + 1].
+    fn segment_under(&self, x: f64) -> usize {
+        let n = self.x.len();
+        let k = ((x - self.x[0]) / (self.x[n - 1] - self.x[0]) * BUCKETS as f64) as usize;
+        let mut i = self.buckets[k.min(BUCKETS - 1)];
+        while i + 2 < n && self.x[i + 1] <= x {
+            i += 1;
+        }
+        while i > 0 && self.x[i] > x {
+            i -= 1;
+        }
+        i
+    }
+
     /// Penetration of a point (body frame) into the outline; `None` when outside or on it.
     pub fn penetration(&self, p: DVec2) -> Option<Penetration> {
         let n = self.x.len();
         let q = DVec2::new(p.x, p.y.abs());
-        let hb = self.half_breadth(q.x);
-        if q.x <= self.x[0] || q.x >= self.x[n - 1] || q.y >= hb {
+        if q.x <= self.x[0] || q.x >= self.x[n - 1] {
+            return None;
+        }
+        // The segment under the point (one look-up serves the half-breadth and the window).
+        let at = self.segment_under(q.x);
+        let hb = self.b[at] + self.segments[at].slope * (q.x - self.x[at]);
+        if q.y >= hb {
             return None;
         }
         let side = if p.y < 0.0 { -1.0 } else { 1.0 };
@@ -159,20 +217,26 @@ impl Outline {
             best_d = self.x[n - 1] - q.x;
             best_n = DVec2::X;
         }
-        // Side chain inside the window |x' − x| ≤ min(b(x) − |y|, best so far).
+        // Side chain inside the window |x' − x| ≤ min(b(x) − |y|, best so far): walk out from the
+        // segment under the point.
         let window = (hb - q.y).min(best_d);
-        let lo = self.x.partition_point(|&xi| xi < q.x - window).saturating_sub(1);
-        let hi = self.x.partition_point(|&xi| xi <= q.x + window).min(n - 1);
+        let mut lo = at;
+        while lo > 0 && self.x[lo] >= q.x - window {
+            lo -= 1;
+        }
+        let mut hi = at + 1;
+        while hi < n - 1 && self.x[hi] <= q.x + window {
+            hi += 1;
+        }
         for i in lo..hi {
             let a = DVec2::new(self.x[i], self.b[i]);
-            let b = DVec2::new(self.x[i + 1], self.b[i + 1]);
-            let c = closest_on_segment(q, a, b);
-            let d = (q - c).length();
-            if d < best_d {
-                best_d = d;
-                // Outward normal of the starboard chain segment (aft to forward): (−Δb, Δx).
-                let e = b - a;
-                best_n = DVec2::new(-e.y, e.x).normalize_or(DVec2::Y);
+            let seg = &self.segments[i];
+            let e = DVec2::new(self.x[i + 1] - self.x[i], self.b[i + 1] - self.b[i]);
+            let c = a + e * ((q - a).dot(e) * seg.inv_len2).clamp(0.0, 1.0);
+            let d2 = (q - c).length_squared();
+            if d2 < best_d * best_d {
+                best_d = d2.sqrt();
+                best_n = seg.normal;
             }
         }
         Some(Penetration { depth_m: best_d, normal: DVec2::new(best_n.x, best_n.y * side) })
@@ -223,6 +287,19 @@ mod tests {
         assert_eq!(t.normal, DVec2::NEG_X);
         assert!(o.penetration(DVec2::new(0.0, 4.2)).is_none());
         assert!(o.penetration(DVec2::new(10.5, 0.0)).is_none());
+    }
+
+    #[test]
+    fn the_segment_look_up_finds_the_stations_that_bracket_a_point() {
+        // Uneven stations, crowded at the ends as on a ship's outline.
+        let x: Vec<f64> = (0..40).map(|i| 100.0 * (f64::from(i) / 39.0 * std::f64::consts::PI).cos() * -1.0).collect();
+        let b: Vec<f64> = x.iter().map(|x| 20.0 * (1.0 - (x / 100.0).powi(8)) + 1.0).collect();
+        let o = Outline::new(x.clone(), b).expect("outline");
+        for k in 1..20_000 {
+            let p = -100.0 + 200.0 * f64::from(k) / 20_000.0;
+            let i = o.segment_under(p);
+            assert!(x[i] <= p && p < x[i + 1] || (i == x.len() - 2 && p <= x[i + 1]), "{p}: segment {i} [{}, {}]", x[i], x[i + 1]);
+        }
     }
 
     #[test]

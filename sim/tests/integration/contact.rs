@@ -361,3 +361,24 @@ fn a_bad_fender_is_reported_with_its_file_line_and_field() {
     assert!(e.contains("contact.fender[0].compression") && e.contains("beyond the table"), "{e}");
     assert!(e.contains(":"), "{e}");
 }
+
+#[test]
+fn the_first_stage_reuses_the_contact_of_the_last_step_bit_for_bit() {
+    // The contact evaluated after a step (events, outputs) is the one the next step's first RK
+    // stage needs; taking it from there must give exactly the run that evaluates it again.
+    let mut cached = ramming(2.0, 0.3, -1.0, "");
+    let mut fresh = ramming(2.0, 0.3, -1.0, "");
+    let tug = cached.world.vessel_index("tug").expect("tug");
+    let hull = fresh.world.contact_hull(tug).expect("hull").clone();
+    let mut touched = 0;
+    for _ in 0..400 {
+        cached.step().expect("step");
+        // Setting the hull again clears the cache: every stage is evaluated.
+        fresh.world.set_contact_hull(tug, hull.clone());
+        fresh.step().expect("step");
+        let (a, b) = (cached.world.vessel_state(tug), fresh.world.vessel_state(tug));
+        assert!(a.iter().zip(b).all(|(p, q)| p.to_bits() == q.to_bits()), "t = {}: {a:?} vs {b:?}", cached.world.time_s());
+        touched += usize::from(cached.world.contact_force_n(tug) > 0.0);
+    }
+    assert!(touched > 20, "the tug touched the ship in {touched} steps only");
+}
