@@ -78,6 +78,45 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Exercises: list, brief, run.
+    Exercise {
+        #[command(subcommand)]
+        action: ExerciseAction,
+    },
+    /// Recomputes the assessment of a run folder against an exercise (from its recorded outputs);
+    /// with --override, records an instructor's verdict on a criterion.
+    Assess {
+        /// The run folder.
+        run_dir: PathBuf,
+        /// The exercise file.
+        #[arg(long)]
+        exercise: PathBuf,
+        /// One JSON object (the assessment.json) on stdout.
+        #[arg(long)]
+        json: bool,
+        /// Instructor override: ID=pass:REMARK or ID=fail:REMARK (repeatable); rewrites
+        /// assessment.json, keeping the automatic verdict beside the final one.
+        #[arg(long = "override", value_name = "ID=pass|fail:REMARK")]
+        overrides: Vec<String>,
+        /// Who overrides.
+        #[arg(long)]
+        by: Option<String>,
+    },
+    /// A new run branching from a recorded one at a moment: the world restored bit for bit,
+    /// then the original's later commands (keep) or none (drop: take control here).
+    Rewind {
+        /// The run folder to branch from.
+        run_dir: PathBuf,
+        /// Simulated time to branch at [s].
+        #[arg(long = "at", value_name = "T_S")]
+        at_s: f64,
+        /// The branch's folder.
+        #[arg(long)]
+        out: PathBuf,
+        /// What follows the rewind point.
+        #[arg(long, value_enum, default_value = "drop")]
+        then: crate::rewind::Then,
+    },
     /// Replays a recorded run folder headless, with the same commands at the same steps.
     Replay {
         /// A run folder written by `tugsim run` (contains run.json).
@@ -91,6 +130,38 @@ enum Command {
         /// Streams the replay to a Rerun viewer.
         #[arg(long)]
         rerun: bool,
+    },
+}
+
+#[derive(Subcommand, Debug)]
+enum ExerciseAction {
+    /// The exercises in assets/exercises (or --dir): name and file, one line each.
+    List {
+        /// Folder to list.
+        #[arg(long)]
+        dir: Option<PathBuf>,
+    },
+    /// The candidate's start card: the brief and every criterion with its threshold.
+    Brief {
+        /// Exercise file.
+        file: PathBuf,
+    },
+    /// Runs an exercise (in the trainer; headless with --headless).
+    Run {
+        /// Exercise file.
+        file: PathBuf,
+        /// Trainee name (recorded in the assessment).
+        #[arg(long)]
+        trainee: Option<String>,
+        /// Output folder (default runs/<exercise>/<UTC time>[-<trainee>]).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Without a window, in fast time, with no trainee input unless --autopilot.
+        #[arg(long)]
+        headless: bool,
+        /// The tug's escort controller acts as the trainee (a demonstration run).
+        #[arg(long)]
+        autopilot: bool,
     },
 }
 
@@ -265,6 +336,11 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
                 Ok(ExitCode::from(2))
             }
         },
+        Some(Command::Exercise { action }) => exercise_command(action),
+        Some(Command::Assess { run_dir, exercise, json, overrides, by }) => {
+            crate::exercise::runner::assess_command(&run_dir, &exercise, json, &overrides, by.as_deref()).map(|()| ExitCode::SUCCESS)
+        }
+        Some(Command::Rewind { run_dir, at_s, out, then }) => crate::rewind::rewind(&run_dir, at_s, &out, then),
         Some(Command::Replay { run_dir, out, record, rerun }) => {
             headless::replay(&run_dir, out.as_deref(), &headless::TelemetryOptions { record, viewer: rerun })
         }
@@ -353,6 +429,25 @@ fn peak_rss_kb() -> Option<u64> {
     let status = std::fs::read_to_string("/proc/self/status").ok()?;
     let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
     line.split_whitespace().nth(1)?.parse().ok()
+}
+
+fn exercise_command(action: ExerciseAction) -> Result<ExitCode> {
+    use crate::exercise::runner;
+    match action {
+        ExerciseAction::List { dir } => {
+            let dir = dir.unwrap_or_else(|| assets::assets_dir().unwrap_or_else(|| PathBuf::from("assets")).join("exercises"));
+            runner::list(&dir).map(|()| ExitCode::SUCCESS)
+        }
+        ExerciseAction::Brief { file } => runner::brief(&file).map(|()| ExitCode::SUCCESS),
+        ExerciseAction::Run { file, trainee, out, headless, autopilot } => {
+            if !headless {
+                bail!("the trainer does not run exercises yet: use --headless (with --autopilot for a demonstration)");
+            }
+            let (a, out, code) = runner::run_headless(&file, &runner::ExerciseRunOptions { trainee, out, autopilot })?;
+            runner::print_verdict(&a, &out);
+            Ok(code)
+        }
+    }
 }
 
 #[cfg(test)]

@@ -75,7 +75,7 @@ fn start_run(path: &Path, out_dir: &Path, telemetry: &TelemetryOptions, announce
     let scenario = load(path)?;
     let run = Run::new(&scenario).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
     let record = RunRecord::for_scenario(path)?;
-    drive(run, out_dir, record, &scenario, telemetry, announce)
+    drive(run, out_dir, record, &scenario, telemetry, announce, &mut |_, _| Ok(()))
 }
 
 /// Reads a run folder's record and its journal, refusing what would not replay faithfully: an
@@ -123,16 +123,23 @@ pub fn replay(run_dir: &Path, out_dir: Option<&Path>, telemetry: &TelemetryOptio
     let out = out_dir.map_or_else(|| run_dir.join("replay"), Path::to_path_buf);
     // The replay writes its own record: the same scenario, and the journal as it is applied again.
     let record = RunRecord { journal: Vec::new(), closed: false, format: crate::output::RUN_FORMAT.into(), ..record };
-    drive(run, &out, record, &scenario, telemetry, true)
+    drive(run, &out, record, &scenario, telemetry, true, &mut |_, _| Ok(()))
 }
 
-fn drive(
+/// What a driver does after each step's outputs (an exercise's triggers): it may submit
+/// commands and write to the folder's event log.
+pub type StepHook<'a> = dyn FnMut(&mut Run, &mut RunFolder) -> Result<()> + 'a;
+
+/// Runs to the end (or the record's stop step, or an interruption) writing the folder; `hook`
+/// after every step.
+pub fn drive(
     mut run: Run,
     out_dir: &Path,
     record: RunRecord,
     scenario: &Scenario,
     telemetry: &TelemetryOptions,
     announce: bool,
+    hook: &mut StepHook<'_>,
 ) -> Result<ExitCode> {
     let stop_at = record.stop_step;
     let mut rerun = telemetry.start()?;
@@ -147,7 +154,7 @@ fn drive(
             failure = Some(e.to_string());
             break;
         }
-        if let Err(e) = folder.after_step(&mut run, &mut rerun, |_, _| {}) {
+        if let Err(e) = folder.after_step(&mut run, &mut rerun, |_, _| {}).and_then(|()| hook(&mut run, &mut folder)) {
             // Keep what can be kept: the rows so far and a summary saying why it stopped.
             let msg = format!("{e:#}");
             let _ = folder.close(&run, Some(&msg));

@@ -118,6 +118,10 @@ pub struct RunRecord {
     /// True once the run closed: `journal` is then complete; otherwise read `journal.jsonl`.
     #[serde(default)]
     pub closed: bool,
+    /// The run this one branched from (`tugsim rewind`, "take control here"): its folder and
+    /// the step. The branch replays on its own: its journal holds every command it applied.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub branch_of: Option<crate::exercise::assessment::BranchOf>,
 }
 
 impl RunRecord {
@@ -132,6 +136,7 @@ impl RunRecord {
             stop_step: None,
             inputs: crate::provenance::input_files(path)?,
             closed: false,
+            branch_of: None,
         })
     }
 }

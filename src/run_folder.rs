@@ -76,6 +76,16 @@ impl RunFolder {
         &self.out_dir
     }
 
+    /// The values of the last row written (`t_s` first, the CSV header's order).
+    pub fn values(&self) -> &[f64] {
+        &self.values
+    }
+
+    /// Writes a line to `events.log` (an exercise's trigger).
+    pub fn log_line(&mut self, t_s: f64, message: &str) -> Result<()> {
+        self.log.line(t_s, message)
+    }
+
     /// True once closed.
     pub fn is_closed(&self) -> bool {
         self.csv.is_none()
@@ -179,6 +189,10 @@ impl RunFolder {
 /// Files a run writes into its folder (besides the escort plots `fig7*.png` and `replay/`).
 pub const RUN_OUTPUTS: &[&str] = &["timeseries.csv", "summary.json", "run.json", "journal.jsonl", "events.log"];
 
+/// Files an exercise run adds (removed with the others, so no earlier verdict is left beside a
+/// new run).
+pub const EXERCISE_OUTPUTS: &[&str] = &["exercise.json", "assessment.json", "overrides.json", "report.html"];
+
 /// Removes the outputs of an earlier run from `dir` (only when it holds a run record, so an
 /// unrelated folder is never touched beyond the files this run will write anyway).
 fn clear_previous_outputs(dir: &Path) -> Result<()> {
@@ -189,7 +203,7 @@ fn clear_previous_outputs(dir: &Path) -> Result<()> {
     for e in entries.flatten() {
         let name = e.file_name().to_string_lossy().into_owned();
         let plot = name.starts_with("fig7") && name.ends_with(".png");
-        if RUN_OUTPUTS.contains(&name.as_str()) || plot {
+        if RUN_OUTPUTS.contains(&name.as_str()) || EXERCISE_OUTPUTS.contains(&name.as_str()) || plot {
             std::fs::remove_file(e.path()).with_context(|| format!("cannot remove the earlier run's {}", e.path().display()))?;
         }
     }

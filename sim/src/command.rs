@@ -132,6 +132,14 @@ pub enum Command {
         /// What to do.
         action: WinchAction,
     },
+    /// The ship's heading autopilot (the pilot's or the bridge's): holds `heading_deg` with the
+    /// rudder, or off (`None`: the rudder stays where it was last ordered).
+    SetAutopilot {
+        /// Vessel name (the tanker).
+        vessel: String,
+        /// Heading to hold [deg], or `None` to switch it off.
+        heading_deg: Option<f64>,
+    },
     /// Switches a tug's automatic escort controller on or off.
     SetEscortController {
         /// Vessel name (the tug).
@@ -202,6 +210,8 @@ impl Command {
             Command::Fail { fault: Fault::TugEngine { unit: u, .. } } | Command::Restore { fault: Fault::TugEngine { unit: u, .. } } => {
                 unit(*u)
             }
+            Command::SetAutopilot { heading_deg: Some(h), .. } => in_range("autopilot heading [deg]", *h, -360.0, 360.0),
+            Command::SetAutopilot { heading_deg: None, .. } => Ok(()),
             Command::SetEscortController { .. } | Command::Fail { .. } | Command::Restore { .. } => Ok(()),
         }
     }
@@ -227,6 +237,8 @@ impl Command {
             Command::SetEscortController { vessel, enabled } => {
                 format!("{vessel}: escort controller {}", if *enabled { "on" } else { "off" })
             }
+            Command::SetAutopilot { vessel, heading_deg: Some(h) } => format!("{vessel}: autopilot on, heading {:03.0}°", h.rem_euclid(360.0)),
+            Command::SetAutopilot { vessel, heading_deg: None } => format!("{vessel}: autopilot off"),
             Command::Fail { fault } => format!("FAULT {}", fault.describe()),
             Command::Restore { fault } => format!("RESTORED {}", fault.describe()),
         }

@@ -506,6 +506,24 @@ impl<'a> Table<'a> {
         }
     }
 
+    /// An optional array of strings (a brief's list of objectives).
+    pub fn opt_strings(&self, key: &str) -> Option<Vec<&'a str>> {
+        let v = self.get(key)?;
+        match v.get_ref() {
+            DeValue::Array(items) => {
+                let mut out = Vec::with_capacity(items.len());
+                for item in items {
+                    out.push(self.expect_string(key, item)?);
+                }
+                Some(out)
+            }
+            other => {
+                self.problem_at(v.span(), self.field(key), format!("expected an array of strings, got a {}", other.type_str()));
+                None
+            }
+        }
+    }
+
     /// A required array of numbers.
     pub fn numbers(&self, key: &str, check: Check) -> Option<Vec<f64>> {
         if !self.contains(key) {

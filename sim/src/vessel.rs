@@ -217,6 +217,13 @@ impl Vessel {
                 t.shaft = ShaftState::Driven;
                 Ok(())
             }
+            (VesselModel::Tanker(t), Command::SetAutopilot { heading_deg, .. }) => {
+                t.autopilot.heading_rad = match heading_deg {
+                    Some(h) => Some(finite(*h, "autopilot heading")?.to_radians()),
+                    None => None,
+                };
+                Ok(())
+            }
             (VesselModel::Tanker(t), Command::Fail { fault: Fault::TankerSteering { .. } }) => {
                 t.rudder_jammed = true;
                 Ok(())
@@ -278,6 +285,7 @@ impl Vessel {
                 Err(self.not_applicable("take an azimuth-drive order"))
             }
             (_, Command::SetEscortController { .. }) => Err(self.not_applicable("run an escort controller")),
+            (_, Command::SetAutopilot { .. }) => Err(self.not_applicable("take a heading autopilot order")),
             (_, _) => Err(self.not_applicable("take this fault")),
         }
     }

@@ -419,6 +419,16 @@ impl World {
 
     fn run_controllers(&mut self) {
         use crate::vessel::VesselModel;
+        for (i, v) in self.vessels.iter_mut().enumerate() {
+            if let VesselModel::Tanker(t) = &mut v.model
+                && !t.rudder_jammed
+            {
+                let x = &self.state[self.offsets[i]..self.offsets[i + 1]];
+                if let Some(d) = t.autopilot.rudder_order_rad(x[5], x[11]) {
+                    t.rudder_cmd_rad = d;
+                }
+            }
+        }
         for c in self.controllers.iter_mut().filter(|c| c.controller.enabled) {
             let ship = &self.state[self.offsets[c.ship]..self.offsets[c.ship + 1]];
             let tug = &self.state[self.offsets[c.tug]..self.offsets[c.tug + 1]];
@@ -618,7 +628,8 @@ impl World {
             | Command::SetEngineOrder { vessel, .. }
             | Command::SetAzimuth { vessel, .. }
             | Command::SetThrottle { vessel, .. }
-            | Command::SetClutch { vessel, .. } => Some(vessel.as_str()),
+            | Command::SetClutch { vessel, .. }
+            | Command::SetAutopilot { vessel, .. } => Some(vessel.as_str()),
             Command::SetEscortController { vessel, enabled } => {
                 let i = self.vessel_index(vessel).ok_or_else(|| CommandError::UnknownTarget { what: "vessel", name: vessel.clone() })?;
                 let slot = self.controllers.iter_mut().find(|c| c.tug == i).ok_or_else(|| {

@@ -55,6 +55,11 @@ pub struct EscortControllerParams {
     pub tension_limit_fraction: f64,
     /// Lever reduction starts at this fraction of the tug's escort heel limit.
     pub heel_limit_fraction: f64,
+    /// Ship heading hold (a steering failure): gain from the ship's heading error to the tug's
+    /// attitude target [rad/rad]; 0 = off (the outer loop holds the line bearing instead).
+    pub k_ship_heading: f64,
+    /// Derivative time of the ship heading hold [s].
+    pub ship_heading_td_s: f64,
 }
 
 impl Default for EscortControllerParams {
@@ -75,6 +80,8 @@ impl Default for EscortControllerParams {
             braking_speed_kn: 3.0,
             tension_limit_fraction: 0.85,
             heel_limit_fraction: 0.8,
+            k_ship_heading: 0.0,
+            ship_heading_td_s: 60.0,
         }
     }
 }
@@ -142,6 +149,8 @@ pub struct EscortController {
     braking_aligned: bool,
     was_braking: bool,
     pull_established: bool,
+    /// The ship heading the heading hold keeps (set when the controller takes over) [rad].
+    ship_heading_hold_rad: Option<f64>,
 }
 
 impl EscortController {
@@ -156,12 +165,14 @@ impl EscortController {
             braking_aligned: false,
             was_braking: false,
             pull_established: false,
+            ship_heading_hold_rad: None,
         }
     }
 
     /// Starts from the current lever position (no jump when the controller takes over).
     pub fn take_over(&mut self, lever: f64) {
         self.lever = lever;
+        self.ship_heading_hold_rad = None;
         self.heading_target_rad = self.params.side * self.params.heading_deg.to_radians();
     }
 
@@ -185,6 +196,14 @@ impl EscortController {
             // staple straight ahead), units turned aft pulling along the line.
             let towards_ship = wrap_to_pi(bearing + std::f64::consts::PI);
             (towards_ship, std::f64::consts::PI, (120f64.to_radians(), 240f64.to_radians()))
+        } else if p.k_ship_heading > 0.0 {
+            // Ship heading hold: the tug's yaw (and with it the hull's lift, the steering force)
+            // grows with the ship's swing towards the side the tug works against.
+            let hold = *self.ship_heading_hold_rad.get_or_insert(i.ship_heading_rad);
+            let e = s * (wrap_to_pi(i.ship_heading_rad - hold) + p.ship_heading_td_s * i.ship_yaw_rate_rad_s);
+            let limit = (p.heading_deg + 20.0).to_radians();
+            self.heading_target_rad = s * crate::units::clamp(p.k_ship_heading * e, 0.0, limit);
+            (self.heading_target_rad, p.azimuth_ff_deg.to_radians(), (p.azimuth_range_deg.0.to_radians(), p.azimuth_range_deg.1.to_radians()))
         } else {
             let err = p.bearing_deg.to_radians() - off_astern;
             // Yawing the tug further into the flow (ψ* further towards the working side) brings

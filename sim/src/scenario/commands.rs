@@ -19,6 +19,7 @@ pub fn read_command(t: &Table<'_>) -> Option<Command> {
         "set_clutch",
         "winch",
         "set_escort_controller",
+        "set_autopilot",
         "fail",
         "restore",
     ];
@@ -33,6 +34,8 @@ pub fn read_command(t: &Table<'_>) -> Option<Command> {
         "set_throttle" => Command::SetThrottle { vessel: vessel(t)?, unit: unit(t)?, frac: t.number("frac", Check::Range(0.0, 1.0))? },
         "set_clutch" => Command::SetClutch { vessel: vessel(t)?, unit: unit(t)?, engaged: t.bool_or("engaged", true) },
         "set_escort_controller" => Command::SetEscortController { vessel: vessel(t)?, enabled: t.bool_or("enabled", true) },
+        // `heading_deg` absent: the autopilot off.
+        "set_autopilot" => Command::SetAutopilot { vessel: vessel(t)?, heading_deg: t.opt_number("heading_deg", Check::Range(-360.0, 360.0)) },
         "winch" => {
             let line = t.string("line").map(str::to_string);
             let mode = t.choice("mode", &["pay_out", "heave_in", "hold", "render", "emergency_release"], None)?;
@@ -77,7 +80,8 @@ pub(super) fn check_target(t: &Table<'_>, c: &Command, vessels: &[VesselSpec], l
         | Command::SetAzimuth { vessel, .. }
         | Command::SetThrottle { vessel, .. }
         | Command::SetClutch { vessel, .. }
-        | Command::SetEscortController { vessel, .. } => vessel,
+        | Command::SetEscortController { vessel, .. }
+        | Command::SetAutopilot { vessel, .. } => vessel,
         Command::Fail { fault } | Command::Restore { fault } => match fault {
             Fault::TankerPropulsion { vessel, .. } | Fault::TankerSteering { vessel } | Fault::TugEngine { vessel, .. } => vessel,
             Fault::WinchBrake { line } | Fault::TowlineBreak { line } => return check_line(t, line, lines),
@@ -99,6 +103,7 @@ fn check_applicable(t: &Table<'_>, c: &Command, target: &VesselSpec) {
         Command::SetRudder { .. }
             | Command::SetPropellerRpm { .. }
             | Command::SetEngineOrder { .. }
+            | Command::SetAutopilot { .. }
             | Command::Fail { fault: Fault::TankerPropulsion { .. } | Fault::TankerSteering { .. } }
             | Command::Restore { fault: Fault::TankerPropulsion { .. } | Fault::TankerSteering { .. } }
     );

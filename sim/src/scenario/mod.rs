@@ -135,6 +135,14 @@ pub struct Scenario {
 }
 
 /// Reads and checks a scenario file, and every vessel file it names.
+impl Scenario {
+    /// Checks a command read from another file (an exercise's triggers) against this
+    /// scenario's vessels and towlines, reporting at `t` what does not apply.
+    pub fn check_command(&self, t: &Table<'_>, c: &Command) {
+        check_target(t, c, &self.vessels, &self.towlines);
+    }
+}
+
 pub fn read_scenario(path: &Path) -> Result<Scenario, Problems> {
     let doc = Document::read(path)?;
     let root_tree = doc.parse()?;

@@ -340,6 +340,7 @@ pub fn read_tanker(root: &Table<'_>) -> Option<Tanker> {
         towing_points,
         rudder_cmd_rad: 0.0,
         rudder_jammed: false,
+        autopilot: crate::tanker::autopilot::HeadingAutopilot::default(),
         rps_cmd: 0.0,
         shaft: ShaftState::Driven,
     };

@@ -15,6 +15,7 @@
 //! δ̇ = sat((δ_c − δ)/T_d, ±rate), |δ_c| ≤ δ_max.
 
 mod file;
+pub mod autopilot;
 pub mod hull;
 pub mod propulsion;
 pub mod rudder;
@@ -80,6 +81,8 @@ pub struct Tanker {
     pub rudder_cmd_rad: f64,
     /// Rudder jammed (steering failure).
     pub rudder_jammed: bool,
+    /// Heading autopilot (off unless ordered).
+    pub autopilot: autopilot::HeadingAutopilot,
     /// Ordered propeller speed [rev/s].
     pub rps_cmd: f64,
     /// Shaft state.

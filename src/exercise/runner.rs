@@ -1,0 +1,276 @@
+//! Running an exercise headless (`tugsim exercise run FILE --headless [--autopilot]`): the
+//! scenario with the exercise's triggers (fixed and window triggers scheduled at the start,
+//! condition triggers tested on each recorded row) and, with `--autopilot`, the demonstration
+//! commands (the tug's escort controller acting as the trainee); then the assessment from the
+//! folder's records (`assessment.json`), exactly what `tugsim assess` recomputes.
+//! `exercise.json` in the folder names the exercise, the trainee and the start time.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{Context, Result, anyhow};
+use serde::{Deserialize, Serialize};
+use tugsim_sim::command::Command;
+use tugsim_sim::run::Run;
+
+use super::assessment::{Assessment, BranchOf, RunFacts, assess, read_overrides, read_series, sha256_hex, trigger_message};
+use super::file::{Exercise, read_exercise};
+use super::series::{Series, needed_channels};
+use super::triggers::TriggerClock;
+use crate::headless::TelemetryOptions;
+use crate::output::RunRecord;
+use crate::run_folder::RunFolder;
+
+/// `exercise.json`: what the folder is an attempt at.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct AttemptInfo {
+    /// The exercise file.
+    pub exercise_file: String,
+    /// Its SHA-256 when the attempt was made.
+    pub exercise_sha256: String,
+    /// Trainee (none for a demonstration).
+    pub trainee: Option<String>,
+    /// Start (UTC, RFC 3339).
+    pub started_utc: String,
+    /// The escort controller acted as the trainee.
+    pub autopilot: bool,
+    /// The parent attempt of a retake.
+    pub branch_of: Option<BranchOf>,
+}
+
+/// Reads an exercise, every problem as one error.
+pub fn load(path: &Path) -> Result<Exercise> {
+    read_exercise(path).map_err(|p| anyhow!("{p}"))
+}
+
+/// Now, UTC, to the second.
+pub fn now_utc() -> String {
+    jiff::Timestamp::now().round(jiff::Unit::Second).map_or_else(|_| jiff::Timestamp::now().to_string(), |t| t.to_string())
+}
+
+/// Options of an exercise run.
+#[derive(Clone, Debug, Default)]
+pub struct ExerciseRunOptions {
+    /// Trainee name.
+    pub trainee: Option<String>,
+    /// Output folder.
+    pub out: Option<PathBuf>,
+    /// The escort controller acts as the trainee.
+    pub autopilot: bool,
+}
+
+/// The default folder of an attempt: `runs/<exercise file stem>/<UTC time>[-<trainee>]`.
+pub fn default_out(ex: &Exercise, trainee: Option<&str>) -> PathBuf {
+    let stem = ex.file.file_stem().map_or_else(|| "exercise".into(), |s| s.to_string_lossy().into_owned());
+    let when = now_utc().replace([':', '-'], "");
+    let who = trainee.map(|t| format!("-{}", t.chars().map(|c| if c.is_ascii_alphanumeric() { c } else { '_' }).collect::<String>())).unwrap_or_default();
+    PathBuf::from("runs").join(stem).join(format!("{when}{who}"))
+}
+
+/// Schedules what is known at the start: fixed and window triggers' commands, and the
+/// autopilot's commands at the start or after those triggers.
+fn schedule_planned(ex: &Exercise, clock: &TriggerClock, run: &mut Run, autopilot: bool) {
+    let dt = ex.scenario.dt_s;
+    let step_of = |t: f64| (t / dt).round().max(0.0) as u64;
+    for (k, trig) in ex.triggers.iter().enumerate() {
+        if let Some(t) = clock.planned(k) {
+            for (after, c) in &trig.commands {
+                run.world.submit(step_of(t + after), c.clone());
+            }
+        }
+    }
+    if autopilot {
+        for a in &ex.autopilot {
+            let base = match &a.after_trigger {
+                None => Some(0.0),
+                Some(id) => ex.triggers.iter().position(|t| &t.id == id).and_then(|k| clock.planned(k)),
+            };
+            if let Some(t) = base {
+                run.world.submit(step_of(t + a.after_s), a.command.clone());
+            }
+        }
+    }
+}
+
+/// The commands a condition trigger gives when it fires at step `now` (its own, and the
+/// autopilot's that wait for it).
+fn fired_commands(ex: &Exercise, k: usize, autopilot: bool) -> Vec<(f64, Command)> {
+    let trig = &ex.triggers[k];
+    let mut out = trig.commands.clone();
+    if autopilot {
+        out.extend(ex.autopilot.iter().filter(|a| a.after_trigger.as_deref() == Some(trig.id.as_str())).map(|a| (a.after_s, a.command.clone())));
+    }
+    out
+}
+
+/// Runs an exercise headless; writes the folder and `assessment.json`; returns the assessment.
+pub fn run_headless(path: &Path, opts: &ExerciseRunOptions) -> Result<(Assessment, PathBuf, ExitCode)> {
+    let ex = load(path)?;
+    let out = opts.out.clone().unwrap_or_else(|| default_out(&ex, opts.trainee.as_deref()));
+    let started_utc = now_utc();
+    let mut run = Run::new(&ex.scenario).map_err(|e| anyhow!("{}: {e}", ex.scenario_file.display()))?;
+    let record = RunRecord::for_scenario(&ex.scenario_file)?;
+    let dt = ex.scenario.dt_s;
+    let mut clock = TriggerClock::new(&ex, dt);
+    schedule_planned(&ex, &clock, &mut run, opts.autopilot);
+    let header = run.world.channel_names();
+    let (mut series, index) = Series::new(needed_channels(&ex), &header)?;
+    let mut logged = vec![false; ex.triggers.len()];
+    let info = AttemptInfo {
+        exercise_file: std::fs::canonicalize(&ex.file).unwrap_or_else(|_| ex.file.clone()).display().to_string(),
+        exercise_sha256: sha256_hex(&ex.text),
+        trainee: opts.trainee.clone(),
+        started_utc: started_utc.clone(),
+        autopilot: opts.autopilot,
+        branch_of: None,
+    };
+    let mut hook = |run: &mut Run, folder: &mut RunFolder| -> Result<()> {
+        if run.output_due() {
+            series.push_row(&index, folder.values());
+            for k in clock.on_row(&ex, &series) {
+                let now = run.world.step_index();
+                for (after, c) in fired_commands(&ex, k, opts.autopilot) {
+                    run.world.submit(now + (after / dt).round() as u64, c);
+                }
+            }
+        }
+        let t = run.world.time_s();
+        for (k, fired) in clock.fired_by(t).iter().enumerate() {
+            if let (Some(at), false) = (fired, logged[k]) {
+                logged[k] = true;
+                folder.log_line(*at, &trigger_message(&ex.triggers[k].id, &ex.triggers[k].description))?;
+            }
+        }
+        Ok(())
+    };
+    std::fs::create_dir_all(&out).with_context(|| format!("cannot create {}", out.display()))?;
+    let code = crate::headless::drive(run, &out, record, &ex.scenario, &TelemetryOptions::default(), false, &mut hook)?;
+    // exercise.json after the run: the folder's earlier exercise outputs were cleared at its start.
+    crate::files::write_atomic(&out.join("exercise.json"), serde_json::to_string_pretty(&info)?.as_bytes())?;
+    let assessment = assess_folder(&ex, &out)?;
+    write_assessment(&out, &assessment)?;
+    Ok((assessment, out, code))
+}
+
+/// Writes `assessment.json`.
+pub fn write_assessment(dir: &Path, a: &Assessment) -> Result<()> {
+    crate::files::write_atomic(&dir.join("assessment.json"), serde_json::to_string_pretty(a)?.as_bytes())
+}
+
+/// The assessment of a run folder against an exercise, from its recorded rows and events.
+pub fn assess_folder(ex: &Exercise, run_dir: &Path) -> Result<Assessment> {
+    let series = read_series(ex, run_dir)?;
+    let info: Option<AttemptInfo> = match std::fs::read_to_string(run_dir.join("exercise.json")) {
+        Ok(text) => Some(serde_json::from_str(&text).with_context(|| format!("{}: not an exercise attempt record", run_dir.join("exercise.json").display()))?),
+        Err(_) => None,
+    };
+    let summary: serde_json::Value = std::fs::read_to_string(run_dir.join("summary.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str(&t).ok())
+        .unwrap_or(serde_json::Value::Null);
+    let facts = RunFacts {
+        trainee: info.as_ref().and_then(|i| i.trainee.clone()),
+        started_utc: info.as_ref().map(|i| i.started_utc.clone()).unwrap_or_default(),
+        completed: summary.get("completed").and_then(serde_json::Value::as_bool).unwrap_or(false),
+        branch_of: info.as_ref().and_then(|i| i.branch_of.clone()),
+        validated: false,
+    };
+    let overrides = read_overrides(run_dir)?;
+    Ok(assess(ex, &series, &facts, &overrides))
+}
+
+/// Prints an assessment's verdict, one line per criterion.
+pub fn print_verdict(a: &Assessment, out: &Path) {
+    println!("{}: {} — score {:.0}/100{}", a.exercise, if a.passed { "PASSED" } else { "NOT PASSED" }, a.score, if a.validated { "" } else { " (criteria not validated)" });
+    for c in &a.criteria {
+        let value = c.value.map_or_else(|| "—".to_string(), |v| format!("{v:.1}"));
+        let cmp = match c.comparison {
+            super::file::Comparison::AtMost => "≤",
+            super::file::Comparison::AtLeast => "≥",
+        };
+        let breach = c.first_breach_s.map_or_else(String::new, |t| format!(", breached at {t:.0} s"));
+        println!("  {} {:<24} {value} {} (needs {cmp} {} {}){breach}", if c.passed { "✓" } else { "✗" }, c.id, c.unit, c.threshold, c.unit);
+    }
+    println!("outputs in {}", out.display());
+}
+
+/// `tugsim exercise list`: the exercises in a folder, one line each.
+pub fn list(dir: &Path) -> Result<()> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+        .with_context(|| format!("cannot read {}", dir.display()))?
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    files.sort();
+    for f in files {
+        match load(&f) {
+            Ok(ex) => println!("{:<44} {}", ex.name, f.display()),
+            Err(e) => println!("{:<44} {} (does not read: {})", "?", f.display(), e.to_string().lines().next().unwrap_or("")),
+        }
+    }
+    Ok(())
+}
+
+/// `tugsim exercise brief FILE`: the candidate's start card.
+pub fn brief(path: &Path) -> Result<()> {
+    let ex = load(path)?;
+    let b = &ex.brief;
+    println!("{}\n{}\n", b.title, "=".repeat(b.title.chars().count()));
+    println!("{}\n", b.summary);
+    for (head, items) in [("Objectives", &b.objectives), ("Conditions", &b.conditions), ("Limits", &b.limits)] {
+        if !items.is_empty() {
+            println!("{head}:");
+            for i in items {
+                println!("  - {i}");
+            }
+            println!();
+        }
+    }
+    println!("Assessment criteria (weight):");
+    for c in &ex.criteria {
+        let cmp = match c.comparison {
+            super::file::Comparison::AtMost => "at most",
+            super::file::Comparison::AtLeast => "at least",
+        };
+        println!("  [{}] {} — {cmp} {} {} ({}; {}) ×{}", c.id, c.description, c.threshold, c.unit, c.quantity(), c.phase_text(), c.weight);
+    }
+    println!("\nThe score is the weighted share of the criteria met; automatic scores are advisory until an instructor validates the criteria.");
+    Ok(())
+}
+
+/// `tugsim assess RUN_DIR --exercise FILE [--json]`.
+pub fn assess_command(run_dir: &Path, exercise: &Path, json: bool, overrides: &[String], by: Option<&str>) -> Result<()> {
+    let ex = load(exercise)?;
+    if !overrides.is_empty() {
+        let mut current = read_overrides(run_dir)?;
+        for o in overrides {
+            let (id, rest) = o.split_once('=').ok_or_else(|| anyhow!("--override {o}: expected ID=pass:REMARK or ID=fail:REMARK"))?;
+            let (verdict, remark) = rest.split_once(':').unwrap_or((rest, ""));
+            let passed = match verdict {
+                "pass" => true,
+                "fail" => false,
+                v => return Err(anyhow!("--override {o}: verdict \"{v}\" is not pass or fail")),
+            };
+            if !ex.criteria.iter().any(|c| c.id == id) {
+                return Err(anyhow!("--override {o}: the exercise has no criterion \"{id}\""));
+            }
+            if remark.trim().is_empty() {
+                return Err(anyhow!("--override {o}: an override needs a remark (ID={verdict}:why)"));
+            }
+            current.retain(|(i, _)| i != id);
+            current.push((id.to_string(), super::assessment::Override { passed, remark: remark.to_string(), by: by.unwrap_or("instructor").to_string() }));
+        }
+        super::assessment::write_overrides(run_dir, &current)?;
+    }
+    let a = assess_folder(&ex, run_dir)?;
+    if !overrides.is_empty() {
+        write_assessment(run_dir, &a)?;
+    }
+    if json {
+        println!("{}", serde_json::to_string_pretty(&a)?);
+    } else {
+        print_verdict(&a, run_dir);
+    }
+    Ok(())
+}
