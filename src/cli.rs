@@ -441,7 +441,13 @@ fn exercise_command(action: ExerciseAction) -> Result<ExitCode> {
         ExerciseAction::Brief { file } => runner::brief(&file).map(|()| ExitCode::SUCCESS),
         ExerciseAction::Run { file, trainee, out, headless, autopilot } => {
             if !headless {
-                bail!("the trainer does not run exercises yet: use --headless (with --autopilot for a demonstration)");
+                let exercise = runner::load(&file)?;
+                let out = out.unwrap_or_else(|| runner::default_out(&exercise, trainee.as_deref()));
+                if !trainer::display_available() {
+                    bail!("no display found (DISPLAY/WAYLAND_DISPLAY unset): run the exercise with --headless");
+                }
+                let setup = trainer::ExerciseSetup { exercise, trainee, autopilot };
+                return trainer::run_exercise(setup, trainer::TrainerOptions { out_dir: out, ..Default::default() });
             }
             let (a, out, code) = runner::run_headless(&file, &runner::ExerciseRunOptions { trainee, out, autopilot })?;
             runner::print_verdict(&a, &out);

@@ -10,10 +10,12 @@
 //! * [`triggers`]: when triggers fire;
 //! * [`criteria`]: each criterion's value, verdict and first breach;
 //! * [`assessment`]: `assessment.json`, overrides;
+//! * [`driver`]: an exercise riding on a run (headless or in the trainer);
 //! * [`runner`]: the headless exercise run and the `exercise` / `assess` commands.
 
 pub mod assessment;
 pub mod criteria;
+pub mod driver;
 pub mod file;
 pub mod runner;
 pub mod series;

@@ -10,16 +10,12 @@ use std::process::ExitCode;
 
 use anyhow::{Context, Result, anyhow};
 use serde::{Deserialize, Serialize};
-use tugsim_sim::command::Command;
 use tugsim_sim::run::Run;
 
-use super::assessment::{Assessment, BranchOf, RunFacts, assess, read_overrides, read_series, sha256_hex, trigger_message};
+use super::assessment::{Assessment, BranchOf, RunFacts, assess, read_overrides, read_series};
 use super::file::{Exercise, read_exercise};
-use super::series::{Series, needed_channels};
-use super::triggers::TriggerClock;
 use crate::headless::TelemetryOptions;
 use crate::output::RunRecord;
-use crate::run_folder::RunFolder;
 
 /// `exercise.json`: what the folder is an attempt at.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -67,88 +63,17 @@ pub fn default_out(ex: &Exercise, trainee: Option<&str>) -> PathBuf {
     PathBuf::from("runs").join(stem).join(format!("{when}{who}"))
 }
 
-/// Schedules what is known at the start: fixed and window triggers' commands, and the
-/// autopilot's commands at the start or after those triggers.
-fn schedule_planned(ex: &Exercise, clock: &TriggerClock, run: &mut Run, autopilot: bool) {
-    let dt = ex.scenario.dt_s;
-    let step_of = |t: f64| (t / dt).round().max(0.0) as u64;
-    for (k, trig) in ex.triggers.iter().enumerate() {
-        if let Some(t) = clock.planned(k) {
-            for (after, c) in &trig.commands {
-                run.world.submit(step_of(t + after), c.clone());
-            }
-        }
-    }
-    if autopilot {
-        for a in &ex.autopilot {
-            let base = match &a.after_trigger {
-                None => Some(0.0),
-                Some(id) => ex.triggers.iter().position(|t| &t.id == id).and_then(|k| clock.planned(k)),
-            };
-            if let Some(t) = base {
-                run.world.submit(step_of(t + a.after_s), a.command.clone());
-            }
-        }
-    }
-}
-
-/// The commands a condition trigger gives when it fires at step `now` (its own, and the
-/// autopilot's that wait for it).
-fn fired_commands(ex: &Exercise, k: usize, autopilot: bool) -> Vec<(f64, Command)> {
-    let trig = &ex.triggers[k];
-    let mut out = trig.commands.clone();
-    if autopilot {
-        out.extend(ex.autopilot.iter().filter(|a| a.after_trigger.as_deref() == Some(trig.id.as_str())).map(|a| (a.after_s, a.command.clone())));
-    }
-    out
-}
-
 /// Runs an exercise headless; writes the folder and `assessment.json`; returns the assessment.
 pub fn run_headless(path: &Path, opts: &ExerciseRunOptions) -> Result<(Assessment, PathBuf, ExitCode)> {
     let ex = load(path)?;
     let out = opts.out.clone().unwrap_or_else(|| default_out(&ex, opts.trainee.as_deref()));
-    let started_utc = now_utc();
     let mut run = Run::new(&ex.scenario).map_err(|e| anyhow!("{}: {e}", ex.scenario_file.display()))?;
     let record = RunRecord::for_scenario(&ex.scenario_file)?;
-    let dt = ex.scenario.dt_s;
-    let mut clock = TriggerClock::new(&ex, dt);
-    schedule_planned(&ex, &clock, &mut run, opts.autopilot);
-    let header = run.world.channel_names();
-    let (mut series, index) = Series::new(needed_channels(&ex), &header)?;
-    let mut logged = vec![false; ex.triggers.len()];
-    let info = AttemptInfo {
-        exercise_file: std::fs::canonicalize(&ex.file).unwrap_or_else(|_| ex.file.clone()).display().to_string(),
-        exercise_sha256: sha256_hex(&ex.text),
-        trainee: opts.trainee.clone(),
-        started_utc: started_utc.clone(),
-        autopilot: opts.autopilot,
-        branch_of: None,
-    };
-    let mut hook = |run: &mut Run, folder: &mut RunFolder| -> Result<()> {
-        if run.output_due() {
-            series.push_row(&index, folder.values());
-            for k in clock.on_row(&ex, &series) {
-                let now = run.world.step_index();
-                for (after, c) in fired_commands(&ex, k, opts.autopilot) {
-                    run.world.submit(now + (after / dt).round() as u64, c);
-                }
-            }
-        }
-        let t = run.world.time_s();
-        for (k, fired) in clock.fired_by(t).iter().enumerate() {
-            if let (Some(at), false) = (fired, logged[k]) {
-                logged[k] = true;
-                folder.log_line(*at, &trigger_message(&ex.triggers[k].id, &ex.triggers[k].description))?;
-            }
-        }
-        Ok(())
-    };
+    let scenario = ex.scenario.clone();
+    let mut driver = super::driver::ExerciseDriver::start(ex, &mut run, opts.trainee.clone(), opts.autopilot)?;
     std::fs::create_dir_all(&out).with_context(|| format!("cannot create {}", out.display()))?;
-    let code = crate::headless::drive(run, &out, record, &ex.scenario, &TelemetryOptions::default(), false, &mut hook)?;
-    // exercise.json after the run: the folder's earlier exercise outputs were cleared at its start.
-    crate::files::write_atomic(&out.join("exercise.json"), serde_json::to_string_pretty(&info)?.as_bytes())?;
-    let assessment = assess_folder(&ex, &out)?;
-    write_assessment(&out, &assessment)?;
+    let code = crate::headless::drive(run, &out, record, &scenario, &TelemetryOptions::default(), false, &mut |run, folder| driver.after_step(run, folder))?;
+    let assessment = driver.finish(&out)?;
     Ok((assessment, out, code))
 }
 

@@ -63,6 +63,8 @@ pub struct AppOptions {
     pub gamepad: bool,
     /// Close after this many timed frames and print the bench report.
     pub bench_frames: Option<u32>,
+    /// An exercise on the scenario: the brief is shown first, the physics waits for Start.
+    pub exercise: Option<super::ExerciseSetup>,
 }
 
 impl AppOptions {
@@ -77,6 +79,7 @@ impl AppOptions {
             mapping: MappingSource::Assets,
             gamepad: true,
             bench_frames: None,
+            exercise: None,
         }
     }
 }
@@ -123,6 +126,8 @@ pub struct TrainerApp {
     bench_report: Option<BenchReport>,
     scene_px: (u32, u32),
     report: Option<PhysicsReport>,
+    /// The candidate has pressed Start on the brief (or resumed the exercise).
+    exercise_started: bool,
 }
 
 impl std::fmt::Debug for TrainerApp {
@@ -140,7 +145,9 @@ impl TrainerApp {
             telemetry: options.telemetry.clone(),
             pacing: options.pacing,
             time_scale: options.time_scale,
-            start_paused: false,
+            // An exercise waits for the candidate to read the brief and press Start.
+            start_paused: options.exercise.is_some(),
+            exercise: options.exercise.clone(),
         })?;
         let mut local_events = Vec::new();
         let (mapping, warning) = load_mapping(&options.mapping);
@@ -177,6 +184,7 @@ impl TrainerApp {
             bench_report: None,
             scene_px: (0, 0),
             report: None,
+            exercise_started: false,
         })
     }
 
@@ -385,6 +393,17 @@ impl eframe::App for TrainerApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         self.frames += 1;
         let out = console_ui(ui, &self.view, &mut self.ui_state);
+        if let Some(ex) = &self.view.exercise {
+            // Resuming with the pause key also starts the exercise.
+            self.exercise_started |= !self.view.paused && self.view.sim_time_s > 0.0;
+            let shown = tugsim_ui::ExerciseView { started: self.exercise_started, ..ex.clone() };
+            if tugsim_ui::exercise_window(ui.ctx(), &shown, &self.ui_state.pal()) {
+                self.exercise_started = true;
+                if let Some(p) = &self.physics {
+                    p.set_paused(false);
+                }
+            }
+        }
         if let Some(p) = &self.physics {
             for (at, cmd) in out.commands {
                 p.send(at.map_or(When::Now, When::AtTime), cmd);

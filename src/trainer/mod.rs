@@ -32,6 +32,7 @@
 pub mod app;
 pub mod bench;
 pub mod event_tail;
+pub mod exercise_view;
 pub mod physics;
 pub mod runtime_dir;
 pub mod scene;
@@ -44,7 +45,7 @@ use std::process::ExitCode;
 use anyhow::{Result, anyhow};
 
 pub use app::{AppOptions, MappingSource, TrainerApp};
-pub use physics::{Pacing, PhysicsConfig, PhysicsHandle, PhysicsReport, When};
+pub use physics::{ExerciseSetup, Pacing, PhysicsConfig, PhysicsHandle, PhysicsReport, When};
 pub use snapshot::Snapshot;
 
 /// Default window size [points].
@@ -69,7 +70,17 @@ pub fn display_available() -> bool {
 
 /// Opens the trainer window on a scenario and runs until it is closed.
 pub fn run(scenario: &Path, opts: TrainerOptions) -> Result<ExitCode> {
-    let name = crate::headless::load(scenario)?.name;
+    run_with(scenario, opts, None)
+}
+
+/// Opens the trainer on an exercise: the brief first, then the exercise on its scenario.
+pub fn run_exercise(setup: ExerciseSetup, opts: TrainerOptions) -> Result<ExitCode> {
+    let scenario = setup.exercise.scenario_file.clone();
+    run_with(&scenario, opts, Some(setup))
+}
+
+fn run_with(scenario: &Path, opts: TrainerOptions, exercise: Option<ExerciseSetup>) -> Result<ExitCode> {
+    let name = exercise.as_ref().map_or_else(|| crate::headless::load(scenario).map(|s| s.name), |e| Ok(e.exercise.name.clone()))?;
     let title = format!("tugsim — {name}");
     let bench = opts.bench_frames.is_some();
     let mut native = eframe::NativeOptions {
@@ -92,6 +103,7 @@ pub fn run(scenario: &Path, opts: TrainerOptions) -> Result<ExitCode> {
         mapping: MappingSource::Assets,
         gamepad: true,
         bench_frames: opts.bench_frames,
+        exercise,
     };
     eframe::run_native(&title, native, Box::new(move |cc| Ok(Box::new(TrainerApp::new(cc, options)?))))
         .map_err(|e| anyhow!("the trainer window failed: {e}"))?;

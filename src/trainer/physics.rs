@@ -114,6 +114,19 @@ pub struct PhysicsConfig {
     pub time_scale: f64,
     /// Start paused.
     pub start_paused: bool,
+    /// The exercise run on the scenario (its triggers, live criteria and assessment), if any.
+    pub exercise: Option<ExerciseSetup>,
+}
+
+/// An exercise in the trainer.
+#[derive(Clone, Debug)]
+pub struct ExerciseSetup {
+    /// The exercise (its scenario is the one run).
+    pub exercise: crate::exercise::file::Exercise,
+    /// Trainee name.
+    pub trainee: Option<String>,
+    /// The escort controller acts as the trainee.
+    pub autopilot: bool,
 }
 
 impl PhysicsConfig {
@@ -126,6 +139,7 @@ impl PhysicsConfig {
             pacing: Pacing::RealTime,
             time_scale: 1.0,
             start_paused: false,
+            exercise: None,
         }
     }
 }
@@ -316,6 +330,10 @@ pub fn attempt_dir(out_dir: &Path, n: u32) -> PathBuf {
 struct Attempt {
     run: Run,
     folder: RunFolder,
+    /// The exercise riding on the run.
+    driver: Option<crate::exercise::driver::ExerciseDriver>,
+    /// The live criteria (recomputed at each recorded row) and the verdict at the end.
+    exercise_view: Option<tugsim_ui::ExerciseView>,
     out_dir: PathBuf,
     /// Outputs closed (scenario complete, failed, or the attempt abandoned).
     closed: bool,
@@ -323,12 +341,23 @@ struct Attempt {
 }
 
 impl Attempt {
-    fn open(scenario: &Scenario, base: &RunRecord, out_dir: PathBuf, telemetry: &mut Option<Telemetry>) -> Result<Self> {
-        let run = Run::new(scenario).map_err(|e| anyhow!("{}: {e}", base.scenario))?;
+    fn open(
+        scenario: &Scenario,
+        base: &RunRecord,
+        out_dir: PathBuf,
+        telemetry: &mut Option<Telemetry>,
+        exercise: Option<&ExerciseSetup>,
+    ) -> Result<Self> {
+        let mut run = Run::new(scenario).map_err(|e| anyhow!("{}: {e}", base.scenario))?;
+        let driver = match exercise {
+            Some(e) => Some(crate::exercise::driver::ExerciseDriver::start(e.exercise.clone(), &mut run, e.trainee.clone(), e.autopilot)?),
+            None => None,
+        };
         let record = RunRecord { journal: Vec::new(), stop_step: None, ..base.clone() };
         let interval = Duration::from_secs_f64(JOURNAL_WRITE_INTERVAL_S);
         let folder = RunFolder::open(&run, scenario, &out_dir, record, interval, telemetry)?;
-        Ok(Self { run, folder, out_dir, closed: false, failure: None })
+        let exercise_view = driver.as_ref().map(|d| super::exercise_view::view(d, None));
+        Ok(Self { run, folder, driver, exercise_view, out_dir, closed: false, failure: None })
     }
 
     fn stopped(&self) -> bool {
@@ -350,7 +379,11 @@ impl Attempt {
         // The commands applied in this step, in the order their events come.
         let mut applied: VecDeque<(String, Command)> =
             self.run.world.journal()[journaled..].iter().map(|c| (c.command.describe(), c.command.clone())).collect();
+        let driver = &mut self.driver;
         self.folder.after_step(&mut self.run, telemetry, |t, m| {
+            if let Some(d) = driver.as_mut() {
+                d.on_event(t, m);
+            }
             if applied.front().is_some_and(|(text, _)| text == m)
                 && let Some((_, command)) = applied.pop_front()
             {
@@ -359,6 +392,12 @@ impl Attempt {
                 tail.push(t, LogKind::Fault, m.to_string());
             }
         })?;
+        if let Some(d) = &mut self.driver {
+            d.after_step(&mut self.run, &mut self.folder)?;
+            if self.run.output_due() {
+                self.exercise_view = Some(super::exercise_view::view(d, None));
+            }
+        }
         let w = &self.run.world;
         if let Some(t) = (0..w.vessels().len()).find_map(|i| w.capsized(i)) {
             // A capsized tug ends the exercise: nothing a trainee does can follow it.
@@ -373,8 +412,16 @@ impl Attempt {
 
     /// Writes the journal, the buffered CSV lines and the summary (once).
     fn close(&mut self) -> Result<()> {
+        if self.closed {
+            return Ok(());
+        }
         self.closed = true;
-        self.folder.close(&self.run, self.failure.as_deref())
+        self.folder.close(&self.run, self.failure.as_deref())?;
+        if let Some(d) = &self.driver {
+            let a = d.finish(&self.out_dir)?;
+            self.exercise_view = Some(super::exercise_view::view(d, Some(&a)));
+        }
+        Ok(())
     }
 }
 
@@ -489,7 +536,7 @@ impl PhysicsThread {
                 None
             }
         };
-        let attempt = Attempt::open(&scenario, &base, config.out_dir.clone(), &mut telemetry)?;
+        let attempt = Attempt::open(&scenario, &base, config.out_dir.clone(), &mut telemetry, config.exercise.as_ref())?;
         let scale = clamp_time_scale(config.time_scale);
         let dt = scenario.dt_s;
         Ok(Self {
@@ -568,7 +615,7 @@ impl PhysicsThread {
         self.attempt_no += 1;
         let dir = attempt_dir(&self.config.out_dir, self.attempt_no);
         self.tail = EventTail::default();
-        self.attempt = Attempt::open(&self.scenario, &self.base, dir.clone(), &mut self.telemetry)?;
+        self.attempt = Attempt::open(&self.scenario, &self.base, dir.clone(), &mut self.telemetry, self.config.exercise.as_ref())?;
         self.tail.push(0.0, LogKind::Info, format!("exercise reset (attempt {}): outputs in {}", self.attempt_no + 1, dir.display()));
         self.scheduled.clear();
         self.run_dirs.push(dir);
@@ -679,6 +726,9 @@ impl PhysicsThread {
             time_s: c.step as f64 * dt,
             text: c.command.describe(),
         }));
+        if snap.exercise != self.attempt.exercise_view {
+            snap.exercise.clone_from(&self.attempt.exercise_view);
+        }
         if snap.out_dir != self.attempt.out_dir {
             snap.out_dir.clone_from(&self.attempt.out_dir);
         }

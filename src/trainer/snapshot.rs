@@ -269,6 +269,8 @@ pub struct Snapshot {
     pub pending: Vec<PendingCommand>,
     /// Where this attempt's run folder is.
     pub out_dir: std::path::PathBuf,
+    /// The exercise's brief, live criteria and verdict (an exercise run).
+    pub exercise: Option<tugsim_ui::ExerciseView>,
 }
 
 fn rpm(rad_s: f64) -> f64 {

@@ -290,6 +290,7 @@ pub fn console_view(s: &Snapshot, history: &History, pad: PadStatus, extra_event
         lead: lead_view(s),
         events,
         pending,
+        exercise: s.exercise.clone(),
     };
     view.alerts = alerts(&view, s);
     view

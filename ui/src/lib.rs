@@ -19,6 +19,7 @@
 
 pub mod alerts;
 pub mod console;
+pub mod exercise;
 pub mod gamepad_diagram;
 pub mod help;
 pub mod input;
@@ -31,6 +32,7 @@ pub mod view;
 
 pub use alerts::derive_alerts;
 pub use console::{ConsoleOutput, console_ui, scene_placeholder_ui};
+pub use exercise::{CriterionState, CriterionView, ExerciseView, exercise_window};
 pub use gamepad_diagram::gamepad_diagram_ui;
 pub use help::help_ui;
 pub use input::{ControlEvent, Controls, KeyState, LeverState, Mapping, MappingError, PadState, UiAction, map_keys, map_pad};

@@ -145,6 +145,7 @@ impl ConsoleView {
                 LogLine::new(601.5, LogKind::Command, "tug: port drive azimuth 48° (from 20°)"),
             ],
             pending: Vec::new(),
+            exercise: None,
         };
         view.alerts = derive_alerts(&view);
         view

@@ -358,4 +358,6 @@ pub struct ConsoleView {
     pub events: Vec<LogLine>,
     /// Commands scheduled for a later sim time, soonest first.
     pub pending: Vec<PendingView>,
+    /// The exercise being run, if any (brief, live criteria, verdict).
+    pub exercise: Option<crate::exercise::ExerciseView>,
 }
