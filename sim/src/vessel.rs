@@ -191,6 +191,8 @@ impl Vessel {
         match (&mut self.model, cmd) {
             (VesselModel::Tanker(t), Command::SetRudder { deg, .. }) => {
                 t.order_rudder(finite(*deg, "rudder angle")?);
+                // A helm order is hand steering: the autopilot lets go of the rudder.
+                t.autopilot.heading_rad = None;
                 Ok(())
             }
             (VesselModel::Tanker(t), Command::SetPropellerRpm { rpm, .. }) => {

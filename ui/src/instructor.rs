@@ -148,10 +148,59 @@ pub fn instructor_ui(ui: &mut Ui, view: &ConsoleView, state: &mut InstructorStat
         }
     });
     ui.add_space(6.0);
+    bridge_ui(ui, view, state, pal, when, &mut out.commands);
+    ui.add_space(6.0);
     pending_ui(ui, view, pal, &mut out.cancels);
     ui.separator();
     event_log_ui(ui, view, state, pal);
     out
+}
+
+/// Engine telegraph positions: label and fraction of the rated rpm.
+pub const TELEGRAPH: [(&str, f64); 9] = [
+    ("Full astern", -1.0),
+    ("Half astern", -0.5),
+    ("Slow astern", -0.25),
+    ("Dead slow astern", -0.1),
+    ("Stop", 0.0),
+    ("Dead slow ahead", 0.1),
+    ("Slow ahead", 0.25),
+    ("Half ahead", 0.5),
+    ("Full ahead", 1.0),
+];
+
+/// The ship's bridge, for the pilot's and the master's orders to the escorted ship: helm,
+/// engine telegraph and the heading autopilot. Orders are commands like any other (journaled,
+/// replayed), at the time chosen above.
+fn bridge_ui(ui: &mut Ui, view: &ConsoleView, state: &mut InstructorState, pal: &Palette, when: Option<f64>, commands: &mut Vec<(Option<f64>, Command)>) {
+    let vessel = view.tanker_name.clone();
+    ui.label(RichText::new("SHIP'S BRIDGE").small().color(pal.dim));
+    ui.horizontal(|ui| {
+        let label = ui.label("Helm");
+        ui.add(egui::Slider::new(&mut state.helm_deg, -35.0..=35.0).step_by(1.0).suffix("°")).labelled_by(label.id);
+        if ui.button("Order helm").clicked() {
+            commands.push((when, Command::SetRudder { vessel: vessel.clone(), deg: state.helm_deg }));
+        }
+    });
+    ui.label(RichText::new("helm: − port, + starboard; a helm order switches the autopilot off (hand steering)").small().color(pal.dim));
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Telegraph");
+        for (name, order) in TELEGRAPH {
+            if ui.small_button(name).clicked() {
+                commands.push((when, Command::SetEngineOrder { vessel: vessel.clone(), order }));
+            }
+        }
+    });
+    ui.horizontal(|ui| {
+        let label = ui.label("Autopilot heading");
+        ui.add(egui::DragValue::new(&mut state.autopilot_heading_deg).range(0.0..=359.0).speed(1.0).suffix("°")).labelled_by(label.id);
+        if ui.button("Autopilot on").clicked() {
+            commands.push((when, Command::SetAutopilot { vessel: vessel.clone(), heading_deg: Some(state.autopilot_heading_deg) }));
+        }
+        if ui.button("Autopilot off").clicked() {
+            commands.push((when, Command::SetAutopilot { vessel: vessel.clone(), heading_deg: None }));
+        }
+    });
 }
 
 /// The faults (and other commands) set for a later sim time, each with a Cancel button.

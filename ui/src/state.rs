@@ -53,11 +53,22 @@ pub struct InstructorState {
     pub propulsion_mode: ShaftFailureMode,
     /// Which event-log lines are shown.
     pub log_filter: LogFilter,
+    /// The ship's bridge: the helm order to give [deg, + starboard].
+    pub helm_deg: f64,
+    /// The ship's bridge: the autopilot heading to set [deg].
+    pub autopilot_heading_deg: f64,
 }
 
 impl Default for InstructorState {
     fn default() -> Self {
-        Self { at_time: false, at_time_s: 60.0, propulsion_mode: ShaftFailureMode::Locked, log_filter: LogFilter::All }
+        Self {
+            at_time: false,
+            at_time_s: 60.0,
+            propulsion_mode: ShaftFailureMode::Locked,
+            log_filter: LogFilter::All,
+            helm_deg: 0.0,
+            autopilot_heading_deg: 0.0,
+        }
     }
 }
 

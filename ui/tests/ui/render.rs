@@ -325,3 +325,28 @@ fn gamepad_mapping_diagram() {
     harness.run();
     harness.snapshot("gamepad_mapping");
 }
+
+#[test]
+fn the_ships_bridge_orders_helm_telegraph_and_autopilot() {
+    let mut harness = instructor_harness();
+    harness.run();
+    harness.get_by_label("Half ahead").click();
+    harness.run();
+    harness.get_by_label("Autopilot on").click();
+    harness.run();
+    harness.get_by_label("Autopilot off").click();
+    harness.run();
+    harness.get_by_label("Order helm").click();
+    harness.run();
+    let sent = &harness.state().1;
+    let ship = "tanker".to_string();
+    assert_eq!(
+        sent,
+        &vec![
+            (None, Command::SetEngineOrder { vessel: ship.clone(), order: 0.5 }),
+            (None, Command::SetAutopilot { vessel: ship.clone(), heading_deg: Some(0.0) }),
+            (None, Command::SetAutopilot { vessel: ship.clone(), heading_deg: None }),
+            (None, Command::SetRudder { vessel: ship, deg: 0.0 }),
+        ]
+    );
+}
