@@ -92,6 +92,11 @@ enum Command {
         #[arg(long)]
         rerun: bool,
     },
+    /// Writes the exercise report RUN_DIR/report.html (one self-contained file to mail).
+    Report {
+        /// An exercise's run folder (contains assessment.json and timeseries.csv).
+        run_dir: PathBuf,
+    },
 }
 
 #[derive(Subcommand, Debug)]
@@ -267,6 +272,10 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         },
         Some(Command::Replay { run_dir, out, record, rerun }) => {
             headless::replay(&run_dir, out.as_deref(), &headless::TelemetryOptions { record, viewer: rerun })
+        }
+        Some(Command::Report { run_dir }) => {
+            println!("{}", crate::report::write_report(&run_dir)?.display());
+            Ok(ExitCode::SUCCESS)
         }
         Some(Command::Towline { tool: TowlineTool::Solve { span, height, length, weight, ea, cases, out, json } }) => match cases {
             Some(c) => towline_cli::solve_cases(&c, out.as_deref()),

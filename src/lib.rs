@@ -2,7 +2,7 @@
 //!
 //! The program around the physics crate: the command line, the headless runner and its
 //! outputs, the engineering tools (tug trials, towline calculator, escort polars, benchmarks),
-//! plots, telemetry, and the trainer (physics thread, 3D view, instruments). It is a library so
+//! plots, the exercise report, telemetry, and the trainer (physics thread, 3D view, instruments). It is a library so
 //! that tests construct its parts; `src/main.rs` only parses the command line.
 
 pub mod assets;
@@ -15,6 +15,7 @@ pub mod headless;
 pub mod output;
 pub mod plot;
 pub mod provenance;
+pub mod report;
 pub mod run_folder;
 pub mod telemetry;
 pub mod telemetry_bridge;

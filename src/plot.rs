@@ -453,6 +453,14 @@ fn ticks(range: (f64, f64), count: usize) -> Vec<f64> {
     RangedCoordf64::from(range.0..range.1).key_points(count)
 }
 
+/// At most `count` tick values inside `range`, each with its text as the PNG axes write it
+/// (for figures drawn by other means, e.g. the SVG charts of the exercise report).
+pub fn tick_labels(range: (f64, f64), count: usize) -> Vec<(f64, String)> {
+    let ticks = ticks(range, count);
+    let format = TickFormat::for_ticks(&ticks, range.1 - range.0);
+    ticks.into_iter().map(|t| (t, format.format(t))).collect()
+}
+
 /// Text formatter and widest label for one axis.
 fn axis_labels(area: &Area<'_>, range: (f64, f64), count: usize, font: &FontDesc<'_>) -> (TickFormat, u32) {
     let ticks = ticks(range, count);
