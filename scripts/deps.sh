@@ -4,8 +4,9 @@
 #   mesa-vulkan-drivers, libvulkan1, libegl1, libgl1-mesa-dri   software rendering (lavapipe/llvmpipe)
 #   xvfb                         a virtual display for the windowed smoke test
 #   fonts-dejavu-core            the font used by the plots
+#   chromium                     headless rendering check of the exercise report (tests)
 set -euo pipefail
-pkgs=(pkg-config libudev-dev mesa-vulkan-drivers libvulkan1 libegl1 libgl1-mesa-dri xvfb fonts-dejavu-core)
+pkgs=(pkg-config libudev-dev mesa-vulkan-drivers libvulkan1 libegl1 libgl1-mesa-dri xvfb fonts-dejavu-core chromium)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

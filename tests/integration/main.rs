@@ -9,6 +9,7 @@ mod cli_gz;
 mod cli_tug_towline;
 mod corpus;
 mod reliability;
+mod report;
 mod support;
 mod telemetry;
 mod trainer;
