@@ -10,6 +10,7 @@ mod cli_tug_towline;
 mod corpus;
 mod exercise;
 mod reliability;
+mod report;
 mod support;
 mod telemetry;
 mod trainer;
