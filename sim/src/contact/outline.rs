@@ -292,7 +292,7 @@ mod tests {
     #[test]
     fn the_segment_look_up_finds_the_stations_that_bracket_a_point() {
         // Uneven stations, crowded at the ends as on a ship's outline.
-        let x: Vec<f64> = (0..40).map(|i| 100.0 * (f64::from(i) / 39.0 * std::f64::consts::PI).cos() * -1.0).collect();
+        let x: Vec<f64> = (0..40).map(|i| -100.0 * (f64::from(i) / 39.0 * std::f64::consts::PI).cos()).collect();
         let b: Vec<f64> = x.iter().map(|x| 20.0 * (1.0 - (x / 100.0).powi(8)) + 1.0).collect();
         let o = Outline::new(x.clone(), b).expect("outline");
         for k in 1..20_000 {
