@@ -2,8 +2,9 @@
 //!
 //! The program around the physics crate: the command line, the headless runner and its
 //! outputs, the engineering tools (tug trials, towline calculator, escort polars, benchmarks),
-//! plots, telemetry, and the trainer (physics thread, 3D view, instruments). It is a library so
-//! that tests construct its parts; `src/main.rs` only parses the command line.
+//! plots, telemetry, the trainee records, and the trainer (physics thread, 3D view,
+//! instruments). It is a library so that tests construct its parts; `src/main.rs` only parses the
+//! command line.
 
 pub mod assets;
 pub mod bench;
@@ -15,6 +16,7 @@ pub mod headless;
 pub mod output;
 pub mod plot;
 pub mod provenance;
+pub mod records;
 pub mod run_folder;
 pub mod telemetry;
 pub mod telemetry_bridge;
