@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use anyhow::{Result, bail};
 use clap::{Parser, Subcommand};
 
-use crate::{assets, bench, escort_cli, headless, towline_cli, trainer, trial};
+use crate::{assets, bench, escort_cli, headless, records, towline_cli, trainer, trial};
 
 /// Real-time escort-tug handling trainer and fast-time escort simulator.
 #[derive(Parser, Debug)]
@@ -91,6 +91,40 @@ enum Command {
         /// Streams the replay to a Rerun viewer.
         #[arg(long)]
         rerun: bool,
+    },
+    /// Trainee records: the attempts, and per trainee and exercise the best and latest score.
+    History {
+        /// Only this trainee's attempts (the exact name).
+        #[arg(long)]
+        trainee: Option<String>,
+        /// Only the attempts on this exercise file as it is now (matched by its SHA-256).
+        #[arg(long, value_name = "FILE")]
+        exercise: Option<PathBuf>,
+        /// One JSON object on stdout: `attempts` and `summary`.
+        #[arg(long)]
+        json: bool,
+        /// The records database.
+        #[arg(long, value_name = "PATH", default_value = records::DEFAULT_DB)]
+        db: PathBuf,
+    },
+    /// Records (or updates) the attempt of a run folder from its assessment.json.
+    Record {
+        /// A run folder with an assessment.json.
+        run_dir: PathBuf,
+        /// The records database.
+        #[arg(long, value_name = "PATH", default_value = records::DEFAULT_DB)]
+        db: PathBuf,
+    },
+    /// Marks an exercise file (its exact content, by SHA-256) as validated by an instructor.
+    ValidateExercise {
+        /// Exercise file.
+        file: PathBuf,
+        /// The instructor's name.
+        #[arg(long, value_name = "NAME")]
+        by: String,
+        /// The records database.
+        #[arg(long, value_name = "PATH", default_value = records::DEFAULT_DB)]
+        db: PathBuf,
     },
 }
 
@@ -300,6 +334,9 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
             bench::bench(&dir, json)?;
             Ok(ExitCode::SUCCESS)
         }
+        Some(Command::History { trainee, exercise, json, db }) => records::report::history(&db, trainee.as_deref(), exercise.as_deref(), json),
+        Some(Command::Record { run_dir, db }) => records::report::record(&db, &run_dir),
+        Some(Command::ValidateExercise { file, by, db }) => records::report::validate(&db, &file, &by),
         Some(Command::Trial { trial }) => {
             match trial {
                 Trial::Bollard { tug, json } => trial::bollard(&tug, json)?,

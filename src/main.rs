@@ -2,7 +2,8 @@
 //!
 //! With no arguments it opens the trainer on the default escort scenario (or, with no display,
 //! says so and runs it headless). Subcommands run scenarios headless, check files, and run the
-//! engineering tools (trials, towline calculator, escort polars, benchmarks). See `tugsim --help`.
+//! engineering tools (trials, towline calculator, escort polars, benchmarks) and keep the trainee
+//! records. See `tugsim --help`.
 
 use std::process::ExitCode;
 

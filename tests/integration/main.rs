@@ -8,6 +8,7 @@ mod cli_escort;
 mod cli_gz;
 mod cli_tug_towline;
 mod corpus;
+mod records;
 mod reliability;
 mod support;
 mod telemetry;
