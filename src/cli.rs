@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use anyhow::{Result, bail};
 use clap::{Parser, Subcommand};
 
-use crate::{assets, bench, escort_cli, headless, towline_cli, trainer, trial};
+use crate::{assets, bench, escort_cli, headless, records, towline_cli, trainer, trial};
 
 /// Real-time escort-tug handling trainer and fast-time escort simulator.
 #[derive(Parser, Debug)]
@@ -136,6 +136,40 @@ enum Command {
         /// An exercise's run folder (contains assessment.json and timeseries.csv).
         run_dir: PathBuf,
     },
+    /// Trainee records: the attempts, and per trainee and exercise the best and latest score.
+    History {
+        /// Only this trainee's attempts (the exact name).
+        #[arg(long)]
+        trainee: Option<String>,
+        /// Only the attempts on this exercise file as it is now (matched by its SHA-256).
+        #[arg(long, value_name = "FILE")]
+        exercise: Option<PathBuf>,
+        /// One JSON object on stdout: `attempts` and `summary`.
+        #[arg(long)]
+        json: bool,
+        /// The records database.
+        #[arg(long, value_name = "PATH", default_value = records::DEFAULT_DB)]
+        db: PathBuf,
+    },
+    /// Records (or updates) the attempt of a run folder from its assessment.json.
+    Record {
+        /// A run folder with an assessment.json.
+        run_dir: PathBuf,
+        /// The records database.
+        #[arg(long, value_name = "PATH", default_value = records::DEFAULT_DB)]
+        db: PathBuf,
+    },
+    /// Marks an exercise file (its exact content, by SHA-256) as validated by an instructor.
+    ValidateExercise {
+        /// Exercise file.
+        file: PathBuf,
+        /// The instructor's name.
+        #[arg(long, value_name = "NAME")]
+        by: String,
+        /// The records database.
+        #[arg(long, value_name = "PATH", default_value = records::DEFAULT_DB)]
+        db: PathBuf,
+    },
 }
 
 #[derive(Subcommand, Debug)]
@@ -167,6 +201,10 @@ enum ExerciseAction {
         /// The tug's escort controller acts as the trainee (a demonstration run).
         #[arg(long)]
         autopilot: bool,
+        /// The records database (the attempt is recorded there; the run folder is written even
+        /// when the database cannot be).
+        #[arg(long, value_name = "PATH", default_value = records::DEFAULT_DB)]
+        db: PathBuf,
     },
 }
 
@@ -385,6 +423,9 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
             bench::bench(&dir, json)?;
             Ok(ExitCode::SUCCESS)
         }
+        Some(Command::History { trainee, exercise, json, db }) => records::report::history(&db, trainee.as_deref(), exercise.as_deref(), json),
+        Some(Command::Record { run_dir, db }) => records::report::record(&db, &run_dir),
+        Some(Command::ValidateExercise { file, by, db }) => records::report::validate(&db, &file, &by),
         Some(Command::Trial { trial }) => {
             match trial {
                 Trial::Bollard { tug, json } => trial::bollard(&tug, json)?,
@@ -448,17 +489,18 @@ fn exercise_command(action: ExerciseAction) -> Result<ExitCode> {
             runner::list(&dir).map(|()| ExitCode::SUCCESS)
         }
         ExerciseAction::Brief { file } => runner::brief(&file).map(|()| ExitCode::SUCCESS),
-        ExerciseAction::Run { file, trainee, out, headless, autopilot } => {
+        ExerciseAction::Run { file, trainee, out, headless, autopilot, db } => {
+            let db = Some(db);
             if !headless {
                 let exercise = runner::load(&file)?;
                 let out = out.unwrap_or_else(|| runner::default_out(&exercise, trainee.as_deref()));
                 if !trainer::display_available() {
                     bail!("no display found (DISPLAY/WAYLAND_DISPLAY unset): run the exercise with --headless");
                 }
-                let setup = trainer::ExerciseSetup { exercise, trainee, autopilot };
+                let setup = trainer::ExerciseSetup { exercise, trainee, autopilot, db };
                 return trainer::run_exercise(setup, trainer::TrainerOptions { out_dir: out, ..Default::default() });
             }
-            let (a, out, code) = runner::run_headless(&file, &runner::ExerciseRunOptions { trainee, out, autopilot })?;
+            let (a, out, code) = runner::run_headless(&file, &runner::ExerciseRunOptions { trainee, out, autopilot, db })?;
             runner::print_verdict(&a, &out);
             Ok(code)
         }

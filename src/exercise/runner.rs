@@ -53,6 +53,8 @@ pub struct ExerciseRunOptions {
     pub out: Option<PathBuf>,
     /// The escort controller acts as the trainee.
     pub autopilot: bool,
+    /// The records database (none: not recorded).
+    pub db: Option<PathBuf>,
 }
 
 /// The default folder of an attempt: `runs/<exercise file stem>/<UTC time>[-<trainee>]`.
@@ -73,8 +75,44 @@ pub fn run_headless(path: &Path, opts: &ExerciseRunOptions) -> Result<(Assessmen
     let mut driver = super::driver::ExerciseDriver::start(ex, &mut run, opts.trainee.clone(), opts.autopilot)?;
     std::fs::create_dir_all(&out).with_context(|| format!("cannot create {}", out.display()))?;
     let code = crate::headless::drive(run, &out, record, &scenario, &TelemetryOptions::default(), false, &mut |run, folder| driver.after_step(run, folder))?;
-    let assessment = driver.finish(&out)?;
+    let mut assessment = driver.finish(&out)?;
+    file_attempt(&out, &mut assessment, opts.db.as_deref())?;
     Ok((assessment, out, code))
+}
+
+/// Files a finished attempt: the `validated` flag from the records database (the instructor's
+/// validation of this exact criteria set), `assessment.json`, the attempt in the database and
+/// `report.html`. A database that cannot be opened or written, or a report that cannot be made,
+/// is reported on stderr and in the returned notes; the run folder is written regardless.
+pub fn file_attempt(dir: &Path, a: &mut Assessment, db: Option<&Path>) -> Result<Vec<String>> {
+    let mut notes = Vec::new();
+    let mut records = match db.map(crate::records::Records::open) {
+        Some(Ok(r)) => Some(r),
+        Some(Err(e)) => {
+            notes.push(format!("the attempt is not recorded: {e:#}"));
+            None
+        }
+        None => None,
+    };
+    if let Some(r) = &records {
+        match r.is_validated(&a.exercise_sha256) {
+            Ok(v) => a.validated = v,
+            Err(e) => notes.push(format!("cannot read the criteria's validation: {e:#}")),
+        }
+    }
+    write_assessment(dir, a)?;
+    if let Some(r) = &mut records
+        && let Err(e) = r.record_attempt(dir, &serde_json::to_value(&*a)?)
+    {
+        notes.push(format!("the attempt is not recorded: {e:#}"));
+    }
+    if let Err(e) = crate::report::write_report(dir) {
+        notes.push(format!("no report.html: {e:#}"));
+    }
+    for n in &notes {
+        eprintln!("warning: {n}");
+    }
+    Ok(notes)
 }
 
 /// Writes `assessment.json`.

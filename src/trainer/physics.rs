@@ -127,6 +127,8 @@ pub struct ExerciseSetup {
     pub trainee: Option<String>,
     /// The escort controller acts as the trainee.
     pub autopilot: bool,
+    /// The records database the attempt goes to (none: not recorded).
+    pub db: Option<PathBuf>,
 }
 
 impl PhysicsConfig {
@@ -334,6 +336,8 @@ struct Attempt {
     driver: Option<crate::exercise::driver::ExerciseDriver>,
     /// The live criteria (recomputed at each recorded row) and the verdict at the end.
     exercise_view: Option<tugsim_ui::ExerciseView>,
+    /// Where the attempt is recorded.
+    db: Option<PathBuf>,
     out_dir: PathBuf,
     /// Outputs closed (scenario complete, failed, or the attempt abandoned).
     closed: bool,
@@ -357,7 +361,8 @@ impl Attempt {
         let interval = Duration::from_secs_f64(JOURNAL_WRITE_INTERVAL_S);
         let folder = RunFolder::open(&run, scenario, &out_dir, record, interval, telemetry)?;
         let exercise_view = driver.as_ref().map(|d| super::exercise_view::view(d, None));
-        Ok(Self { run, folder, driver, exercise_view, out_dir, closed: false, failure: None })
+        let db = exercise.and_then(|e| e.db.clone());
+        Ok(Self { run, folder, driver, exercise_view, db, out_dir, closed: false, failure: None })
     }
 
     fn stopped(&self) -> bool {
@@ -418,7 +423,8 @@ impl Attempt {
         self.closed = true;
         self.folder.close(&self.run, self.failure.as_deref())?;
         if let Some(d) = &self.driver {
-            let a = d.finish(&self.out_dir)?;
+            let mut a = d.finish(&self.out_dir)?;
+            crate::exercise::runner::file_attempt(&self.out_dir, &mut a, self.db.as_deref())?;
             self.exercise_view = Some(super::exercise_view::view(d, Some(&a)));
         }
         Ok(())

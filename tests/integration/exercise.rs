@@ -12,7 +12,9 @@ fn exercise(name: &str) -> String {
 
 fn run_exercise(name: &str, out: &Path, extra: &[&str]) -> serde_json::Value {
     let ex = exercise(name);
-    let mut args = vec!["exercise", "run", ex.as_str(), "--headless", "--out", out.to_str().expect("path")];
+    let db = out.parent().expect("parent").join("records.sqlite");
+    let db = db.to_str().expect("path").to_string();
+    let mut args = vec!["exercise", "run", ex.as_str(), "--headless", "--out", out.to_str().expect("path"), "--db", db.as_str()];
     args.extend_from_slice(extra);
     let o = run(&args);
     assert!(o.status.success(), "{}", text(&o));
@@ -56,6 +58,18 @@ fn indirect_steering_passes_with_the_controller_and_fails_without_a_trainee() {
     // An achievement never reached is breached at the end of its phase (the whole run, 1800 s).
     assert_eq!(c["first_breach_s"], 1800.0, "{c:#}");
     assert!(idle["score"].as_f64().expect("score") < 100.0);
+    // Both attempts are in the records, with their scores, and each folder has its report.
+    let db = d.join("records.sqlite");
+    let o = run(&["history", "--db", db.to_str().expect("path"), "--json"]);
+    assert!(o.status.success(), "{}", text(&o));
+    let h: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    let scores: Vec<f64> = h["attempts"].as_array().expect("attempts").iter().map(|a| a["score"].as_f64().expect("score")).collect();
+    assert_eq!(scores.len(), 2, "{h:#}");
+    assert!(scores.contains(&100.0) && scores.iter().any(|s| *s < 100.0), "{scores:?}");
+    for run in ["demo", "idle"] {
+        let html = std::fs::read_to_string(d.join(run).join("report.html")).expect("report.html");
+        assert!(html.contains("steering_force"), "{run}: the report lists the criteria");
+    }
 }
 
 #[test]
