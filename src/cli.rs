@@ -116,6 +116,9 @@ enum Command {
         /// What follows the rewind point.
         #[arg(long, value_enum, default_value = "drop")]
         then: crate::rewind::Then,
+        /// The records database a branched exercise attempt is recorded in.
+        #[arg(long, value_name = "PATH", default_value = records::DEFAULT_DB)]
+        db: PathBuf,
     },
     /// Replays a recorded run folder headless, with the same commands at the same steps.
     Replay {
@@ -383,7 +386,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         Some(Command::Assess { run_dir, exercise, json, overrides, by }) => {
             crate::exercise::runner::assess_command(&run_dir, &exercise, json, &overrides, by.as_deref()).map(|()| ExitCode::SUCCESS)
         }
-        Some(Command::Rewind { run_dir, at_s, out, then }) => crate::rewind::rewind(&run_dir, at_s, &out, then),
+        Some(Command::Rewind { run_dir, at_s, out, then, db }) => crate::rewind::rewind(&run_dir, at_s, &out, then, Some(&db)),
         Some(Command::Replay { run_dir, out, record, rerun }) => {
             headless::replay(&run_dir, out.as_deref(), &headless::TelemetryOptions { record, viewer: rerun })
         }

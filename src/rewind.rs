@@ -6,7 +6,8 @@
 //! (`drop`: a trainee takes control here). The new folder's `run.json` records where it branched
 //! (`branch_of: {run, step}`) and holds every command the branch applied, so the branch replays
 //! on its own, and so does a branch of a branch. An exercise attempt (`exercise.json`) stays an
-//! attempt: the branch gets its own `exercise.json` with the parent, and its `assessment.json`.
+//! attempt: the branch gets its own `exercise.json` with the parent, its `assessment.json` and
+//! `report.html` (with the comparison to its parent), and is recorded in the records database.
 
 use std::path::Path;
 use std::process::ExitCode;
@@ -15,7 +16,7 @@ use anyhow::{Context, Result, anyhow, bail};
 use tugsim_sim::run::Run;
 
 use crate::exercise::assessment::BranchOf;
-use crate::exercise::runner::{AttemptInfo, assess_folder, now_utc, write_assessment};
+use crate::exercise::runner::{AttemptInfo, assess_folder, now_utc};
 use crate::headless::{TelemetryOptions, drive, load, read_record};
 
 /// What the branch does after the rewind point.
@@ -28,7 +29,7 @@ pub enum Then {
 }
 
 /// Branches `run_dir` at `at_s` into `out`.
-pub fn rewind(run_dir: &Path, at_s: f64, out: &Path, then: Then) -> Result<ExitCode> {
+pub fn rewind(run_dir: &Path, at_s: f64, out: &Path, then: Then, db: Option<&Path>) -> Result<ExitCode> {
     let record = read_record(run_dir)?;
     let scenario = load(Path::new(&record.scenario))?;
     if !(at_s.is_finite() && at_s >= 0.0) {
@@ -69,7 +70,9 @@ pub fn rewind(run_dir: &Path, at_s: f64, out: &Path, then: Then) -> Result<ExitC
         let info = AttemptInfo { branch_of: Some(branch_of), started_utc: now_utc(), ..parent };
         crate::files::write_atomic(&out.join("exercise.json"), serde_json::to_string_pretty(&info)?.as_bytes())?;
         let ex = crate::exercise::runner::load(Path::new(&info.exercise_file))?;
-        write_assessment(out, &assess_folder(&ex, out)?)?;
+        let mut a = assess_folder(&ex, out)?;
+        // A retake is an attempt like any other: recorded (linked to its parent) and reported.
+        crate::exercise::runner::file_attempt(out, &mut a, db)?;
     }
     println!("branched {} at t = {:.2} s (step {step}), then {}: outputs in {}", run_dir.display(), step as f64 * scenario.dt_s, match then {
         Then::Keep => "the original's commands",

@@ -105,6 +105,18 @@ fn assess_recomputes_the_assessment_json_of_a_run_folder() {
     // The demonstration arrests the ship in time (1 213 s after the failure in the seed paper's case).
     assert_eq!(criterion(&a, "arrest_time")["passed"], true, "{a:#}");
     assert_eq!(criterion(&a, "no_contact")["passed"], true);
+    // A retake from before the failure, with no commands after it: its own attempt, linked.
+    let db = d.join("records.sqlite");
+    let o = run(&["rewind", out.to_str().expect("path"), "--at", "100", "--out", d.join("retake").to_str().expect("path"), "--db", db.to_str().expect("path")]);
+    assert!(o.status.success(), "{}", text(&o));
+    let r = json(&d.join("retake/assessment.json"));
+    assert_eq!(r["branch_of"]["step"], 5000);
+    assert!(d.join("retake/report.html").exists());
+    let o = run(&["history", "--db", db.to_str().expect("path"), "--json"]);
+    let h: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    let attempts = h["attempts"].as_array().expect("attempts");
+    assert_eq!(attempts.len(), 2, "{h:#}");
+    assert!(attempts.iter().any(|a| !a["branch_parent"].is_null()), "the retake links to its parent: {h:#}");
 }
 
 #[test]
