@@ -57,16 +57,24 @@ impl Records {
         let what = || format!("cannot open the records database {}", path.display());
         let mut conn = Connection::open(path).with_context(what)?;
         conn.busy_timeout(BUSY_TIMEOUT).with_context(what)?;
+        // Two processes opening a new database at once race for the switch to WAL and the
+        // schema; SQLite reports some of those races as busy at once, without its busy handler,
+        // so the set-up is retried (briefly, within the busy timeout) while the file is busy.
+        retry_while_busy(|| Self::set_up(&mut conn)).with_context(what)?;
+        Ok(Records { conn, path: path.to_path_buf() })
+    }
+
+    /// The checks and settings of a freshly opened connection.
+    fn set_up(conn: &mut Connection) -> Result<()> {
         // The first statement that reads the file: a file that is not a database fails here,
         // another program's database before anything is changed in it.
-        schema::refuse_foreign(&conn).with_context(what)?;
-        let mode: String = conn.query_row("PRAGMA journal_mode = WAL", [], |r| r.get(0)).with_context(what)?;
+        schema::refuse_foreign(conn)?;
+        let mode: String = conn.query_row("PRAGMA journal_mode = WAL", [], |r| r.get(0))?;
         if !mode.eq_ignore_ascii_case("wal") {
-            bail!("{}: cannot use write-ahead logging (the journal mode stays {mode})", what());
+            bail!("cannot use write-ahead logging (the journal mode stays {mode})");
         }
-        conn.pragma_update(None, "foreign_keys", true).with_context(what)?;
-        schema::migrate(&mut conn).with_context(what)?;
-        Ok(Records { conn, path: path.to_path_buf() })
+        conn.pragma_update(None, "foreign_keys", true)?;
+        schema::migrate(conn)
     }
 
     /// The database file.
@@ -79,7 +87,7 @@ impl Records {
     /// exist: it is the attempt's key (its absolute path), so recording the same folder again
     /// updates the attempt and replaces its verdicts.
     pub fn record_attempt(&mut self, run_dir: &Path, assessment: &serde_json::Value) -> Result<i64> {
-        attempt::record(&mut self.conn, run_dir, assessment)
+        retry_while_busy(|| attempt::record(&mut self.conn, run_dir, assessment))
             .with_context(|| format!("{}: cannot record the attempt of {}", self.path.display(), run_dir.display()))
     }
 
@@ -135,4 +143,26 @@ pub fn read_assessment(run_dir: &Path) -> Result<serde_json::Value> {
 /// calls after writing the run folder (an error leaves the folder as written).
 pub fn record_run(db: &Path, run_dir: &Path, assessment: &serde_json::Value) -> Result<i64> {
     Records::open(db)?.record_attempt(run_dir, assessment)
+}
+
+/// True when an error is SQLite's "busy" or "locked" (another connection holds the file).
+fn is_busy(e: &anyhow::Error) -> bool {
+    e.chain().any(|c| {
+        c.downcast_ref::<rusqlite::Error>().is_some_and(|r| {
+            matches!(r.sqlite_error_code(), Some(rusqlite::ErrorCode::DatabaseBusy | rusqlite::ErrorCode::DatabaseLocked))
+        })
+    })
+}
+
+/// Runs `f` again while SQLite reports the file busy (some contention — a WAL switch, a
+/// checkpoint's recovery — is reported at once, without the busy handler), for at most
+/// [`BUSY_TIMEOUT`]; every attempt is a whole transaction, so a retry repeats nothing half done.
+fn retry_while_busy<T>(mut f: impl FnMut() -> Result<T>) -> Result<T> {
+    let started = std::time::Instant::now();
+    loop {
+        match f() {
+            Err(e) if is_busy(&e) && started.elapsed() < BUSY_TIMEOUT => std::thread::sleep(Duration::from_millis(10)),
+            other => return other,
+        }
+    }
 }

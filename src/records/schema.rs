@@ -82,6 +82,11 @@ fn marks(conn: &Connection) -> rusqlite::Result<(i64, i64)> {
 /// Refuses the database of another program: one marked by another application id, or one with
 /// tables and no mark. Read before anything is written to the file.
 pub fn refuse_foreign(conn: &Connection) -> Result<()> {
+    // Tables first, then the mark: each read is its own snapshot, and another process's
+    // migration writes both in one transaction, so in this order a migration that commits
+    // between the two reads is seen as (no tables, marked) — accepted — never as (tables, no
+    // mark), which would read as another program's database.
+    let tables: i64 = conn.query_row("SELECT count(*) FROM sqlite_master", [], |r| r.get(0))?;
     let (_, app) = marks(conn)?;
     if app == APPLICATION_ID {
         return Ok(());
@@ -89,7 +94,6 @@ pub fn refuse_foreign(conn: &Connection) -> Result<()> {
     if app != 0 {
         bail!("the SQLite database of another program (application id {app:#x}), not tugsim records");
     }
-    let tables: i64 = conn.query_row("SELECT count(*) FROM sqlite_master", [], |r| r.get(0))?;
     if tables > 0 {
         bail!("the SQLite database of another program (tables of its own and no tugsim mark), not tugsim records");
     }
