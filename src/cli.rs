@@ -426,7 +426,9 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
             bench::bench(&dir, json)?;
             Ok(ExitCode::SUCCESS)
         }
-        Some(Command::History { trainee, exercise, json, db }) => records::report::history(&db, trainee.as_deref(), exercise.as_deref(), json),
+        Some(Command::History { trainee, exercise, json, db }) => {
+            records::report::history(&db, trainee.as_deref(), exercise.as_deref(), json)
+        }
         Some(Command::Record { run_dir, db }) => records::report::record(&db, &run_dir),
         Some(Command::ValidateExercise { file, by, db }) => records::report::validate(&db, &file, &by),
         Some(Command::Trial { trial }) => {

@@ -148,9 +148,8 @@ pub fn record_run(db: &Path, run_dir: &Path, assessment: &serde_json::Value) -> 
 /// True when an error is SQLite's "busy" or "locked" (another connection holds the file).
 fn is_busy(e: &anyhow::Error) -> bool {
     e.chain().any(|c| {
-        c.downcast_ref::<rusqlite::Error>().is_some_and(|r| {
-            matches!(r.sqlite_error_code(), Some(rusqlite::ErrorCode::DatabaseBusy | rusqlite::ErrorCode::DatabaseLocked))
-        })
+        c.downcast_ref::<rusqlite::Error>()
+            .is_some_and(|r| matches!(r.sqlite_error_code(), Some(rusqlite::ErrorCode::DatabaseBusy | rusqlite::ErrorCode::DatabaseLocked)))
     })
 }
 

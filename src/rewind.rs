@@ -66,7 +66,8 @@ pub fn rewind(run_dir: &Path, at_s: f64, out: &Path, then: Then, db: Option<&Pat
     let attempt = run_dir.join("exercise.json");
     if attempt.exists() {
         let text = crate::files::read_input(&attempt)?;
-        let parent: AttemptInfo = serde_json::from_str(&text).with_context(|| format!("{}: not an exercise attempt record", attempt.display()))?;
+        let parent: AttemptInfo =
+            serde_json::from_str(&text).with_context(|| format!("{}: not an exercise attempt record", attempt.display()))?;
         let info = AttemptInfo { branch_of: Some(branch_of), started_utc: now_utc(), ..parent };
         crate::files::write_atomic(&out.join("exercise.json"), serde_json::to_string_pretty(&info)?.as_bytes())?;
         let ex = crate::exercise::runner::load(Path::new(&info.exercise_file))?;
@@ -74,9 +75,15 @@ pub fn rewind(run_dir: &Path, at_s: f64, out: &Path, then: Then, db: Option<&Pat
         // A retake is an attempt like any other: recorded (linked to its parent) and reported.
         crate::exercise::runner::file_attempt(out, &mut a, db)?;
     }
-    println!("branched {} at t = {:.2} s (step {step}), then {}: outputs in {}", run_dir.display(), step as f64 * scenario.dt_s, match then {
-        Then::Keep => "the original's commands",
-        Then::Drop => "no commands",
-    }, out.display());
+    println!(
+        "branched {} at t = {:.2} s (step {step}), then {}: outputs in {}",
+        run_dir.display(),
+        step as f64 * scenario.dt_s,
+        match then {
+            Then::Keep => "the original's commands",
+            Then::Drop => "no commands",
+        },
+        out.display()
+    );
     Ok(code)
 }

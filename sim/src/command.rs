@@ -237,7 +237,9 @@ impl Command {
             Command::SetEscortController { vessel, enabled } => {
                 format!("{vessel}: escort controller {}", if *enabled { "on" } else { "off" })
             }
-            Command::SetAutopilot { vessel, heading_deg: Some(h) } => format!("{vessel}: autopilot on, heading {:03.0}°", h.rem_euclid(360.0)),
+            Command::SetAutopilot { vessel, heading_deg: Some(h) } => {
+                format!("{vessel}: autopilot on, heading {:03.0}°", h.rem_euclid(360.0))
+            }
             Command::SetAutopilot { vessel, heading_deg: None } => format!("{vessel}: autopilot off"),
             Command::Fail { fault } => format!("FAULT {}", fault.describe()),
             Command::Restore { fault } => format!("RESTORED {}", fault.describe()),

@@ -214,7 +214,11 @@ pub fn assess(ex: &Exercise, s: &Series, facts: &RunFacts, overrides: &[(String,
     }
     for c in &criteria {
         if let Some(t) = c.first_breach_s {
-            events.push(TimelineEvent { t_s: t, kind: "breach".into(), message: format!("criterion {} breached: {}", c.id, c.description) });
+            events.push(TimelineEvent {
+                t_s: t,
+                kind: "breach".into(),
+                message: format!("criterion {} breached: {}", c.id, c.description),
+            });
         }
     }
     events.sort_by(|a, b| a.t_s.total_cmp(&b.t_s));
@@ -243,10 +247,12 @@ pub fn read_overrides(run_dir: &Path) -> Result<Vec<(String, Override)>> {
         return Ok(Vec::new());
     }
     let text = crate::files::read_input(&p)?;
-    let map: serde_json::Map<String, serde_json::Value> = serde_json::from_str(&text).with_context(|| format!("{} is not a JSON object", p.display()))?;
+    let map: serde_json::Map<String, serde_json::Value> =
+        serde_json::from_str(&text).with_context(|| format!("{} is not a JSON object", p.display()))?;
     map.into_iter()
         .map(|(id, v)| {
-            let o: Override = serde_json::from_value(v).with_context(|| format!("{}: \"{id}\": expected {{\"passed\", \"remark\", \"by\"}}", p.display()))?;
+            let o: Override = serde_json::from_value(v)
+                .with_context(|| format!("{}: \"{id}\": expected {{\"passed\", \"remark\", \"by\"}}", p.display()))?;
             Ok((id, o))
         })
         .collect()

@@ -69,7 +69,13 @@ impl Running {
         self.n += 1;
         self.sum_sq += x * x;
         self.value = Some(match (self.stat, self.value) {
-            (_, None) if self.stat != Stat::Rms => if self.stat == Stat::MaxAbs { x.abs() } else { x },
+            (_, None) if self.stat != Stat::Rms => {
+                if self.stat == Stat::MaxAbs {
+                    x.abs()
+                } else {
+                    x
+                }
+            }
             (Stat::Max, Some(v)) => v.max(x),
             (Stat::Min, Some(v)) => v.min(x),
             (Stat::MaxAbs, Some(v)) => v.max(x.abs()),
@@ -99,13 +105,17 @@ pub fn evaluate(c: &Criterion, s: &Series, fired: &[Option<f64>], trigger_ids: &
             statistic(*stat, rows.clone().map(|i| (s.t[i], x[i] * k)), c.comparison, thr, &mut breach)
         }
         Measure::StationError { vessel, ship, station_m, stat } => {
-            let samples = rows.clone().filter_map(|i| station_offset(s, vessel, ship, i).map(|(x, y)| (s.t[i], (x - station_m[0]).hypot(y - station_m[1]) * k)));
+            let samples = rows
+                .clone()
+                .filter_map(|i| station_offset(s, vessel, ship, i).map(|(x, y)| (s.t[i], (x - station_m[0]).hypot(y - station_m[1]) * k)));
             statistic(*stat, samples, c.comparison, thr, &mut breach)
         }
         Measure::HeadingDeviation { vessel, stat } => {
             let psi = s.channel(&format!("{vessel}_psi_deg")).unwrap_or(&[]);
             let psi0 = rows.clone().next().map(|i| psi[i]);
-            let samples = rows.clone().filter_map(|i| psi0.map(|p0| (s.t[i], tugsim_sim::units::wrap_to_pi((psi[i] - p0).to_radians()).to_degrees().abs() * k)));
+            let samples = rows
+                .clone()
+                .filter_map(|i| psi0.map(|p0| (s.t[i], tugsim_sim::units::wrap_to_pi((psi[i] - p0).to_radians()).to_degrees().abs() * k)));
             statistic(*stat, samples, c.comparison, thr, &mut breach)
         }
         Measure::Held { channel, above, level } => {

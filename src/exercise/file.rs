@@ -197,7 +197,9 @@ impl Criterion {
             Stat::Rms => "rms of",
         };
         let test = |t: &Test| match t {
-            Test::Level { channel, above, level } => format!("{channel} {} {level} {}", if *above { ">" } else { "<" }, channel_unit(channel)),
+            Test::Level { channel, above, level } => {
+                format!("{channel} {} {level} {}", if *above { ">" } else { "<" }, channel_unit(channel))
+            }
             Test::Station { vessel, ship, station_m, within_m } => {
                 format!("{vessel} within {within_m} m of ({}, {}) m in {ship}'s frame", station_m[0], station_m[1])
             }
@@ -313,7 +315,8 @@ fn read(root: &Table<'_>, doc: &Document) -> Option<Exercise> {
     }
     let ids: Vec<&str> = triggers.iter().map(|t| t.id.as_str()).collect();
     let autopilot = root.tables("autopilot").into_iter().filter_map(|t| finished(t, |t| read_timed(t, &ctx, &ids))).collect();
-    let criteria: Vec<Criterion> = root.tables("criterion").into_iter().filter_map(|t| finished(t, |t| read_criterion(t, &ctx, &ids))).collect();
+    let criteria: Vec<Criterion> =
+        root.tables("criterion").into_iter().filter_map(|t| finished(t, |t| read_criterion(t, &ctx, &ids))).collect();
     if criteria.is_empty() && !root.contains("criterion") {
         root.report("criterion", "an exercise needs at least one [[criterion]]");
     }
@@ -364,7 +367,13 @@ impl Context<'_> {
                 .take(8)
                 .map(String::as_str)
                 .collect();
-            t.report(key, format!("no recorded channel \"{c}\" in this scenario{}", if near.is_empty() { String::new() } else { format!(" (similar: {})", near.join(", ")) }));
+            t.report(
+                key,
+                format!(
+                    "no recorded channel \"{c}\" in this scenario{}",
+                    if near.is_empty() { String::new() } else { format!(" (similar: {})", near.join(", ")) }
+                ),
+            );
             return None;
         }
         Some(c.to_string())
@@ -560,7 +569,8 @@ fn read_criterion(t: &Table<'_>, ctx: &Context<'_>, triggers: &[&str]) -> Option
             let factor = read_level_unit(t, "level_unit", &c)?;
             let (above, level) = level?;
             let level = level * factor;
-            let m = if kind == "held" { Measure::Held { channel: c, above, level } } else { Measure::TimeBeyond { channel: c, above, level } };
+            let m =
+                if kind == "held" { Measure::Held { channel: c, above, level } } else { Measure::TimeBeyond { channel: c, above, level } };
             Some((m, "s".into()))
         }
         "time_to" | "distance_to" => {

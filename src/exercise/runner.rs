@@ -61,7 +61,9 @@ pub struct ExerciseRunOptions {
 pub fn default_out(ex: &Exercise, trainee: Option<&str>) -> PathBuf {
     let stem = ex.file.file_stem().map_or_else(|| "exercise".into(), |s| s.to_string_lossy().into_owned());
     let when = now_utc().replace([':', '-'], "");
-    let who = trainee.map(|t| format!("-{}", t.chars().map(|c| if c.is_ascii_alphanumeric() { c } else { '_' }).collect::<String>())).unwrap_or_default();
+    let who = trainee
+        .map(|t| format!("-{}", t.chars().map(|c| if c.is_ascii_alphanumeric() { c } else { '_' }).collect::<String>()))
+        .unwrap_or_default();
     PathBuf::from("runs").join(stem).join(format!("{when}{who}"))
 }
 
@@ -74,7 +76,9 @@ pub fn run_headless(path: &Path, opts: &ExerciseRunOptions) -> Result<(Assessmen
     let scenario = ex.scenario.clone();
     let mut driver = super::driver::ExerciseDriver::start(ex, &mut run, opts.trainee.clone(), opts.autopilot)?;
     std::fs::create_dir_all(&out).with_context(|| format!("cannot create {}", out.display()))?;
-    let code = crate::headless::drive(run, &out, record, &scenario, &TelemetryOptions::default(), false, &mut |run, folder| driver.after_step(run, folder))?;
+    let code = crate::headless::drive(run, &out, record, &scenario, &TelemetryOptions::default(), false, &mut |run, folder| {
+        driver.after_step(run, folder)
+    })?;
     let mut assessment = driver.finish(&out)?;
     file_attempt(&out, &mut assessment, opts.db.as_deref())?;
     Ok((assessment, out, code))
@@ -124,7 +128,10 @@ pub fn write_assessment(dir: &Path, a: &Assessment) -> Result<()> {
 pub fn assess_folder(ex: &Exercise, run_dir: &Path) -> Result<Assessment> {
     let series = read_series(ex, run_dir)?;
     let info: Option<AttemptInfo> = match std::fs::read_to_string(run_dir.join("exercise.json")) {
-        Ok(text) => Some(serde_json::from_str(&text).with_context(|| format!("{}: not an exercise attempt record", run_dir.join("exercise.json").display()))?),
+        Ok(text) => Some(
+            serde_json::from_str(&text)
+                .with_context(|| format!("{}: not an exercise attempt record", run_dir.join("exercise.json").display()))?,
+        ),
         Err(_) => None,
     };
     let summary: serde_json::Value = std::fs::read_to_string(run_dir.join("summary.json"))
@@ -144,7 +151,13 @@ pub fn assess_folder(ex: &Exercise, run_dir: &Path) -> Result<Assessment> {
 
 /// Prints an assessment's verdict, one line per criterion.
 pub fn print_verdict(a: &Assessment, out: &Path) {
-    println!("{}: {} — score {:.0}/100{}", a.exercise, if a.passed { "PASSED" } else { "NOT PASSED" }, a.score, if a.validated { "" } else { " (criteria not validated)" });
+    println!(
+        "{}: {} — score {:.0}/100{}",
+        a.exercise,
+        if a.passed { "PASSED" } else { "NOT PASSED" },
+        a.score,
+        if a.validated { "" } else { " (criteria not validated)" }
+    );
     for c in &a.criteria {
         let value = c.value.map_or_else(|| "—".to_string(), |v| format!("{v:.1}"));
         let cmp = match c.comparison {
@@ -198,7 +211,9 @@ pub fn brief(path: &Path) -> Result<()> {
         };
         println!("  [{}] {} — {cmp} {} {} ({}; {}) ×{}", c.id, c.description, c.threshold, c.unit, c.quantity(), c.phase_text(), c.weight);
     }
-    println!("\nThe score is the weighted share of the criteria met; automatic scores are advisory until an instructor validates the criteria.");
+    println!(
+        "\nThe score is the weighted share of the criteria met; automatic scores are advisory until an instructor validates the criteria."
+    );
     Ok(())
 }
 
@@ -222,7 +237,10 @@ pub fn assess_command(run_dir: &Path, exercise: &Path, json: bool, overrides: &[
                 return Err(anyhow!("--override {o}: an override needs a remark (ID={verdict}:why)"));
             }
             current.retain(|(i, _)| i != id);
-            current.push((id.to_string(), super::assessment::Override { passed, remark: remark.to_string(), by: by.unwrap_or("instructor").to_string() }));
+            current.push((
+                id.to_string(),
+                super::assessment::Override { passed, remark: remark.to_string(), by: by.unwrap_or("instructor").to_string() },
+            ));
         }
         super::assessment::write_overrides(run_dir, &current)?;
     }

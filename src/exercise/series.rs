@@ -108,7 +108,8 @@ impl Series {
     pub fn read(run_dir: &Path, channels: Vec<String>) -> Result<Self> {
         let csv_path = run_dir.join("timeseries.csv");
         let mut reader = csv::Reader::from_path(&csv_path).with_context(|| format!("cannot read {}", csv_path.display()))?;
-        let header: Vec<String> = reader.headers().with_context(|| format!("{}: no header row", csv_path.display()))?.iter().map(str::to_string).collect();
+        let header: Vec<String> =
+            reader.headers().with_context(|| format!("{}: no header row", csv_path.display()))?.iter().map(str::to_string).collect();
         if header.first().map(String::as_str) != Some("t_s") {
             bail!("{}: the first column is not t_s: not a tugsim time series", csv_path.display());
         }
@@ -121,7 +122,9 @@ impl Series {
             }
             for (k, &i) in std::iter::once(&0).chain(index.iter()).enumerate() {
                 let field = &record[i];
-                let v: f64 = field.parse().with_context(|| format!("{}:{}: column {}: \"{field}\" is not a number", csv_path.display(), n + 2, header[i]))?;
+                let v: f64 = field
+                    .parse()
+                    .with_context(|| format!("{}:{}: column {}: \"{field}\" is not a number", csv_path.display(), n + 2, header[i]))?;
                 if k == 0 {
                     row[0] = v;
                 } else {

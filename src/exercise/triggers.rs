@@ -107,7 +107,8 @@ impl TriggerClock {
     /// Replays the conditions over a whole recorded series (the assessment of a folder).
     pub fn over(ex: &Exercise, dt_s: f64, s: &Series) -> Self {
         let mut clock = Self::new(ex, dt_s);
-        let mut prefix = Series { channels: s.channels.clone(), t: Vec::new(), values: vec![Vec::new(); s.channels.len()], events: Vec::new() };
+        let mut prefix =
+            Series { channels: s.channels.clone(), t: Vec::new(), values: vec![Vec::new(); s.channels.len()], events: Vec::new() };
         for i in 0..s.t.len() {
             prefix.t.push(s.t[i]);
             for (k, col) in s.values.iter().enumerate() {

@@ -83,7 +83,10 @@ pub(super) fn record(conn: &mut Connection, run_dir: &Path, value: &serde_json::
     )?;
     write_verdicts(&tx, id, &a.criteria)?;
     // Branches recorded before this, their parent, link to it now.
-    tx.execute("UPDATE attempts SET branch_parent_id = ?1 WHERE branch_of_run = ?2 AND id != ?1 AND branch_parent_id IS NULL", params![id, run])?;
+    tx.execute(
+        "UPDATE attempts SET branch_parent_id = ?1 WHERE branch_of_run = ?2 AND id != ?1 AND branch_parent_id IS NULL",
+        params![id, run],
+    )?;
     // Trainees and exercises that an update left without attempts go.
     tx.execute("DELETE FROM trainees WHERE id NOT IN (SELECT trainee_id FROM attempts WHERE trainee_id IS NOT NULL)", [])?;
     tx.execute("DELETE FROM exercises WHERE id NOT IN (SELECT exercise_id FROM attempts)", [])?;

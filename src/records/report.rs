@@ -73,12 +73,8 @@ fn columns(rows: &[Vec<String>], right: &[bool]) -> String {
     let widths: Vec<usize> = (0..n).map(|i| rows.iter().map(|r| r.get(i).map_or(0, |c| c.chars().count())).max().unwrap_or(0)).collect();
     let mut out = String::new();
     for r in rows {
-        let cells: Vec<String> = r
-            .iter()
-            .zip(&widths)
-            .zip(right)
-            .map(|((c, &w), &right)| if right { format!("{c:>w$}") } else { format!("{c:<w$}") })
-            .collect();
+        let cells: Vec<String> =
+            r.iter().zip(&widths).zip(right).map(|((c, &w), &right)| if right { format!("{c:>w$}") } else { format!("{c:<w$}") }).collect();
         let _ = writeln!(out, "{}", cells.join("  ").trim_end());
     }
     out
@@ -87,9 +83,8 @@ fn columns(rows: &[Vec<String>], right: &[bool]) -> String {
 /// The readable form of `tugsim history`.
 pub fn table(h: &History) -> String {
     let name = |t: &Option<String>| t.clone().unwrap_or_else(|| "(none)".to_string());
-    let mut rows = vec![
-        ["id", "trainee", "exercise", "started (UTC)", "score", "result", "branch of", "run folder"].map(String::from).to_vec(),
-    ];
+    let mut rows =
+        vec![["id", "trainee", "exercise", "started (UTC)", "score", "result", "branch of", "run folder"].map(String::from).to_vec()];
     rows.extend(h.attempts.iter().map(|a| {
         vec![
             a.id.to_string(),
@@ -107,9 +102,7 @@ pub fn table(h: &History) -> String {
     }));
     let mut out = columns(&rows, &[true, false, false, false, true, false, false, false]);
     out.push('\n');
-    let mut rows = vec![
-        ["trainee", "exercise", "version", "attempts", "passed", "best", "latest", "validated"].map(String::from).to_vec(),
-    ];
+    let mut rows = vec![["trainee", "exercise", "version", "attempts", "passed", "best", "latest", "validated"].map(String::from).to_vec()];
     rows.extend(h.summary.iter().map(|s| {
         vec![
             name(&s.trainee),

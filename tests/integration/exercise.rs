@@ -78,7 +78,9 @@ fn without_a_trainee_the_arrest_fails_when_its_time_runs_out_after_the_random_fa
     let a = run_exercise("propulsion_failure_arrest", &d.join("a"), &[]);
     let b = run_exercise("propulsion_failure_arrest", &d.join("b"), &[]);
     let failure = |a: &serde_json::Value| {
-        a["events"].as_array().expect("events").iter().find(|e| e["kind"] == "trigger").expect("the failure fired")["t_s"].as_f64().expect("t")
+        a["events"].as_array().expect("events").iter().find(|e| e["kind"] == "trigger").expect("the failure fired")["t_s"]
+            .as_f64()
+            .expect("t")
     };
     let t_fail = failure(&a);
     // Drawn in the window [120, 300] s, the same for every attempt (the seed is in the file).
@@ -107,7 +109,16 @@ fn assess_recomputes_the_assessment_json_of_a_run_folder() {
     assert_eq!(criterion(&a, "no_contact")["passed"], true);
     // A retake from before the failure, with no commands after it: its own attempt, linked.
     let db = d.join("records.sqlite");
-    let o = run(&["rewind", out.to_str().expect("path"), "--at", "100", "--out", d.join("retake").to_str().expect("path"), "--db", db.to_str().expect("path")]);
+    let o = run(&[
+        "rewind",
+        out.to_str().expect("path"),
+        "--at",
+        "100",
+        "--out",
+        d.join("retake").to_str().expect("path"),
+        "--db",
+        db.to_str().expect("path"),
+    ]);
     assert!(o.status.success(), "{}", text(&o));
     let r = json(&d.join("retake/assessment.json"));
     assert_eq!(r["branch_of"]["step"], 5000);
@@ -125,7 +136,16 @@ fn an_instructor_override_keeps_the_automatic_verdict() {
     let out = d.join("idle");
     run_exercise("standby_indirect_steering", &out, &[]);
     let ex = exercise("standby_indirect_steering");
-    let o = run(&["assess", out.to_str().expect("path"), "--exercise", &ex, "--override", "steering_force=pass:held the force by hand for the briefing", "--by", "J. Instructor"]);
+    let o = run(&[
+        "assess",
+        out.to_str().expect("path"),
+        "--exercise",
+        &ex,
+        "--override",
+        "steering_force=pass:held the force by hand for the briefing",
+        "--by",
+        "J. Instructor",
+    ]);
     assert!(o.status.success(), "{}", text(&o));
     let a = json(&out.join("assessment.json"));
     let c = criterion(&a, "steering_force");
@@ -154,9 +174,27 @@ fn edited(name: &str, from: &str, to: &str, tag: &str) -> std::path::PathBuf {
 #[test]
 fn bad_exercise_files_are_refused_with_file_line_and_field() {
     let cases = [
-        ("channel", "channel = \"towline_tension_max_t\"", "channel = \"towline_tension_peak_t\"", "criterion[2].channel", "no recorded channel \"towline_tension_peak_t\""),
-        ("unit", "at_most = 165.0\nunit = \"t\"", "at_most = 165.0\nunit = \"m\"", "criterion[2].unit", "\"m\" is a length, but the quantity is a force"),
-        ("trigger", "trigger = \"failure\"\nweight = 3.0", "trigger = \"failur\"\nweight = 3.0", "criterion[0].trigger", "unknown trigger \"failur\""),
+        (
+            "channel",
+            "channel = \"towline_tension_max_t\"",
+            "channel = \"towline_tension_peak_t\"",
+            "criterion[2].channel",
+            "no recorded channel \"towline_tension_peak_t\"",
+        ),
+        (
+            "unit",
+            "at_most = 165.0\nunit = \"t\"",
+            "at_most = 165.0\nunit = \"m\"",
+            "criterion[2].unit",
+            "\"m\" is a length, but the quantity is a force",
+        ),
+        (
+            "trigger",
+            "trigger = \"failure\"\nweight = 3.0",
+            "trigger = \"failur\"\nweight = 3.0",
+            "criterion[0].trigger",
+            "unknown trigger \"failur\"",
+        ),
         ("kind", "kind = \"time_to\"", "kind = \"time_until\"", "criterion[0].kind", "unknown value \"time_until\""),
         ("autopilot", "at = \"failure\"", "at = \"later\"", "autopilot[0].at", "not a trigger of this exercise"),
     ];

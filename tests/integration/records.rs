@@ -119,8 +119,9 @@ fn two_attempts_are_listed_with_their_best_and_latest_score_and_a_rerecord_updat
     let s = &h["summary"][0];
     assert_eq!((s["best_score"].as_f64(), s["latest_score"].as_f64()), (Some(80.0), Some(55.0)));
     let conn = rusqlite::Connection::open(&db).unwrap();
-    let remark: String =
-        conn.query_row("SELECT remark FROM verdicts WHERE criterion = 'arrest_time' AND override_by = 'Capt. B'", [], |r| r.get(0)).unwrap();
+    let remark: String = conn
+        .query_row("SELECT remark FROM verdicts WHERE criterion = 'arrest_time' AND override_by = 'Capt. B'", [], |r| r.get(0))
+        .unwrap();
     assert_eq!(remark, "arrested in shallow water");
     let verdicts: i64 = conn.query_row("SELECT count(*) FROM verdicts", [], |r| r.get(0)).unwrap();
     assert_eq!(verdicts, 6, "two criteria for each of three attempts, none duplicated");
@@ -287,7 +288,8 @@ fn a_validation_holds_for_that_exercise_content_only() {
 
     let exercise = dir.join("arrest.toml");
     std::fs::write(&exercise, "[exercise]\nname = \"arrest\"\n").unwrap();
-    let o = bin().args(["validate-exercise", exercise.to_str().unwrap(), "--by", "Capt. B", "--db", db.to_str().unwrap()]).output().unwrap();
+    let o =
+        bin().args(["validate-exercise", exercise.to_str().unwrap(), "--by", "Capt. B", "--db", db.to_str().unwrap()]).output().unwrap();
     assert!(o.status.success(), "{}", text(&o));
     let sha = tugsim::provenance::sha256_of(&exercise).unwrap();
     assert!(r.is_validated(&sha).unwrap());

@@ -116,7 +116,8 @@ pub fn exercise_window(ctx: &egui::Context, view: &ExerciseView, pal: &Palette) 
                 };
                 ui.label(RichText::new(mark).color(col)).on_hover_text(&c.id);
                 ui.label(RichText::new(&c.description).color(if view.started { col } else { pal.regular }));
-                let mut right = if view.started && !c.value.is_empty() { format!("{} ({})", c.value, c.threshold) } else { c.threshold.clone() };
+                let mut right =
+                    if view.started && !c.value.is_empty() { format!("{} ({})", c.value, c.threshold) } else { c.threshold.clone() };
                 if let Some(t) = c.breach_s {
                     right.push_str(&format!(" — broken at {}", format_sim_time(t)));
                 }

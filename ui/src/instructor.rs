@@ -172,7 +172,14 @@ pub const TELEGRAPH: [(&str, f64); 9] = [
 /// The ship's bridge, for the pilot's and the master's orders to the escorted ship: helm,
 /// engine telegraph and the heading autopilot. Orders are commands like any other (journaled,
 /// replayed), at the time chosen above.
-fn bridge_ui(ui: &mut Ui, view: &ConsoleView, state: &mut InstructorState, pal: &Palette, when: Option<f64>, commands: &mut Vec<(Option<f64>, Command)>) {
+fn bridge_ui(
+    ui: &mut Ui,
+    view: &ConsoleView,
+    state: &mut InstructorState,
+    pal: &Palette,
+    when: Option<f64>,
+    commands: &mut Vec<(Option<f64>, Command)>,
+) {
     let vessel = view.tanker_name.clone();
     ui.label(RichText::new("SHIP'S BRIDGE").small().color(pal.dim));
     ui.horizontal(|ui| {

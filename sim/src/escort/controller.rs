@@ -203,7 +203,11 @@ impl EscortController {
             let e = s * (wrap_to_pi(i.ship_heading_rad - hold) + p.ship_heading_td_s * i.ship_yaw_rate_rad_s);
             let limit = (p.heading_deg + 20.0).to_radians();
             self.heading_target_rad = s * crate::units::clamp(p.k_ship_heading * e, 0.0, limit);
-            (self.heading_target_rad, p.azimuth_ff_deg.to_radians(), (p.azimuth_range_deg.0.to_radians(), p.azimuth_range_deg.1.to_radians()))
+            (
+                self.heading_target_rad,
+                p.azimuth_ff_deg.to_radians(),
+                (p.azimuth_range_deg.0.to_radians(), p.azimuth_range_deg.1.to_radians()),
+            )
         } else {
             let err = p.bearing_deg.to_radians() - off_astern;
             // Yawing the tug further into the flow (ψ* further towards the working side) brings

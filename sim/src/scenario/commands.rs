@@ -35,7 +35,9 @@ pub fn read_command(t: &Table<'_>) -> Option<Command> {
         "set_clutch" => Command::SetClutch { vessel: vessel(t)?, unit: unit(t)?, engaged: t.bool_or("engaged", true) },
         "set_escort_controller" => Command::SetEscortController { vessel: vessel(t)?, enabled: t.bool_or("enabled", true) },
         // `heading_deg` absent: the autopilot off.
-        "set_autopilot" => Command::SetAutopilot { vessel: vessel(t)?, heading_deg: t.opt_number("heading_deg", Check::Range(-360.0, 360.0)) },
+        "set_autopilot" => {
+            Command::SetAutopilot { vessel: vessel(t)?, heading_deg: t.opt_number("heading_deg", Check::Range(-360.0, 360.0)) }
+        }
         "winch" => {
             let line = t.string("line").map(str::to_string);
             let mode = t.choice("mode", &["pay_out", "heave_in", "hold", "render", "emergency_release"], None)?;

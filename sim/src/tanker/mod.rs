@@ -14,8 +14,8 @@
 //! Heave and pitch are restored and damped linearly (see [`crate::body`]). Steering gear:
 //! δ̇ = sat((δ_c − δ)/T_d, ±rate), |δ_c| ≤ δ_max.
 
-mod file;
 pub mod autopilot;
+mod file;
 pub mod hull;
 pub mod propulsion;
 pub mod rudder;
