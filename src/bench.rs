@@ -262,7 +262,12 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
     let marching =
         marching_polar(&rig, &spec, Some(&direct), MarchOptions::default(), &mut |_, _| {}).map_err(|e| anyhow::anyhow!("{e}"))?;
     let marching_s = t0.elapsed().as_secs_f64();
+    let deb = crate::debrief::bench::debrief_times(assets).context("debrief and assessment")?;
     let value = json!({
+        "assessment_30min_ms": deb.assess_s * 1e3,
+        "debrief_open_s": deb.open_s,
+        "debrief_seek_ms_max": deb.seek_max_s * 1e3,
+        "debrief_seek_ms_p50": deb.seek_p50_s * 1e3,
         "realtime_factor": rtf,
         "realtime_factor_no_contact": rtf_no_contact,
         "contact_cost_apart": rtf_no_contact / rtf - 1.0,
@@ -342,6 +347,14 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
         println!(
             "escort polar 36 x 8 at 10 kn: direct {direct_s:.2} s, marching {marching_s:.1} s: direct solver {:.0}x faster",
             marching_s / direct_s
+        );
+        println!(
+            "exercise attempt of {:.0} min: assessment from the folder {:.1} ms; debrief opened in {:.2} s, scrubbing to any moment {:.1} ms at most ({:.1} ms median, 200 moves)",
+            deb.run_s / 60.0,
+            deb.assess_s * 1e3,
+            deb.open_s,
+            deb.seek_max_s * 1e3,
+            deb.seek_p50_s * 1e3
         );
     }
     Ok(())

@@ -120,6 +120,16 @@ enum Command {
         #[arg(long, value_name = "PATH", default_value = records::DEFAULT_DB)]
         db: PathBuf,
     },
+    /// Opens a recorded run folder (headless or trainer) in the trainer's debrief: one timeline
+    /// with a scrubber, markers, the 3D scene and the instruments at the cursor, and "take
+    /// control here".
+    Debrief {
+        /// The run folder.
+        run_dir: PathBuf,
+        /// The records database an attempt taken from the debrief is recorded in.
+        #[arg(long, value_name = "PATH", default_value = records::DEFAULT_DB)]
+        db: PathBuf,
+    },
     /// Replays a recorded run folder headless, with the same commands at the same steps.
     Replay {
         /// A run folder written by `tugsim run` (contains run.json).
@@ -387,6 +397,13 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
             crate::exercise::runner::assess_command(&run_dir, &exercise, json, &overrides, by.as_deref()).map(|()| ExitCode::SUCCESS)
         }
         Some(Command::Rewind { run_dir, at_s, out, then, db }) => crate::rewind::rewind(&run_dir, at_s, &out, then, Some(&db)),
+        Some(Command::Debrief { run_dir, db }) => {
+            if !trainer::display_available() {
+                bail!("no display found (DISPLAY/WAYLAND_DISPLAY unset): the debrief needs a window");
+            }
+            trainer::runtime_dir::ensure()?;
+            trainer::debrief(&run_dir, Some(db))
+        }
         Some(Command::Replay { run_dir, out, record, rerun }) => {
             headless::replay(&run_dir, out.as_deref(), &headless::TelemetryOptions { record, viewer: rerun })
         }

@@ -8,7 +8,9 @@
 
 pub mod assets;
 pub mod bench;
+pub mod branch;
 pub mod cli;
+pub mod debrief;
 pub mod escort_cli;
 pub mod escort_plots;
 pub mod exercise;

@@ -29,15 +29,13 @@ pub struct ExerciseDriver {
     index: Vec<usize>,
     logged: Vec<bool>,
     info: AttemptInfo,
+    /// Commands for earlier steps are not submitted (a branch has them in its journal).
+    submit_from: u64,
 }
 
 impl ExerciseDriver {
     /// Sets an exercise on a fresh run (step 0): its planned commands are submitted now.
     pub fn start(exercise: Exercise, run: &mut Run, trainee: Option<String>, autopilot: bool) -> Result<Self> {
-        let dt = exercise.scenario.dt_s;
-        let clock = TriggerClock::new(&exercise, dt);
-        let header = run.world.channel_names();
-        let (series, index) = Series::new(needed_channels(&exercise), &header)?;
         let info = AttemptInfo {
             exercise_file: std::fs::canonicalize(&exercise.file).unwrap_or_else(|_| exercise.file.clone()).display().to_string(),
             exercise_sha256: sha256_hex(&exercise.text),
@@ -46,9 +44,28 @@ impl ExerciseDriver {
             autopilot,
             branch_of: None,
         };
-        let d = Self { logged: vec![false; exercise.triggers.len()], exercise, autopilot, clock, series, index, info };
+        Self::resume(exercise, run, info, 0)
+    }
+
+    /// Sets an exercise on a run at step 0 that will replay a recorded prefix (a branch): the
+    /// triggers are followed from the start, but only the commands due at `submit_from` or later
+    /// are submitted (the earlier ones are in the replayed journal). `u64::MAX` submits nothing
+    /// and only logs the triggers (a branch that keeps every recorded command).
+    pub fn resume(exercise: Exercise, run: &mut Run, info: AttemptInfo, submit_from: u64) -> Result<Self> {
+        let dt = exercise.scenario.dt_s;
+        let clock = TriggerClock::new(&exercise, dt);
+        let header = run.world.channel_names();
+        let (series, index) = Series::new(needed_channels(&exercise), &header)?;
+        let autopilot = info.autopilot;
+        let d = Self { logged: vec![false; exercise.triggers.len()], exercise, autopilot, clock, series, index, info, submit_from };
         d.schedule_planned(run);
         Ok(d)
+    }
+
+    fn submit(&self, run: &mut Run, step: u64, command: Command) {
+        if step >= self.submit_from {
+            run.world.submit(step, command);
+        }
     }
 
     fn step_of(&self, t: f64) -> u64 {
@@ -61,7 +78,7 @@ impl ExerciseDriver {
         for (k, trig) in ex.triggers.iter().enumerate() {
             if let Some(t) = self.clock.planned(k) {
                 for (after, c) in &trig.commands {
-                    run.world.submit(self.step_of(t + after), c.clone());
+                    self.submit(run, self.step_of(t + after), c.clone());
                 }
             }
         }
@@ -72,7 +89,7 @@ impl ExerciseDriver {
                     Some(id) => ex.triggers.iter().position(|t| &t.id == id).and_then(|k| self.clock.planned(k)),
                 };
                 if let Some(t) = base {
-                    run.world.submit(self.step_of(t + a.after_s), a.command.clone());
+                    self.submit(run, self.step_of(t + a.after_s), a.command.clone());
                 }
             }
         }
@@ -98,7 +115,7 @@ impl ExerciseDriver {
                 let now = run.world.step_index();
                 for (after, c) in self.fired_commands(k) {
                     let at = now + self.step_of(after);
-                    run.world.submit(at, c);
+                    self.submit(run, at, c);
                 }
             }
         }

@@ -133,17 +133,27 @@ impl Series {
             }
             s.push_row(&index, &row);
         }
-        let log_path = run_dir.join("events.log");
-        if log_path.exists() {
-            let text = crate::files::read_input(&log_path)?;
-            for (n, line) in text.lines().enumerate() {
-                let Some((t, message)) = line.trim_start().split_once(" s  ") else {
-                    bail!("{}:{}: expected \"<time> s  <message>\"", log_path.display(), n + 1);
-                };
-                let t: f64 = t.trim().parse().with_context(|| format!("{}:{}: \"{t}\" is not a time", log_path.display(), n + 1))?;
-                s.push_event(t, message);
-            }
+        for (t, message) in read_events_log(run_dir)? {
+            s.push_event(t, &message);
         }
         Ok(s)
     }
+}
+
+/// A run folder's `events.log` as (time, message) lines; none when the file is missing.
+pub fn read_events_log(run_dir: &Path) -> Result<Vec<(f64, String)>> {
+    let log_path = run_dir.join("events.log");
+    if !log_path.exists() {
+        return Ok(Vec::new());
+    }
+    let text = crate::files::read_input(&log_path)?;
+    let mut out = Vec::new();
+    for (n, line) in text.lines().enumerate() {
+        let Some((t, message)) = line.trim_start().split_once(" s  ") else {
+            bail!("{}:{}: expected \"<time> s  <message>\"", log_path.display(), n + 1);
+        };
+        let t: f64 = t.trim().parse().with_context(|| format!("{}:{}: \"{t}\" is not a time", log_path.display(), n + 1))?;
+        out.push((t, message.to_string()));
+    }
+    Ok(out)
 }

@@ -26,6 +26,7 @@ use tugsim_ui::{
 };
 
 use super::bench::{BenchReport, FrameBench};
+use super::debrief_mode::DebriefMode;
 use super::physics::{Pacing, PhysicsConfig, PhysicsHandle, PhysicsReport, When, step_time_scale};
 use super::scene::{CameraMode, OrbitState, lighting, scene_frame};
 use super::snapshot::Snapshot;
@@ -65,6 +66,10 @@ pub struct AppOptions {
     pub bench_frames: Option<u32>,
     /// An exercise on the scenario: the brief is shown first, the physics waits for Start.
     pub exercise: Option<super::ExerciseSetup>,
+    /// Open this run folder in debrief mode instead of starting the scenario.
+    pub debrief: Option<PathBuf>,
+    /// The records database for attempts taken from a debrief (none: not recorded).
+    pub db: Option<PathBuf>,
 }
 
 impl AppOptions {
@@ -80,6 +85,8 @@ impl AppOptions {
             gamepad: true,
             bench_frames: None,
             exercise: None,
+            debrief: None,
+            db: None,
         }
     }
 }
@@ -108,7 +115,12 @@ struct SceneTarget {
 
 /// The trainer application.
 pub struct TrainerApp {
+    options: AppOptions,
     physics: Option<PhysicsHandle>,
+    /// Debrief mode: a recorded run at a cursor in place of the physics thread.
+    debrief: Option<DebriefMode>,
+    /// Every run folder written by this window's physics threads, in order.
+    run_dirs: Vec<PathBuf>,
     render_state: Option<egui_wgpu::RenderState>,
     scene: Option<SceneTarget>,
     controls: Controls,
@@ -139,23 +151,34 @@ impl std::fmt::Debug for TrainerApp {
 impl TrainerApp {
     /// Starts the physics thread on the scenario and sets up input and the 3D view.
     pub fn new(cc: &eframe::CreationContext<'_>, options: AppOptions) -> Result<Self> {
-        let mut physics = PhysicsHandle::spawn(PhysicsConfig {
-            scenario: options.scenario.clone(),
-            out_dir: options.out_dir.clone(),
-            telemetry: options.telemetry.clone(),
-            pacing: options.pacing,
-            time_scale: options.time_scale,
-            // An exercise waits for the candidate to read the brief and press Start.
-            start_paused: options.exercise.is_some(),
-            exercise: options.exercise.clone(),
-        })?;
+        let (mut physics, debrief) = match &options.debrief {
+            Some(dir) => (None, Some(DebriefMode::open(dir, Some(0.0))?)),
+            None => (
+                Some(PhysicsHandle::spawn(PhysicsConfig {
+                    scenario: options.scenario.clone(),
+                    out_dir: options.out_dir.clone(),
+                    telemetry: options.telemetry.clone(),
+                    pacing: options.pacing,
+                    time_scale: options.time_scale,
+                    // An exercise waits for the candidate to read the brief and press Start.
+                    start_paused: options.exercise.is_some(),
+                    exercise: options.exercise.clone(),
+                    branch: None,
+                })?),
+                None,
+            ),
+        };
         let mut local_events = Vec::new();
         let (mapping, warning) = load_mapping(&options.mapping);
         if let Some(w) = warning {
             eprintln!("warning: {w}");
             local_events.push(LogLine::new(0.0, LogKind::Info, w));
         }
-        let snap = physics.latest().clone();
+        let snap = match (&mut physics, &debrief) {
+            (Some(p), _) => p.latest().clone(),
+            (None, Some(d)) => d.snapshot().clone(),
+            (None, None) => Snapshot::default(),
+        };
         let history = History::default();
         let tug = snap.tug_vessel().map(|v| v.name.clone()).unwrap_or_default();
         let line = snap.line.as_ref().map(|l| l.name.clone()).unwrap_or_default();
@@ -165,8 +188,13 @@ impl TrainerApp {
         }
         let ui_state = UiState { mapping, ..UiState::default() };
         let view = console_view(&snap, &history, controls.pad_status(), &local_events);
+        let bench = options.bench_frames.map(FrameBench::new);
+        let time_scale = if debrief.is_some() { options.time_scale } else { snap.pacing.time_scale };
         Ok(Self {
-            physics: Some(physics),
+            options,
+            physics,
+            debrief,
+            run_dirs: Vec::new(),
             render_state: cc.wgpu_render_state.clone(),
             scene: None,
             controls,
@@ -176,11 +204,11 @@ impl TrainerApp {
             view,
             camera: CameraMode::default(),
             orbit: OrbitState::default(),
-            time_scale: snap.pacing.time_scale,
+            time_scale,
             local_events,
             synced: false,
             frames: 0,
-            bench: options.bench_frames.map(FrameBench::new),
+            bench,
             bench_report: None,
             scene_px: (0, 0),
             report: None,
@@ -193,9 +221,28 @@ impl TrainerApp {
         self.physics.as_ref()
     }
 
-    /// The snapshot the last frame showed (the newest one read; this does not look for a newer one).
+    /// The snapshot the last frame showed (the newest one read; this does not look for a newer
+    /// one; in debrief mode the state at the cursor).
     pub fn snapshot(&self) -> Option<&Snapshot> {
+        if let Some(d) = &self.debrief {
+            return Some(d.snapshot());
+        }
         self.physics.as_ref().map(PhysicsHandle::current)
+    }
+
+    /// The debrief, in debrief mode.
+    pub fn debrief(&self) -> Option<&DebriefMode> {
+        self.debrief.as_ref()
+    }
+
+    /// The debrief, in debrief mode (tests move its cursor).
+    pub fn debrief_mut(&mut self) -> Option<&mut DebriefMode> {
+        self.debrief.as_mut()
+    }
+
+    /// Every run folder this window's physics threads have written, in order.
+    pub fn run_dirs(&self) -> &[PathBuf] {
+        &self.run_dirs
     }
 
     /// The console view of the last frame.
@@ -232,17 +279,90 @@ impl TrainerApp {
     pub fn shutdown(&mut self) -> Option<&PhysicsReport> {
         if let Some(p) = self.physics.take() {
             match p.shutdown() {
-                Ok(r) => self.report = Some(r),
+                Ok(r) => {
+                    self.run_dirs.extend(r.run_dirs.iter().cloned());
+                    self.report = Some(r);
+                }
                 Err(e) => eprintln!("physics: {e:#}"),
             }
         }
         self.report.as_ref()
     }
 
+    fn note(&mut self, text: String) {
+        eprintln!("trainer: {text}");
+        let t = self.view.sim_time_s;
+        self.local_events.push(LogLine::new(t, LogKind::Info, text));
+    }
+
+    /// Closes the live attempt and opens it in debrief mode with the cursor at `at_s` (F6
+    /// during an exercise, or Debrief on the end-of-exercise screen).
+    pub fn open_debrief(&mut self, at_s: f64) {
+        if self.physics.is_none() {
+            return;
+        }
+        let Some(dir) = self.shutdown().and_then(|r| r.run_dirs.last().cloned()) else { return };
+        match DebriefMode::open(&dir, Some(at_s)) {
+            Ok(d) => {
+                self.debrief = Some(d);
+                self.local_events.clear();
+            }
+            Err(e) => self.note(format!("cannot open the debrief of {}: {e:#}", dir.display())),
+        }
+    }
+
+    /// "Take control here": the run at the debrief's cursor goes on live as a new attempt in its
+    /// own folder (the trainee's later commands dropped, the exercise's triggers re-armed).
+    pub fn take_control(&mut self) {
+        let Some(d) = &self.debrief else { return };
+        let (from, out_dir) = d.branch_here();
+        let db = self.options.exercise.as_ref().and_then(|e| e.db.clone()).or_else(|| self.options.db.clone());
+        let exercise = match d.exercise_setup(db) {
+            Ok(e) => e,
+            Err(e) => return self.note(format!("cannot take control: {e:#}")),
+        };
+        let config = PhysicsConfig {
+            scenario: PathBuf::from(&d.timeline().record.scenario),
+            out_dir,
+            telemetry: self.options.telemetry.clone(),
+            pacing: self.options.pacing,
+            time_scale: self.time_scale.clamp(super::physics::TIME_SCALE_RANGE.0, super::physics::TIME_SCALE_RANGE.1),
+            // The trainee gets the levers in hand first: Space (or the clock's button) goes on.
+            start_paused: true,
+            exercise,
+            branch: Some(from),
+        };
+        let history = d.history().clone();
+        match PhysicsHandle::spawn(config) {
+            Ok(p) => {
+                self.physics = Some(p);
+                self.debrief = None;
+                self.history = history;
+                self.synced = false;
+                self.exercise_started = true;
+                self.refresh();
+            }
+            Err(e) => self.note(format!("cannot take control: {e:#}")),
+        }
+    }
+
     /// Handles a UI action from a key, a pad button or a console button.
     pub fn handle_action(&mut self, action: UiAction) {
         if self.ui_state.apply(action) {
             return;
+        }
+        if let Some(d) = &mut self.debrief {
+            match action {
+                UiAction::CycleCamera => self.camera = self.camera.next(),
+                UiAction::TogglePause => d.toggle_play(),
+                UiAction::TimeScaleUp | UiAction::TimeScaleDown => d.step_speed(action == UiAction::TimeScaleUp),
+                _ => {}
+            }
+            return;
+        }
+        if action == UiAction::Rewind {
+            let t = self.view.sim_time_s;
+            return self.open_debrief(t);
         }
         let Some(p) = &self.physics else { return };
         match action {
@@ -260,7 +380,11 @@ impl TrainerApp {
                 let t = self.view.sim_time_s;
                 self.local_events.push(LogLine::new(t, LogKind::Info, format!("pad mode: {}", mode.label())));
             }
-            UiAction::ToggleHelp | UiAction::ToggleInstructor | UiAction::CyclePalette | UiAction::ToggleMapOrientation => {}
+            UiAction::Rewind
+            | UiAction::ToggleHelp
+            | UiAction::ToggleInstructor
+            | UiAction::CyclePalette
+            | UiAction::ToggleMapOrientation => {}
         }
     }
 
@@ -280,6 +404,12 @@ impl TrainerApp {
 
     /// Reads the newest snapshot and rebuilds the view.
     fn refresh(&mut self) {
+        if let Some(d) = &self.debrief {
+            self.view = console_view(d.snapshot(), d.history(), self.controls.pad_status(), &self.local_events);
+            self.view.paused = !d.playing();
+            self.view.time_scale = d.speed();
+            return;
+        }
         let Some(p) = &mut self.physics else { return };
         let snap = p.latest();
         if self.history.observe(snap) {
@@ -299,15 +429,15 @@ impl TrainerApp {
         let w = (rect.width() * ppp).round().max(0.0) as u32;
         let h = (rect.height() * ppp).round().max(0.0) as u32;
         let pal = self.ui_state.pal();
-        let (Some(rs), Some(p)) = (&self.render_state, &self.physics) else {
+        let (Some(rs), Some(snap)) = (&self.render_state, self.snapshot()) else {
             scene_placeholder_ui(ui, rect, &pal);
             return;
         };
         if w < 8 || h < 8 {
             return;
         }
-        let snap = p.current();
-        let frame = scene_frame(snap, &self.history, self.camera, &self.orbit, lighting(self.ui_state.palette));
+        let history = self.debrief.as_ref().map_or(&self.history, DebriefMode::history);
+        let frame = scene_frame(snap, history, self.camera, &self.orbit, lighting(self.ui_state.palette));
         let target = match &mut self.scene {
             Some(t) => {
                 if t.renderer.size() != (w, h) {
@@ -365,6 +495,7 @@ impl TrainerApp {
             x -= 12.0;
         }
         let banner = match self.snapshot() {
+            _ if self.debrief.is_some() => None,
             Some(s) if s.failure.is_some() => Some(("SIMULATION STOPPED", pal.alarm)),
             Some(s) if s.finished => Some(("EXERCISE COMPLETE", pal.caution)),
             Some(s) if s.paused => Some(("PAUSED", pal.regular)),
@@ -381,10 +512,13 @@ impl TrainerApp {
 
 impl eframe::App for TrainerApp {
     fn logic(&mut self, ctx: &egui::Context, _frame: &mut eframe::Frame) {
-        self.refresh();
         let dt = self.frame_clock.tick(ctx.input(|i| i.time));
+        if let Some(d) = &mut self.debrief {
+            d.tick(dt);
+        }
+        self.refresh();
         let keys = KeyState::from_ctx(ctx);
-        self.controls.levers.frozen = self.view.paused;
+        self.controls.levers.frozen = self.view.paused || self.debrief.is_some();
         let events = self.controls.update(&keys, dt as f32);
         self.handle_events(events);
         ctx.request_repaint();
@@ -392,17 +526,32 @@ impl eframe::App for TrainerApp {
 
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         self.frames += 1;
-        let out = console_ui(ui, &self.view, &mut self.ui_state);
-        if let Some(ex) = &self.view.exercise {
+        let mut take_control = false;
+        let mut out = console_ui(ui, &self.view, &mut self.ui_state);
+        if let Some(d) = &mut self.debrief {
+            let (scene, bar_rect) = tugsim_ui::split_scene_rect(out.scene_rect);
+            out.scene_rect = scene;
+            let bar = tugsim_ui::debrief_ui(ui, bar_rect, &d.view(), &self.ui_state.pal());
+            take_control = d.apply(&bar);
+        }
+        if let Some(ex) = self.snapshot().and_then(|s| s.exercise.clone()) {
             // Resuming with the pause key also starts the exercise.
             self.exercise_started |= !self.view.paused && self.view.sim_time_s > 0.0;
-            let shown = tugsim_ui::ExerciseView { started: self.exercise_started, ..ex.clone() };
-            if tugsim_ui::exercise_window(ui.ctx(), &shown, &self.ui_state.pal()) {
-                self.exercise_started = true;
-                if let Some(p) = &self.physics {
-                    p.set_paused(false);
+            let live = self.debrief.is_none();
+            let shown = tugsim_ui::ExerciseView { started: self.exercise_started || !live, ..ex };
+            match tugsim_ui::exercise_window(ui.ctx(), &shown, &self.ui_state.pal(), live) {
+                tugsim_ui::ExerciseAction::Start => {
+                    self.exercise_started = true;
+                    if let Some(p) = &self.physics {
+                        p.set_paused(false);
+                    }
                 }
+                tugsim_ui::ExerciseAction::Debrief => self.open_debrief(0.0),
+                tugsim_ui::ExerciseAction::None => {}
             }
+        }
+        if take_control {
+            self.take_control();
         }
         if let Some(p) = &self.physics {
             for (at, cmd) in out.commands {
@@ -448,10 +597,9 @@ impl eframe::App for TrainerApp {
     }
 
     fn on_exit(&mut self) {
-        if let Some(r) = self.shutdown() {
-            for d in &r.run_dirs {
-                println!("trainer: outputs in {}", d.display());
-            }
+        self.shutdown();
+        for d in &self.run_dirs {
+            println!("trainer: outputs in {}", d.display());
         }
     }
 }

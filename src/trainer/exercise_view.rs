@@ -53,13 +53,50 @@ pub fn view(d: &ExerciseDriver, done: Option<&Assessment>) -> ExerciseView {
         limits: ex.brief.limits.clone(),
         criteria,
         started: false,
-        verdict: done.map(|a| {
-            format!(
-                "{} — score {:.0}/100{}",
-                if a.passed { "PASSED" } else { "NOT PASSED" },
-                a.score,
-                if a.validated { "" } else { " (criteria not validated)" }
-            )
-        }),
+        verdict: done.map(verdict),
     }
+}
+
+/// The view of a finished attempt from its `assessment.json` (the debrief's criteria table):
+/// each criterion's final verdict and value, and the time of its first breach.
+pub fn from_assessment(a: &Assessment) -> ExerciseView {
+    let criteria = a
+        .criteria
+        .iter()
+        .map(|c| {
+            let cmp = match c.comparison {
+                Comparison::AtMost => "≤",
+                Comparison::AtLeast => "≥",
+            };
+            let state = if c.passed { CriterionState::Met } else { CriterionState::Broken };
+            CriterionView {
+                id: c.id.clone(),
+                description: c.description.clone(),
+                threshold: format!("{cmp} {} {}", c.threshold, c.unit),
+                value: c.value.map_or_else(String::new, |v| format!("{v:.1} {}", c.unit)),
+                state,
+                breach_s: c.first_breach_s,
+            }
+        })
+        .collect();
+    ExerciseView {
+        name: a.exercise.clone(),
+        summary: a.brief.summary.clone(),
+        objectives: a.brief.objectives.clone(),
+        conditions: a.brief.conditions.clone(),
+        limits: a.brief.limits.clone(),
+        criteria,
+        started: true,
+        verdict: Some(verdict(a)),
+    }
+}
+
+/// "PASSED — score 100/100" with the validation caveat.
+pub fn verdict(a: &Assessment) -> String {
+    format!(
+        "{} — score {:.0}/100{}",
+        if a.passed { "PASSED" } else { "NOT PASSED" },
+        a.score,
+        if a.validated { "" } else { " (criteria not validated)" }
+    )
 }

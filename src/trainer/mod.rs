@@ -21,7 +21,9 @@
 //! * [`event_tail`]: the event log the trainer shows (typed lines, lever movements coalesced).
 //! * [`view`]: snapshot → [`tugsim_ui::ConsoleView`] (sailor's units), tracks and trends.
 //! * [`scene`]: snapshot → [`tugsim_render::SceneFrame`], cameras.
-//! * [`app`]: the [`eframe::App`].
+//! * [`app`]: the [`eframe::App`], live or in debrief mode.
+//! * [`debrief_mode`]: a recorded run at a cursor in place of the physics thread
+//!   ([`crate::debrief`]).
 //! * [`bench`]: `--bench-frames` measurements.
 //! * [`runtime_dir`]: a private `XDG_RUNTIME_DIR` when the session has none.
 //!
@@ -31,6 +33,7 @@
 
 pub mod app;
 pub mod bench;
+pub mod debrief_mode;
 pub mod event_tail;
 pub mod exercise_view;
 pub mod physics;
@@ -45,7 +48,7 @@ use std::process::ExitCode;
 use anyhow::{Result, anyhow};
 
 pub use app::{AppOptions, MappingSource, TrainerApp};
-pub use physics::{ExerciseSetup, Pacing, PhysicsConfig, PhysicsHandle, PhysicsReport, When};
+pub use physics::{BranchFrom, ExerciseSetup, Pacing, PhysicsConfig, PhysicsHandle, PhysicsReport, When};
 pub use snapshot::Snapshot;
 
 /// Default window size [points].
@@ -79,8 +82,24 @@ pub fn run_exercise(setup: ExerciseSetup, opts: TrainerOptions) -> Result<ExitCo
     run_with(&scenario, opts, Some(setup))
 }
 
+/// Opens a recorded run folder in debrief mode; attempts taken from it go to `db`.
+pub fn debrief(run_dir: &Path, db: Option<PathBuf>) -> Result<ExitCode> {
+    let record = crate::headless::read_record(run_dir)?;
+    run_window(Path::new(&record.scenario), TrainerOptions::default(), None, Some((run_dir.to_path_buf(), db)))
+}
+
 fn run_with(scenario: &Path, opts: TrainerOptions, exercise: Option<ExerciseSetup>) -> Result<ExitCode> {
+    run_window(scenario, opts, exercise, None)
+}
+
+fn run_window(
+    scenario: &Path,
+    opts: TrainerOptions,
+    exercise: Option<ExerciseSetup>,
+    debrief: Option<(PathBuf, Option<PathBuf>)>,
+) -> Result<ExitCode> {
     let name = exercise.as_ref().map_or_else(|| crate::headless::load(scenario).map(|s| s.name), |e| Ok(e.exercise.name.clone()))?;
+    let name = if debrief.is_some() { format!("debrief of {name}") } else { name };
     let title = format!("tugsim — {name}");
     let bench = opts.bench_frames.is_some();
     let mut native = eframe::NativeOptions {
@@ -104,6 +123,8 @@ fn run_with(scenario: &Path, opts: TrainerOptions, exercise: Option<ExerciseSetu
         gamepad: true,
         bench_frames: opts.bench_frames,
         exercise,
+        debrief: debrief.as_ref().map(|(d, _)| d.clone()),
+        db: debrief.and_then(|(_, db)| db),
     };
     eframe::run_native(&title, native, Box::new(move |cc| Ok(Box::new(TrainerApp::new(cc, options)?))))
         .map_err(|e| anyhow!("the trainer window failed: {e}"))?;

@@ -116,6 +116,18 @@ pub struct PhysicsConfig {
     pub start_paused: bool,
     /// The exercise run on the scenario (its triggers, live criteria and assessment), if any.
     pub exercise: Option<ExerciseSetup>,
+    /// Start from a recorded run at a step ("take control here") instead of the scenario's
+    /// start; the scenario is the recorded run's.
+    pub branch: Option<BranchFrom>,
+}
+
+/// Where a branch starts: a recorded run folder and a step of it.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct BranchFrom {
+    /// The parent run folder.
+    pub run_dir: PathBuf,
+    /// The step the trainee takes control at.
+    pub step: u64,
 }
 
 /// An exercise in the trainer.
@@ -142,6 +154,7 @@ impl PhysicsConfig {
             time_scale: 1.0,
             start_paused: false,
             exercise: None,
+            branch: None,
         }
     }
 }
@@ -365,6 +378,37 @@ impl Attempt {
         Ok(Self { run, folder, driver, exercise_view, db, out_dir, closed: false, failure: None })
     }
 
+    /// A branch of a recorded run ([`crate::branch`], the trainee's later commands dropped,
+    /// the triggers re-armed), run to its branch step with its outputs (which reproduce the
+    /// parent's up to there), ready to go on live.
+    fn branch(
+        from: &BranchFrom,
+        out_dir: PathBuf,
+        telemetry: &mut Option<Telemetry>,
+        db: Option<PathBuf>,
+        tail: &mut EventTail,
+    ) -> Result<Self> {
+        let b = crate::branch::branch(&from.run_dir, from.step, crate::branch::Then::Drop)?;
+        let interval = Duration::from_secs_f64(JOURNAL_WRITE_INTERVAL_S);
+        let folder = RunFolder::open(&b.run, &b.scenario, &out_dir, b.record, interval, telemetry)?;
+        let exercise_view = b.driver.as_ref().map(|d| super::exercise_view::view(d, None));
+        let mut a = Self { run: b.run, folder, driver: b.driver, exercise_view, db, out_dir, closed: false, failure: None };
+        while a.run.world.step_index() < from.step && !a.closed {
+            a.step(telemetry, tail)?;
+        }
+        tail.push(
+            a.run.world.time_s(),
+            LogKind::Info,
+            format!(
+                "taking control at t = {:.1} s of {}: outputs in {}",
+                a.run.world.time_s(),
+                from.run_dir.display(),
+                a.out_dir.display()
+            ),
+        );
+        Ok(a)
+    }
+
     fn stopped(&self) -> bool {
         self.closed
     }
@@ -542,7 +586,13 @@ impl PhysicsThread {
                 None
             }
         };
-        let attempt = Attempt::open(&scenario, &base, config.out_dir.clone(), &mut telemetry, config.exercise.as_ref())?;
+        let attempt = match &config.branch {
+            Some(from) => {
+                let db = config.exercise.as_ref().and_then(|e| e.db.clone());
+                Attempt::branch(from, config.out_dir.clone(), &mut telemetry, db, &mut tail)?
+            }
+            None => Attempt::open(&scenario, &base, config.out_dir.clone(), &mut telemetry, config.exercise.as_ref())?,
+        };
         let scale = clamp_time_scale(config.time_scale);
         let dt = scenario.dt_s;
         Ok(Self {

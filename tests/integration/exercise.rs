@@ -248,3 +248,39 @@ fn rewind_keep_reproduces_the_run_and_drop_takes_control_at_the_moment() {
     let o = run(&["rewind", orig.to_str().expect("path"), "--at", "1e6", "--out", d.join("late").to_str().expect("path")]);
     assert!(!o.status.success() && text(&o).contains("ends at"), "{}", text(&o));
 }
+
+#[test]
+fn a_retake_with_no_trainee_commands_meets_the_same_triggers_and_reproduces_the_run() {
+    let d = scratch("ex-rearm");
+    let orig = d.join("orig");
+    let a = run_exercise("propulsion_failure_arrest", &orig, &[]);
+    let trigger = |p: &Path| {
+        let log = std::fs::read_to_string(p.join("events.log")).expect("events.log");
+        log.lines().find(|l| l.contains("EXERCISE: trigger")).map(str::to_string).expect("the failure trigger is logged")
+    };
+    let t_fail: f64 = trigger(&orig).split(" s ").next().expect("time").trim().parse().expect("time");
+    let csv = |p: &Path| std::fs::read(p.join("timeseries.csv")).expect("csv");
+    // From before the seeded failure (it is re-armed at the same time) and after it (it is in
+    // the replayed journal): with no trainee command to drop, both retakes are the run itself.
+    for (tag, at) in [("before", t_fail / 2.0), ("after", t_fail + 120.0)] {
+        let out = d.join(tag);
+        let o = run(&[
+            "rewind",
+            orig.to_str().expect("path"),
+            "--at",
+            &format!("{at}"),
+            "--out",
+            out.to_str().expect("path"),
+            "--then",
+            "drop",
+            "--db",
+            d.join("db.sqlite").to_str().expect("path"),
+        ]);
+        assert!(o.status.success(), "{}", text(&o));
+        assert_eq!(trigger(&out), trigger(&orig), "{tag}: the trigger fires as it did");
+        assert!(csv(&out) == csv(&orig), "{tag}: the retake's rows differ from the run's");
+        let b = json(&out.join("assessment.json"));
+        assert_eq!(b["criteria"], a["criteria"], "{tag}");
+        assert_eq!(b["branch_of"]["step"].as_u64(), Some((at / 0.02).round() as u64));
+    }
+}

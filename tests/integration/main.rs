@@ -8,6 +8,7 @@ mod cli_escort;
 mod cli_gz;
 mod cli_tug_towline;
 mod corpus;
+mod debrief;
 mod exercise;
 mod records;
 mod reliability;

@@ -79,9 +79,22 @@ fn list(ui: &mut Ui, head: &str, items: &[String]) {
     }
 }
 
-/// Draws the exercise window; returns true when the candidate presses Start.
-pub fn exercise_window(ctx: &egui::Context, view: &ExerciseView, pal: &Palette) -> bool {
-    let mut start = false;
+/// What the candidate asked for in the exercise window.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ExerciseAction {
+    /// Nothing.
+    #[default]
+    None,
+    /// Start the exercise (the brief is read).
+    Start,
+    /// Open the debrief of the attempt just ended.
+    Debrief,
+}
+
+/// Draws the exercise window; returns what the candidate pressed (Start on the brief, Debrief
+/// once the verdict is in, when `debrief_offered`).
+pub fn exercise_window(ctx: &egui::Context, view: &ExerciseView, pal: &Palette, debrief_offered: bool) -> ExerciseAction {
+    let mut action = ExerciseAction::None;
     let title = if view.started { format!("Exercise: {}", view.name) } else { format!("Brief: {}", view.name) };
     // The brief is centred; the live panel (another window, so it is not held where the brief
     // was) sits at the top left of the 3D view, collapsible.
@@ -127,8 +140,14 @@ pub fn exercise_window(ctx: &egui::Context, view: &ExerciseView, pal: &Palette) 
         });
         ui.label(RichText::new("Automatic verdicts are advisory until an instructor validates the criteria.").small().color(pal.dim));
         if !view.started && ui.button("Start exercise").clicked() {
-            start = true;
+            action = ExerciseAction::Start;
+        }
+        if view.verdict.is_some()
+            && debrief_offered
+            && ui.button("Debrief").on_hover_text("The attempt on one timeline; take control from any moment").clicked()
+        {
+            action = ExerciseAction::Debrief;
         }
     });
-    start
+    action
 }

@@ -8,6 +8,7 @@
 //! * [`instruments`]: one painter-drawn instrument per file (`fn xxx_ui(ui, data, pal)`).
 //! * [`console_ui`]: the layout around the free 3D area (bottom strip, right column, top bar),
 //!   with the [`instructor`] station (F2) and the [`help`] overlay (F1).
+//! * [`debrief`]: the debrief bar (scrubber, play and speed, markers, take control here).
 //! * [`input`]: gamepad (gilrs) and keyboard mapped to sim commands by pure functions, and the
 //!   mapping file.
 //! * [`gamepad_diagram`]: a labelled picture of a pad mapping.
@@ -19,6 +20,7 @@
 
 pub mod alerts;
 pub mod console;
+pub mod debrief;
 pub mod exercise;
 pub mod gamepad_diagram;
 pub mod help;
@@ -32,7 +34,8 @@ pub mod view;
 
 pub use alerts::derive_alerts;
 pub use console::{ConsoleOutput, console_ui, scene_placeholder_ui};
-pub use exercise::{CriterionState, CriterionView, ExerciseView, exercise_window};
+pub use debrief::{DebriefOutput, DebriefView, Marker, MarkerKind, debrief_ui, split_scene_rect};
+pub use exercise::{CriterionState, CriterionView, ExerciseAction, ExerciseView, exercise_window};
 pub use gamepad_diagram::gamepad_diagram_ui;
 pub use help::help_ui;
 pub use input::{ControlEvent, Controls, KeyState, LeverState, Mapping, MappingError, PadState, UiAction, map_keys, map_pad};

@@ -121,6 +121,7 @@ impl UiState {
             | UiAction::TimeScaleUp
             | UiAction::TimeScaleDown
             | UiAction::Reset
+            | UiAction::Rewind
             | UiAction::SwitchPadMode(_) => return false,
         }
         true

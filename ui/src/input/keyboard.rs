@@ -54,6 +54,8 @@ pub enum KeyControl {
     MapOrientation,
     /// Reset the exercise.
     Reset,
+    /// Rewind to take control from an earlier moment.
+    Rewind,
 }
 
 /// One row of the key table.
@@ -96,6 +98,12 @@ pub const KEY_BINDINGS: &[KeyBinding] = &[
     KeyBinding { control: KeyControl::Palette, keys: &[Key::F3], description: "Palette day / dusk / night / bright", held: false },
     KeyBinding { control: KeyControl::MapOrientation, keys: &[Key::N], description: "Mini-map north-up / ship-up", held: false },
     KeyBinding { control: KeyControl::Reset, keys: &[Key::F5], description: "Reset the exercise", held: false },
+    KeyBinding {
+        control: KeyControl::Rewind,
+        keys: &[Key::F6],
+        description: "Rewind: this attempt on the debrief timeline, take control from any moment",
+        held: false,
+    },
 ];
 
 /// The keys of a binding as shown to people, e.g. "PgUp" or "+ / =".
@@ -220,6 +228,7 @@ pub fn map_keys(keys: &KeyState, mapping: &Mapping, levers: &mut LeverState, dt:
             KeyControl::Palette => Some(UiAction::CyclePalette),
             KeyControl::MapOrientation => Some(UiAction::ToggleMapOrientation),
             KeyControl::Reset => Some(UiAction::Reset),
+            KeyControl::Rewind => Some(UiAction::Rewind),
             _ => None,
         };
         if let Some(a) = action {

@@ -53,6 +53,9 @@ pub enum UiAction {
     TimeScaleDown,
     /// Reset the exercise.
     Reset,
+    /// Rewind: the attempt so far on the debrief timeline, to take control from an earlier
+    /// moment.
+    Rewind,
     /// Next palette.
     CyclePalette,
     /// Mini-map north-up / ship-up.
