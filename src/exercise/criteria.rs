@@ -187,8 +187,10 @@ pub fn evaluate(c: &Criterion, s: &Series, fired: &[Option<f64>], trigger_ids: &
                 _ => f64::INFINITY,
             };
             let mut n = 0.0;
+            // Case does not matter: the log writes "TOWLINE PARTED", an instructor "parted".
+            let wanted = matches.to_lowercase();
             for (t, m) in &s.events {
-                if *t + 1e-9 >= t0 && *t <= t1 && m.contains(matches.as_str()) {
+                if *t + 1e-9 >= t0 && *t <= t1 && m.to_lowercase().contains(&wanted) {
                     n += 1.0;
                     if c.comparison == Comparison::AtMost && breach.is_none() && n * k > thr {
                         breach = Some(*t);

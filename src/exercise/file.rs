@@ -157,7 +157,7 @@ pub enum Measure {
     StationError { vessel: String, ship: String, station_m: [f64; 2], stat: Stat },
     /// A vessel's heading deviation from its heading at the phase's start (max or rms).
     HeadingDeviation { vessel: String, stat: Stat },
-    /// How many events contain a text.
+    /// How many events contain a text (whatever its case).
     Events { matches: String },
 }
 

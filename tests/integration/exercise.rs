@@ -73,6 +73,35 @@ fn indirect_steering_passes_with_the_controller_and_fails_without_a_trainee() {
 }
 
 #[test]
+fn the_heading_hold_passes_with_the_controller_and_fails_without_a_trainee() {
+    let d = scratch("ex-heading");
+    let demo = run_exercise("steering_failure_heading_hold", &d.join("demo"), &["--autopilot"]);
+    assert_eq!(demo["passed"], true, "{demo:#}");
+    let hold = criterion(&demo, "heading_hold");
+    assert!(hold["value"].as_f64().expect("value") <= 10.0, "{hold:#}");
+    let idle = run_exercise("steering_failure_heading_hold", &d.join("idle"), &[]);
+    let c = criterion(&idle, "heading_hold");
+    assert_eq!(c["passed"], false, "with the rudder jammed and nobody on the tug the ship swings away: {c:#}");
+    // The jam is at 120 s; the first breach is when the swing first passes 10°, inside the 10 minutes.
+    let breach = c["first_breach_s"].as_f64().expect("breach");
+    assert!(breach > 126.0 && breach < 720.0, "{breach}");
+    let csv = std::fs::read_to_string(d.join("idle/timeseries.csv")).expect("csv");
+    let mut rows = csv::Reader::from_reader(csv.as_bytes());
+    let k = rows.headers().expect("header").iter().position(|h| h == "tanker_psi_deg").expect("heading column");
+    let psi = |t: f64| {
+        csv::Reader::from_reader(csv.as_bytes())
+            .records()
+            .map(|r| r.expect("row"))
+            .find(|r| (r[0].parse::<f64>().expect("t") - t).abs() < 1e-6)
+            .map(|r| r[k].parse::<f64>().expect("psi"))
+            .expect("row")
+    };
+    // At the breach the heading is 10° off the one at the jam; one row earlier it was not.
+    let (h0, hb, hp) = (psi(120.0), psi(breach), psi(breach - 1.0));
+    assert!((hb - h0).abs() > 10.0 && (hp - h0).abs() <= 10.0, "{h0} {hp} {hb}");
+}
+
+#[test]
 fn without_a_trainee_the_arrest_fails_when_its_time_runs_out_after_the_random_failure() {
     let d = scratch("ex-arrest");
     let a = run_exercise("propulsion_failure_arrest", &d.join("a"), &[]);

@@ -17,6 +17,12 @@
 //! in render/recover at 30 % of the line's design force so that slack is recovered and snatch
 //! loads are rendered; once the pull is established the winch goes back on the brake (the line
 //! keeps its length), and the pull eases off as the ship stops.
+//! Ship heading hold (a steering failure, `k_ship_heading` > 0) in place of the bearing loop:
+//! effort `u = clamp(K_h·e / ψ_lim, 0, 1)` with `e = s·(ψ_ship − ψ_hold + T_d·r_ship)` the ship's
+//! swing towards the side the tug works against (with `T_d` of yaw-rate lead) and
+//! `ψ_lim = heading_deg + 20°`; the attitude target is `ψ* = s·u·ψ_lim` and the lever schedule is
+//! scaled by `f_min + (1 − f_min)·u` (`ship_heading_min_lever_fraction`), so that the tug eases
+//! off as the ship comes back instead of steering her past her heading.
 //! All gains and thresholds are project choices [A], tuned on the default escort set-up; they
 //! live in the scenario file.
 
@@ -60,6 +66,9 @@ pub struct EscortControllerParams {
     pub k_ship_heading: f64,
     /// Derivative time of the ship heading hold [s].
     pub ship_heading_td_s: f64,
+    /// Heading hold: the fraction of the scheduled lever used with no effort (the ship on or
+    /// past her heading); the lever grows linearly to the full schedule at full effort.
+    pub ship_heading_min_lever_fraction: f64,
 }
 
 impl Default for EscortControllerParams {
@@ -82,6 +91,7 @@ impl Default for EscortControllerParams {
             heel_limit_fraction: 0.8,
             k_ship_heading: 0.0,
             ship_heading_td_s: 60.0,
+            ship_heading_min_lever_fraction: 1.0,
         }
     }
 }
@@ -191,6 +201,8 @@ impl EscortController {
         // Angle of the line from right astern, positive towards the working side.
         let off_astern = -s * wrap_to_pi(bearing - std::f64::consts::PI);
         let braking = speed_kn < p.braking_speed_kn;
+        // The heading hold's effort 0 … 1 (none: not holding the ship's heading).
+        let mut hold_effort = None;
         let (target_heading, ff, range) = if braking {
             // Direct braking: bow towards the ship's towing point (the line leaves the bow
             // staple straight ahead), units turned aft pulling along the line.
@@ -202,7 +214,9 @@ impl EscortController {
             let hold = *self.ship_heading_hold_rad.get_or_insert(i.ship_heading_rad);
             let e = s * (wrap_to_pi(i.ship_heading_rad - hold) + p.ship_heading_td_s * i.ship_yaw_rate_rad_s);
             let limit = (p.heading_deg + 20.0).to_radians();
-            self.heading_target_rad = s * crate::units::clamp(p.k_ship_heading * e, 0.0, limit);
+            let effort = crate::units::clamp(p.k_ship_heading * e / limit, 0.0, 1.0);
+            hold_effort = Some(effort);
+            self.heading_target_rad = s * effort * limit;
             (
                 self.heading_target_rad,
                 p.azimuth_ff_deg.to_radians(),
@@ -238,6 +252,11 @@ impl EscortController {
         } else {
             p.low_speed_lever + (p.max_lever - p.low_speed_lever) * frac
         };
+        if let Some(u) = hold_effort {
+            // The power follows the effort too: with the ship swinging back the tug eases off
+            // instead of steering her past the heading (the attitude alone keeps a side force).
+            lever *= p.ship_heading_min_lever_fraction + (1.0 - p.ship_heading_min_lever_fraction) * u;
+        }
         let t_ratio = i.tension_n / (p.tension_limit_fraction * i.design_force_n);
         if t_ratio > 1.0 {
             lever *= (2.0 - t_ratio).clamp(0.0, 1.0);

@@ -63,6 +63,11 @@ pub fn read_controller(t: &Table<'_>, vessels: &[VesselSpec], lines: &[TowlineSp
         heel_limit_fraction: t.number_or("heel_limit_fraction", d.heel_limit_fraction, Check::Range(0.1, 1.5)),
         k_ship_heading: t.number_or("k_ship_heading", d.k_ship_heading, Check::Range(0.0, 100.0)),
         ship_heading_td_s: t.number_or("ship_heading_td_s", d.ship_heading_td_s, Check::Range(0.0, 1000.0)),
+        ship_heading_min_lever_fraction: t.number_or(
+            "ship_heading_min_lever_fraction",
+            d.ship_heading_min_lever_fraction,
+            Check::Range(0.0, 1.0),
+        ),
     };
     let (lo, hi) = params.azimuth_range_deg;
     if lo > hi {
