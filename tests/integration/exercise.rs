@@ -133,8 +133,11 @@ fn assess_recomputes_the_assessment_json_of_a_run_folder() {
     assert!(o.status.success(), "{}", text(&o));
     let again: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
     assert_eq!(again, a);
-    // The demonstration arrests the ship in time (1 213 s after the failure in the seed paper's case).
+    // The demonstration passes: the ship arrested in time, the line below its SWL throughout
+    // (the controller's 30 s change to direct braking keeps it loaded: no snatch).
+    assert_eq!(a["passed"], true, "{a:#}");
     assert_eq!(criterion(&a, "arrest_time")["passed"], true, "{a:#}");
+    assert!(criterion(&a, "line_below_swl")["value"].as_f64().expect("peak") <= 165.0);
     assert_eq!(criterion(&a, "no_contact")["passed"], true);
     // A retake from before the failure, with no commands after it: its own attempt, linked.
     let db = d.join("records.sqlite");

@@ -17,6 +17,15 @@
 //! in render/recover at 30 % of the line's design force so that slack is recovered and snatch
 //! loads are rendered; once the pull is established the winch goes back on the brake (the line
 //! keeps its length), and the pull eases off as the ship stops.
+//! Transition (`braking_transition_s` > 0): instead of turning the units aft at once and idling
+//! until aligned, the heading target, the feed-forward azimuth (from `azimuth_ff_deg` to 180°) and
+//! its range move linearly from the indirect ones to the braking ones over that time, with the
+//! lever held at `braking_transition_lever_fraction` of `low_speed_lever`, so the line stays
+//! loaded: the immediate change lets the tug's bow swing in towards the ship, the line slackens
+//! and is then snatched (294 t, 73 % of MBL, in `escort_propulsion_failure_10kn`; 382 t in the
+//! exercise scenario) where a 30 s change keeps the largest tension at the indirect phase's
+//! 125 t. 0 keeps the immediate change (the baseline the scenario files of the seed paper's
+//! manoeuvre use).
 //! Ship heading hold (a steering failure, `k_ship_heading` > 0) in place of the bearing loop:
 //! effort `u = clamp(K_h·e / ψ_lim, 0, 1)` with `e = s·(ψ_ship − ψ_hold + T_d·r_ship)` the ship's
 //! swing towards the side the tug works against (with `T_d` of yaw-rate lead) and
@@ -69,6 +78,12 @@ pub struct EscortControllerParams {
     /// Heading hold: the fraction of the scheduled lever used with no effort (the ship on or
     /// past her heading); the lever grows linearly to the full schedule at full effort.
     pub ship_heading_min_lever_fraction: f64,
+    /// Time over which the tug changes from its indirect attitude to direct braking [s]: the
+    /// heading target, the feed-forward azimuth and its range move linearly from the indirect
+    /// ones to the braking ones (0: at once, the units idling until aligned).
+    pub braking_transition_s: f64,
+    /// Lever during that change, as a fraction of `low_speed_lever` (the line kept loaded).
+    pub braking_transition_lever_fraction: f64,
 }
 
 impl Default for EscortControllerParams {
@@ -92,6 +107,8 @@ impl Default for EscortControllerParams {
             k_ship_heading: 0.0,
             ship_heading_td_s: 60.0,
             ship_heading_min_lever_fraction: 1.0,
+            braking_transition_s: 0.0,
+            braking_transition_lever_fraction: 0.0,
         }
     }
 }
@@ -159,6 +176,9 @@ pub struct EscortController {
     braking_aligned: bool,
     was_braking: bool,
     pull_established: bool,
+    /// Time since braking began, and the attitude and feed-forward it began from.
+    braking_elapsed_s: f64,
+    braking_from: (f64, f64),
     /// The ship heading the heading hold keeps (set when the controller takes over) [rad].
     ship_heading_hold_rad: Option<f64>,
 }
@@ -175,6 +195,8 @@ impl EscortController {
             braking_aligned: false,
             was_braking: false,
             pull_established: false,
+            braking_elapsed_s: 0.0,
+            braking_from: (0.0, 0.0),
             ship_heading_hold_rad: None,
         }
     }
@@ -203,11 +225,25 @@ impl EscortController {
         let braking = speed_kn < p.braking_speed_kn;
         // The heading hold's effort 0 … 1 (none: not holding the ship's heading).
         let mut hold_effort = None;
+        let indirect_range = (p.azimuth_range_deg.0.to_radians(), p.azimuth_range_deg.1.to_radians());
         let (target_heading, ff, range) = if braking {
             // Direct braking: bow towards the ship's towing point (the line leaves the bow
             // staple straight ahead), units turned aft pulling along the line.
             let towards_ship = wrap_to_pi(bearing + std::f64::consts::PI);
-            (towards_ship, std::f64::consts::PI, (120f64.to_radians(), 240f64.to_radians()))
+            let (pi, braking_range) = (std::f64::consts::PI, (120f64.to_radians(), 240f64.to_radians()));
+            if !self.was_braking {
+                self.braking_elapsed_s = 0.0;
+                self.braking_from = (psi_rel, p.azimuth_ff_deg.to_radians());
+            }
+            self.braking_elapsed_s += dt;
+            let f = if p.braking_transition_s > 0.0 { (self.braking_elapsed_s / p.braking_transition_s).min(1.0) } else { 1.0 };
+            let (h0, ff0) = self.braking_from;
+            let lerp = |a: f64, b: f64| a + f * (b - a);
+            (
+                wrap_to_pi(h0 + f * wrap_to_pi(towards_ship - h0)),
+                lerp(ff0, pi),
+                (lerp(indirect_range.0, braking_range.0), lerp(indirect_range.1, braking_range.1)),
+            )
         } else if p.k_ship_heading > 0.0 {
             // Ship heading hold: the tug's yaw (and with it the hull's lift, the steering force)
             // grows with the ship's swing towards the side the tug works against.
@@ -272,7 +308,10 @@ impl EscortController {
             let aligned = wrap_to_pi(psi_rel - target_heading).abs() < 20f64.to_radians()
                 && (wrap_to_pi(azimuth).abs() - std::f64::consts::PI).abs() < 25f64.to_radians();
             self.braking_aligned |= aligned;
-            if !self.braking_aligned {
+            let turning = p.braking_transition_s > 0.0 && self.braking_elapsed_s < p.braking_transition_s;
+            if turning {
+                lever = p.low_speed_lever * p.braking_transition_lever_fraction;
+            } else if !self.braking_aligned {
                 lever = 0.0;
             } else {
                 // Take up the pull gently (the line must not be snatched).
@@ -298,5 +337,74 @@ impl EscortController {
         self.pull_established = braking && (self.pull_established || established);
         self.was_braking = braking;
         EscortOutputs { azimuth_rad: azimuth, lever: self.lever, winch }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A ship at `speed_kn` heading north, the tug in line with her, the line right astern.
+    fn inputs(speed_kn: f64) -> EscortInputs {
+        EscortInputs {
+            ship_speed_m_s: kn_to_m_s(speed_kn),
+            ship_heading_rad: 0.0,
+            ship_yaw_rate_rad_s: 0.0,
+            tug_heading_rad: 0.0,
+            tug_yaw_rate_rad_s: 0.0,
+            tug_heel_rad: 0.0,
+            line_azimuth_rad: std::f64::consts::PI,
+            tension_n: 1.0e5,
+            design_force_n: 1.6e6,
+            heel_limit_rad: 15f64.to_radians(),
+        }
+    }
+
+    /// Feedback off, so that the azimuth is the feed-forward (clamped to its range).
+    fn controller(transition_s: f64) -> EscortController {
+        let params = EscortControllerParams {
+            k_heading: 0.0,
+            k_rate_s: 0.0,
+            braking_transition_s: transition_s,
+            braking_transition_lever_fraction: 0.3,
+            ..Default::default()
+        };
+        let mut c = EscortController::new(params);
+        c.enabled = true;
+        c.take_over(0.5);
+        c
+    }
+
+    #[test]
+    fn the_change_to_direct_braking_sweeps_the_units_over_the_transition() {
+        let dt = 0.02;
+        let mut c = controller(30.0);
+        let ff = c.params.azimuth_ff_deg;
+        assert!((c.update(&inputs(5.0), dt).azimuth_rad.abs().to_degrees() - ff).abs() < 1e-9, "indirect: the feed-forward");
+        let mut at = Vec::new();
+        for k in 1..=2000 {
+            let out = c.update(&inputs(2.0), dt);
+            at.push((k as f64 * dt, out.azimuth_rad.abs().to_degrees(), out.lever));
+        }
+        let az = |t: f64| at.iter().find(|(s, _, _)| (*s - t).abs() < 0.5 * dt).map(|a| a.1).expect("sample");
+        // Linear from the indirect feed-forward to 180° over 30 s, never a jump.
+        assert!((az(15.0) - (ff + 180.0) / 2.0).abs() < 0.2, "{}", az(15.0));
+        assert!((az(30.0) - 180.0).abs() < 1e-6);
+        assert!(at.windows(2).all(|w| (w[1].1 - w[0].1).abs() <= (180.0 - ff) * dt / 30.0 + 1e-9), "the sweep is continuous");
+        // Meanwhile the lever is held at the transition's fraction of the low-speed lever.
+        let p = &c.params;
+        assert!(
+            at.iter()
+                .filter(|a| a.0 > 20.0 && a.0 < 30.0)
+                .all(|a| (a.2 - p.low_speed_lever * p.braking_transition_lever_fraction).abs() < 1e-9)
+        );
+    }
+
+    #[test]
+    fn without_a_transition_the_units_turn_aft_at_once() {
+        let mut c = controller(0.0);
+        c.update(&inputs(5.0), 0.02);
+        let out = c.update(&inputs(2.0), 0.02);
+        assert!((out.azimuth_rad.abs() - std::f64::consts::PI).abs() < 1e-9);
     }
 }

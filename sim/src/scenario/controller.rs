@@ -68,6 +68,12 @@ pub fn read_controller(t: &Table<'_>, vessels: &[VesselSpec], lines: &[TowlineSp
             d.ship_heading_min_lever_fraction,
             Check::Range(0.0, 1.0),
         ),
+        braking_transition_s: t.number_or("braking_transition_s", d.braking_transition_s, Check::Range(0.0, 600.0)),
+        braking_transition_lever_fraction: t.number_or(
+            "braking_transition_lever_fraction",
+            d.braking_transition_lever_fraction,
+            Check::Range(0.0, 1.0),
+        ),
     };
     let (lo, hi) = params.azimuth_range_deg;
     if lo > hi {
