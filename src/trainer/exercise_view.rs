@@ -6,7 +6,54 @@ use tugsim_ui::{CriterionState, CriterionView, ExerciseView};
 
 use crate::exercise::assessment::Assessment;
 use crate::exercise::driver::ExerciseDriver;
-use crate::exercise::file::{Comparison, Measure};
+use crate::exercise::file::{Brief, Comparison, Measure};
+
+/// "≤ 165 t".
+fn threshold_text(cmp: Comparison, threshold: f64, unit: &str) -> String {
+    let sign = match cmp {
+        Comparison::AtMost => "≤",
+        Comparison::AtLeast => "≥",
+    };
+    format!("{sign} {threshold} {unit}")
+}
+
+/// "126.1 t", or nothing.
+fn value_text(value: Option<f64>, unit: &str) -> String {
+    value.map_or_else(String::new, |v| format!("{v:.1} {unit}"))
+}
+
+/// One criterion's row: its threshold `(comparison, value, unit)` and the value measured.
+fn row(
+    id: &str,
+    description: &str,
+    (cmp, threshold, unit): (Comparison, f64, &str),
+    value: Option<f64>,
+    state: CriterionState,
+    breach_s: Option<f64>,
+) -> CriterionView {
+    CriterionView {
+        id: id.to_string(),
+        description: description.to_string(),
+        threshold: threshold_text(cmp, threshold, unit),
+        value: value_text(value, unit),
+        state,
+        breach_s,
+    }
+}
+
+/// The view with the exercise's brief.
+fn with_brief(name: &str, brief: &Brief, criteria: Vec<CriterionView>, started: bool, verdict: Option<String>) -> ExerciseView {
+    ExerciseView {
+        name: name.to_string(),
+        summary: brief.summary.clone(),
+        objectives: brief.objectives.clone(),
+        conditions: brief.conditions.clone(),
+        limits: brief.limits.clone(),
+        criteria,
+        started,
+        verdict,
+    }
+}
 
 /// The view of a running exercise; with `done`, its final assessment.
 pub fn view(d: &ExerciseDriver, done: Option<&Assessment>) -> ExerciseView {
@@ -17,10 +64,6 @@ pub fn view(d: &ExerciseDriver, done: Option<&Assessment>) -> ExerciseView {
         .iter()
         .zip(&live)
         .map(|(c, o)| {
-            let cmp = match c.comparison {
-                Comparison::AtMost => "≤",
-                Comparison::AtLeast => "≥",
-            };
             // A limit is met as long as it is not broken; an achievement only once reached.
             let achievement = matches!(c.measure, Measure::Held { .. } | Measure::TimeTo { .. } | Measure::DistanceTo { .. })
                 || c.comparison == Comparison::AtLeast;
@@ -35,26 +78,11 @@ pub fn view(d: &ExerciseDriver, done: Option<&Assessment>) -> ExerciseView {
             } else {
                 CriterionState::Open
             };
-            CriterionView {
-                id: c.id.clone(),
-                description: c.description.clone(),
-                threshold: format!("{cmp} {} {}", c.threshold, c.unit),
-                value: o.value.map_or_else(String::new, |v| format!("{v:.1} {}", c.unit)),
-                state,
-                breach_s: if state == CriterionState::Broken { o.first_breach_s } else { None },
-            }
+            let breach = if state == CriterionState::Broken { o.first_breach_s } else { None };
+            row(&c.id, &c.description, (c.comparison, c.threshold, &c.unit), o.value, state, breach)
         })
         .collect();
-    ExerciseView {
-        name: ex.name.clone(),
-        summary: ex.brief.summary.clone(),
-        objectives: ex.brief.objectives.clone(),
-        conditions: ex.brief.conditions.clone(),
-        limits: ex.brief.limits.clone(),
-        criteria,
-        started: false,
-        verdict: done.map(verdict),
-    }
+    with_brief(&ex.name, &ex.brief, criteria, false, done.map(verdict))
 }
 
 /// The view of a finished attempt from its `assessment.json` (the debrief's criteria table):
@@ -64,31 +92,11 @@ pub fn from_assessment(a: &Assessment) -> ExerciseView {
         .criteria
         .iter()
         .map(|c| {
-            let cmp = match c.comparison {
-                Comparison::AtMost => "≤",
-                Comparison::AtLeast => "≥",
-            };
             let state = if c.passed { CriterionState::Met } else { CriterionState::Broken };
-            CriterionView {
-                id: c.id.clone(),
-                description: c.description.clone(),
-                threshold: format!("{cmp} {} {}", c.threshold, c.unit),
-                value: c.value.map_or_else(String::new, |v| format!("{v:.1} {}", c.unit)),
-                state,
-                breach_s: c.first_breach_s,
-            }
+            row(&c.id, &c.description, (c.comparison, c.threshold, &c.unit), c.value, state, c.first_breach_s)
         })
         .collect();
-    ExerciseView {
-        name: a.exercise.clone(),
-        summary: a.brief.summary.clone(),
-        objectives: a.brief.objectives.clone(),
-        conditions: a.brief.conditions.clone(),
-        limits: a.brief.limits.clone(),
-        criteria,
-        started: true,
-        verdict: Some(verdict(a)),
-    }
+    with_brief(&a.exercise, &a.brief, criteria, true, Some(verdict(a)))
 }
 
 /// "PASSED — score 100/100" with the validation caveat.

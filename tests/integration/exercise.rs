@@ -10,6 +10,13 @@ fn exercise(name: &str) -> String {
     asset(&format!("exercises/{name}.toml")).display().to_string()
 }
 
+/// `tugsim rewind FROM --at AT --out OUT EXTRA…`.
+fn rewind(from: &Path, at: &str, out: &Path, extra: &[&str]) -> std::process::Output {
+    let mut args = vec!["rewind", from.to_str().expect("path"), "--at", at, "--out", out.to_str().expect("path")];
+    args.extend_from_slice(extra);
+    run(&args)
+}
+
 fn run_exercise(name: &str, out: &Path, extra: &[&str]) -> serde_json::Value {
     let ex = exercise(name);
     let db = out.parent().expect("parent").join("records.sqlite");
@@ -141,16 +148,7 @@ fn assess_recomputes_the_assessment_json_of_a_run_folder() {
     assert_eq!(criterion(&a, "no_contact")["passed"], true);
     // A retake from before the failure, with no commands after it: its own attempt, linked.
     let db = d.join("records.sqlite");
-    let o = run(&[
-        "rewind",
-        out.to_str().expect("path"),
-        "--at",
-        "100",
-        "--out",
-        d.join("retake").to_str().expect("path"),
-        "--db",
-        db.to_str().expect("path"),
-    ]);
+    let o = rewind(&out, "100", &d.join("retake"), &["--db", db.to_str().expect("path")]);
     assert!(o.status.success(), "{}", text(&o));
     let r = json(&d.join("retake/assessment.json"));
     assert_eq!(r["branch_of"]["step"], 5000);
@@ -296,18 +294,8 @@ fn a_retake_with_no_trainee_commands_meets_the_same_triggers_and_reproduces_the_
     // the replayed journal): with no trainee command to drop, both retakes are the run itself.
     for (tag, at) in [("before", t_fail / 2.0), ("after", t_fail + 120.0)] {
         let out = d.join(tag);
-        let o = run(&[
-            "rewind",
-            orig.to_str().expect("path"),
-            "--at",
-            &format!("{at}"),
-            "--out",
-            out.to_str().expect("path"),
-            "--then",
-            "drop",
-            "--db",
-            d.join("db.sqlite").to_str().expect("path"),
-        ]);
+        let db = d.join("db.sqlite");
+        let o = rewind(&orig, &format!("{at}"), &out, &["--then", "drop", "--db", db.to_str().expect("path")]);
         assert!(o.status.success(), "{}", text(&o));
         assert_eq!(trigger(&out), trigger(&orig), "{tag}: the trigger fires as it did");
         assert!(csv(&out) == csv(&orig), "{tag}: the retake's rows differ from the run's");
