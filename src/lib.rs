@@ -25,6 +25,7 @@ pub mod rewind;
 pub mod run_folder;
 pub mod telemetry;
 pub mod telemetry_bridge;
+pub mod telemetry_viewer;
 pub mod towline_cli;
 pub mod trainer;
 pub mod trial;

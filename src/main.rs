@@ -15,7 +15,22 @@ fn is_broken_pipe(e: &(dyn std::error::Error + 'static)) -> bool {
         || e.downcast_ref::<csv::Error>().is_some_and(|c| matches!(c.kind(), csv::ErrorKind::Io(io) if pipe(io)))
 }
 
+/// A `println!` to a reader that went away panics in the standard library: end quietly instead,
+/// as the error path below does.
+fn quiet_on_broken_pipe() {
+    let default = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let payload = info.payload();
+        let text = payload.downcast_ref::<String>().map(String::as_str).or_else(|| payload.downcast_ref::<&str>().copied()).unwrap_or("");
+        if text.starts_with("failed printing to stdout") && text.contains("Broken pipe") {
+            std::process::exit(0);
+        }
+        default(info);
+    }));
+}
+
 fn main() -> ExitCode {
+    quiet_on_broken_pipe();
     let cli = tugsim::cli::Cli::parse();
     match tugsim::cli::dispatch(cli) {
         Ok(code) => code,

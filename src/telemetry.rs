@@ -53,6 +53,13 @@
 //! gets `CI=1` in its environment, which turns the viewer's analytics off. A viewer the user
 //! started is the user's: `rerun analytics disable` turns its analytics off for good.
 //!
+//! ## A viewer that does not keep up
+//!
+//! The live viewer's sink sits behind a bounded queue ([`crate::telemetry_viewer`]): the run
+//! never waits for the viewer; what a slow or hung viewer does not take is dropped, counted and
+//! reported at the end, and the final flush waits at most [`VIEWER_FLUSH_TIMEOUT`].
+//! `TUGSIM_RERUN_ADDR=host:port` points at a viewer elsewhere than `127.0.0.1:9876`.
+//!
 //! Setting `RERUN=off` in the environment turns all logging into no-ops.
 
 use std::collections::HashMap;
@@ -61,7 +68,13 @@ use std::net::{Ipv4Addr, SocketAddr, TcpStream};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
+use std::str::FromStr as _;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
+
 use rerun::sink::{FileSink, FileSinkError, GrpcSink, LogSink, SinkFlushError};
+
+use crate::telemetry_viewer::ViewerSink;
 use rerun::{EntityPath, RecordingStream, RecordingStreamBuilder, RecordingStreamError};
 
 /// Length of a force arrow, in metres per tonne-force (1 tf = 9.806 65 kN).
@@ -71,7 +84,11 @@ pub const ARROW_M_PER_TONNE_FORCE: f64 = 1.0;
 pub const VIEWER_STARTUP_TIMEOUT: Duration = Duration::from_secs(15);
 
 /// How long [`Telemetry::finish`] waits for a live viewer to take the last data.
-pub const VIEWER_FLUSH_TIMEOUT: Duration = Duration::from_secs(10);
+pub const VIEWER_FLUSH_TIMEOUT: Duration = crate::telemetry_viewer::FLUSH_LIMIT;
+
+/// The environment variable that gives the viewer's address (`host:port`; default
+/// `127.0.0.1:9876`, Rerun's).
+pub const VIEWER_ADDR_VAR: &str = "TUGSIM_RERUN_ADDR";
 
 /// The message of [`TelemetryError::NoViewer`]: what the user can do about it.
 pub const NO_VIEWER_HINT: &str = "no Rerun viewer found: start one with `rerun`, or install the matching version with \
@@ -240,6 +257,8 @@ pub struct Telemetry {
     rec: RecordingStream,
     /// Whether a viewer is among the sinks (bounds the final flush).
     live: bool,
+    /// Messages the live viewer did not take in time (dropped, the run not slowed).
+    viewer_dropped: Arc<AtomicU64>,
     flush_interval: Duration,
     /// Frames buffered since the last batch went out.
     pending: usize,
@@ -345,6 +364,7 @@ impl Telemetry {
             .map_err(|e| TelemetryError::InvalidAppId { app_id: app_id.to_owned(), reason: e.to_string() })?;
         let mut boxed: Vec<Box<dyn LogSink>> = Vec::with_capacity(sinks.len());
         let mut live = false;
+        let viewer_dropped = Arc::new(AtomicU64::new(0));
         for sink in sinks {
             match sink {
                 Sink::File(path) => {
@@ -352,8 +372,13 @@ impl Telemetry {
                     boxed.push(Box::new(file));
                 }
                 Sink::Viewer if !live => {
-                    ensure_viewer()?;
-                    boxed.push(Box::new(GrpcSink::default()));
+                    let addr = viewer_addr()?;
+                    ensure_viewer(addr)?;
+                    let uri = rerun::external::re_uri::ProxyUri::from_str(&format!("rerun+http://{addr}/proxy"))
+                        .map_err(|e| TelemetryError::NoViewer { detail: format!("viewer address {addr}: {e}") })?;
+                    let sink = ViewerSink::new(GrpcSink::new(uri), viewer_dropped.clone())
+                        .map_err(|e| TelemetryError::NoViewer { detail: format!("cannot start the viewer's sender thread: {e}") })?;
+                    boxed.push(Box::new(sink));
                     live = true;
                 }
                 Sink::Viewer => {}
@@ -367,6 +392,7 @@ impl Telemetry {
         let telemetry = Self {
             rec,
             live,
+            viewer_dropped,
             flush_interval: if live { LIVE_FLUSH_INTERVAL } else { FILE_FLUSH_INTERVAL },
             pending: 0,
             pending_since: Instant::now(),
@@ -482,14 +508,30 @@ impl Telemetry {
     /// Flushes everything to the sinks and closes them; an `.rrd` file is complete afterwards.
     ///
     /// A live viewer gets [`VIEWER_FLUSH_TIMEOUT`] to take the last data, so a viewer that was
-    /// closed mid-run does not hang the program; it shows as [`TelemetryError::Flush`]. Files are
-    /// completed even then: an error here does not mean the `.rrd` is unusable.
+    /// closed mid-run, or one that never reads, does not hang the program: it is a warning on
+    /// stderr (with the number of messages it did not take), not an error — the run's outputs
+    /// are complete. Files are completed even then.
     pub fn finish(mut self) -> Result<(), TelemetryError> {
         self.send_pending()?;
         let flushed = if self.live { self.rec.flush_with_timeout(VIEWER_FLUSH_TIMEOUT) } else { self.rec.flush_blocking() };
         // Close file sinks now so that their footer is written before this returns.
         self.rec.finalize_deferred_sinks();
-        flushed.map_err(TelemetryError::Flush)
+        let dropped = self.viewer_dropped.load(Ordering::Relaxed);
+        if dropped > 0 {
+            eprintln!("warning: the Rerun viewer did not keep up: {dropped} messages were not sent to it (the run was not slowed)");
+        }
+        match flushed {
+            Err(SinkFlushError::Timeout) if self.live => {
+                eprintln!("warning: the Rerun viewer did not take the last data within {} s", VIEWER_FLUSH_TIMEOUT.as_secs_f64());
+                Ok(())
+            }
+            other => other.map_err(TelemetryError::Flush),
+        }
+    }
+
+    /// Messages the live viewer has not taken in time so far.
+    pub fn viewer_dropped(&self) -> u64 {
+        self.viewer_dropped.load(Ordering::Relaxed)
     }
 
     fn send_pending(&mut self) -> Result<(), TelemetryError> {
@@ -703,10 +745,22 @@ fn series_label(path: &str) -> String {
 
 /// Makes sure a viewer listens on the default port: an already running one, else one spawned
 /// from `PATH`.
-fn ensure_viewer() -> Result<(), TelemetryError> {
-    let addr = SocketAddr::from((Ipv4Addr::LOCALHOST, rerun::DEFAULT_SERVER_PORT));
+/// The viewer's address: [`VIEWER_ADDR_VAR`], or Rerun's default on the loopback.
+pub fn viewer_addr() -> Result<SocketAddr, TelemetryError> {
+    match std::env::var(VIEWER_ADDR_VAR) {
+        Ok(v) if !v.trim().is_empty() => v.trim().parse().map_err(|e| TelemetryError::NoViewer {
+            detail: format!("{VIEWER_ADDR_VAR}={v:?}: expected an address host:port such as 127.0.0.1:9876 ({e})"),
+        }),
+        _ => Ok(SocketAddr::from((Ipv4Addr::LOCALHOST, rerun::DEFAULT_SERVER_PORT))),
+    }
+}
+
+fn ensure_viewer(addr: SocketAddr) -> Result<(), TelemetryError> {
     if TcpStream::connect_timeout(&addr, VIEWER_PROBE_TIMEOUT).is_ok() {
         return Ok(());
+    }
+    if !addr.ip().is_loopback() {
+        return Err(TelemetryError::NoViewer { detail: format!("nothing listens on {addr} (a viewer is only started on this machine)") });
     }
     let Some(exe) = find_on_path("rerun") else {
         return Err(TelemetryError::NoViewer { detail: format!("nothing listens on {addr} and there is no `rerun` executable on PATH") });
@@ -714,6 +768,7 @@ fn ensure_viewer() -> Result<(), TelemetryError> {
     let opts = rerun::SpawnOptions {
         executable_path: Some(exe.to_string_lossy().into_owned()),
         hide_welcome_screen: true,
+        port: addr.port(),
         // Turns the viewer's analytics off.
         extra_env: vec![("CI".to_owned(), "1".to_owned())],
         ..Default::default()

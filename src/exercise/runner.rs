@@ -170,13 +170,15 @@ pub fn print_verdict(a: &Assessment, out: &Path) {
     println!("outputs in {}", out.display());
 }
 
-/// `tugsim exercise list`: the exercises in a folder, one line each.
+/// `tugsim exercise list`: the exercises in a folder, one line each (hidden files, such as an
+/// editor's or a test's scratch copies, are not listed).
 pub fn list(dir: &Path) -> Result<()> {
+    let hidden = |p: &Path| p.file_name().is_some_and(|n| n.to_string_lossy().starts_with('.'));
     let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
         .with_context(|| format!("cannot read {}", dir.display()))?
         .flatten()
         .map(|e| e.path())
-        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .filter(|p| p.extension().is_some_and(|e| e == "toml") && !hidden(p))
         .collect();
     files.sort();
     for f in files {

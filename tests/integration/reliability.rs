@@ -374,3 +374,19 @@ fn escort_polar_without_any_equilibrium_says_so_instead_of_printing_nan() {
     let csv = std::fs::read_to_string(dir.join("polar.csv")).expect("csv");
     assert!(!csv.contains("NaN"), "{csv}");
 }
+
+/// A reader that goes away before the output is written (`tugsim … | head`): every printing
+/// command ends quietly with exit 0, never a panic.
+#[test]
+fn a_reader_that_goes_away_is_not_an_error() {
+    let ex = asset("exercises/propulsion_failure_arrest.toml");
+    let ex = ex.to_str().expect("path");
+    for args in [vec!["exercise", "list"], vec!["exercise", "brief", ex], vec!["towline", "solve", "--help"], vec!["--help"]] {
+        let mut child = bin().args(&args).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().expect("spawn");
+        // Close our end of the pipe before the child writes: its first write meets EPIPE.
+        drop(child.stdout.take());
+        let o = child.wait_with_output().expect("wait");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(o.status.success() && !err.contains("panicked"), "{args:?}: {:?} {err}", o.status);
+    }
+}

@@ -245,3 +245,92 @@ fn log_cost_benchmark() {
         bytes as f64 / FRAMES as f64 / 1e3
     );
 }
+
+/// A program on a loopback port that accepts connections and never reads them (a hung viewer).
+fn silent_peer() -> u16 {
+    let listener = std::net::TcpListener::bind("127.0.0.1:0").expect("bind");
+    let port = listener.local_addr().expect("addr").port();
+    // Detached: it holds every connection until the test process ends.
+    std::thread::spawn(move || {
+        let mut held = Vec::new();
+        for c in listener.incoming().flatten() {
+            held.push(c);
+        }
+    });
+    port
+}
+
+/// Waits for the child; kills it and fails if it runs past `limit` (a hang guard, not a timing).
+fn wait_or_kill(mut child: std::process::Child, limit: Duration) -> std::process::Output {
+    let started = Instant::now();
+    while child.try_wait().expect("wait").is_none() {
+        if started.elapsed() > limit {
+            let _ = child.kill();
+            panic!("the run hung with a viewer that never reads");
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    child.wait_with_output().expect("output")
+}
+
+/// The stand-by scenario, `duration_s` long, in `dir`.
+fn standby(dir: &Path, duration_s: f64) -> std::path::PathBuf {
+    let text = std::fs::read_to_string(crate::support::asset("scenarios/escort_standby_10kn.toml")).expect("scenario");
+    let text = text
+        .replace("duration_s = 3600.0", &format!("duration_s = {duration_s:.1}"))
+        .replace("../vessels", "@VESSELS@")
+        .replace("../towlines", &crate::support::asset("towlines").display().to_string());
+    crate::support::write_scenario(dir, "standby.toml", &text)
+}
+
+#[test]
+fn a_viewer_that_never_reads_neither_stops_nor_hangs_the_run() {
+    let port = silent_peer();
+    let d = scratch("telemetry-silent");
+    let scenario = standby(&d, 3600.0);
+    let out = d.join("run");
+    let child = crate::support::bin()
+        .args(["run", scenario.to_str().expect("path"), "--headless", "--rerun", "--out", out.to_str().expect("path")])
+        .env("TUGSIM_RERUN_ADDR", format!("127.0.0.1:{port}"))
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("run tugsim");
+    let o = wait_or_kill(child, Duration::from_secs(300));
+    let text = crate::support::text(&o);
+    assert!(o.status.success(), "{text}");
+    assert!(text.contains("Rerun viewer did not"), "the viewer's failure is reported: {text}");
+    let summary: serde_json::Value = crate::support::json(&out.join("summary.json"));
+    assert_eq!(summary["completed"], true);
+    let rows = std::fs::read_to_string(out.join("timeseries.csv")).expect("csv").lines().count();
+    assert_eq!(rows, 3602, "every row written");
+}
+
+#[test]
+fn an_interrupt_with_a_viewer_that_never_reads_stops_the_run_cleanly() {
+    let port = silent_peer();
+    let d = scratch("telemetry-silent-int");
+    let scenario = standby(&d, 86_400.0);
+    let out = d.join("run");
+    let child = crate::support::bin()
+        .args(["run", scenario.to_str().expect("path"), "--headless", "--rerun", "--out", out.to_str().expect("path")])
+        .env("TUGSIM_RERUN_ADDR", format!("127.0.0.1:{port}"))
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("run tugsim");
+    let pid = child.id().to_string();
+    let csv = out.join("timeseries.csv");
+    let started = Instant::now();
+    // Once rows are being written (the run goes on, whatever the viewer does), interrupt it.
+    while std::fs::read_to_string(&csv).map(|t| t.lines().count()).unwrap_or(0) < 200 {
+        assert!(started.elapsed() < Duration::from_secs(300), "no rows were written");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let k = Command::new("kill").args(["-INT", &pid]).status().expect("kill");
+    assert!(k.success());
+    let o = wait_or_kill(child, Duration::from_secs(120));
+    assert_eq!(o.status.code(), Some(130), "{}", crate::support::text(&o));
+    let summary: serde_json::Value = crate::support::json(&out.join("summary.json"));
+    assert_eq!(summary["completed"], false);
+}
