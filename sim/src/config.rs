@@ -246,7 +246,9 @@ fn number_of(v: &DeValue<'_>) -> Option<f64> {
     match v {
         DeValue::Integer(i) => i64::from_str_radix(i.as_str(), i.radix()).ok().map(|x| x as f64),
         DeValue::Float(f) => {
-            let s = f.as_str().replace('_', "");
+            // Digit separators are rare: copy only when there is one.
+            let raw = f.as_str();
+            let s: std::borrow::Cow<'_, str> = if raw.contains('_') { raw.replace('_', "").into() } else { raw.into() };
             match s.trim_start_matches(['+', '-']) {
                 "nan" => Some(f64::NAN),
                 "inf" => Some(if s.starts_with('-') { f64::NEG_INFINITY } else { f64::INFINITY }),
@@ -318,10 +320,11 @@ impl<'a> Table<'a> {
     }
 
     fn expect_number(&self, key: &str, v: &Spanned<DeValue<'a>>, check: Check) -> Option<f64> {
-        let unit = unit_of(key).map_or(String::new(), |u| format!(" in {u}"));
+        // The unit is named only in messages (formatted when there is one to write).
+        let unit = || unit_of(key).map_or(String::new(), |u| format!(" in {u}"));
         match number_of(v.get_ref()) {
             Some(x) if !x.is_finite() => {
-                self.problem_at(v.span(), self.field(key), format!("expected a finite number{unit}, got {x}"));
+                self.problem_at(v.span(), self.field(key), format!("expected a finite number{}, got {x}", unit()));
                 None
             }
             Some(x) => match check.violated(x) {
@@ -334,11 +337,11 @@ impl<'a> Table<'a> {
             None => {
                 let got = match v.get_ref() {
                     DeValue::String(s) => {
-                        format!("a string \"{s}\" (write a plain number{unit}; the unit is given by the field name, not by text)")
+                        format!("a string \"{s}\" (write a plain number{}; the unit is given by the field name, not by text)", unit())
                     }
                     other => format!("a {}", other.type_str()),
                 };
-                self.problem_at(v.span(), self.field(key), format!("expected a number{unit}, got {got}"));
+                self.problem_at(v.span(), self.field(key), format!("expected a number{}, got {got}", unit()));
                 None
             }
         }
