@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use anyhow::{Result, bail};
 use clap::{Parser, Subcommand};
 
-use crate::{assets, bench, escort_cli, headless, records, towline_cli, trainer, trial};
+use crate::{assets, bench, escort_cli, escort_report, headless, records, towline_cli, trainer, trial};
 
 /// Real-time escort-tug handling trainer and fast-time escort simulator.
 #[derive(Parser, Debug)]
@@ -221,25 +221,43 @@ enum ExerciseAction {
     },
 }
 
+/// The files of an escort set-up (the escort analyses' common options).
+#[derive(clap::Args, Debug)]
+struct EscortRigFiles {
+    /// Tug file.
+    #[arg(long)]
+    tug: PathBuf,
+    /// Ship file (default assets/vessels/kvlcc2.toml).
+    #[arg(long)]
+    ship: Option<PathBuf>,
+    /// Towline file (default assets/towlines/hmpe_80mm.toml).
+    #[arg(long)]
+    line: Option<PathBuf>,
+    /// Line length [m] (default: the line file's).
+    #[arg(long, allow_negative_numbers = true)]
+    line_length_m: Option<f64>,
+}
+
+impl EscortRigFiles {
+    /// The ship and line files, the shipped ones where not given.
+    fn ship_and_line(&self) -> (PathBuf, PathBuf) {
+        let asset = |rel: &str| assets::assets_dir().unwrap_or_else(|| PathBuf::from("assets")).join(rel);
+        (
+            self.ship.clone().unwrap_or_else(|| asset("vessels/kvlcc2.toml")),
+            self.line.clone().unwrap_or_else(|| asset("towlines/hmpe_80mm.toml")),
+        )
+    }
+}
+
 #[derive(Subcommand, Debug)]
 enum EscortAnalysis {
     /// The escort mimic over azimuth and rpm: polar.csv, polar.png, summary.json.
     Polar {
-        /// Tug file.
-        #[arg(long)]
-        tug: PathBuf,
+        #[command(flatten)]
+        rig: EscortRigFiles,
         /// Escort speed [kn].
         #[arg(long, allow_negative_numbers = true)]
         speed_kn: f64,
-        /// Ship file (default assets/vessels/kvlcc2.toml).
-        #[arg(long)]
-        ship: Option<PathBuf>,
-        /// Towline file (default assets/towlines/hmpe_80mm.toml).
-        #[arg(long)]
-        line: Option<PathBuf>,
-        /// Line length [m] (default: the line file's).
-        #[arg(long, allow_negative_numbers = true)]
-        line_length_m: Option<f64>,
         /// Azimuths [deg], comma separated (default 0,5,…,180).
         #[arg(long, value_delimiter = ',', allow_hyphen_values = true, num_args = 1)]
         azimuths: Option<Vec<f64>>,
@@ -255,6 +273,17 @@ enum EscortAnalysis {
         /// No progress bar.
         #[arg(long)]
         quiet: bool,
+    },
+    /// The escort capability for class: report.html (self-contained) and report.json, per speed.
+    Report {
+        #[command(flatten)]
+        rig: EscortRigFiles,
+        /// Escort speeds [kn], comma separated (default 8,10).
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true, num_args = 1)]
+        speeds: Option<Vec<f64>>,
+        /// Output folder.
+        #[arg(long)]
+        out: PathBuf,
     },
 }
 
@@ -420,22 +449,31 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
                 towline_cli::solve_one(tugsim_sim::towline::catenary::CatenaryInput { span, height, length, weight, ea }, json)
             }
         },
-        Some(Command::Escort {
-            analysis: EscortAnalysis::Polar { tug, speed_kn, ship, line, line_length_m, azimuths, rpm, speeds, out, quiet },
-        }) => {
-            let asset = |rel: &str| assets::assets_dir().unwrap_or_else(|| PathBuf::from("assets")).join(rel);
-            let out = out.unwrap_or_else(|| escort_cli::default_out(&tug, speed_kn));
+        Some(Command::Escort { analysis: EscortAnalysis::Polar { rig, speed_kn, azimuths, rpm, speeds, out, quiet } }) => {
+            let out = out.unwrap_or_else(|| escort_cli::default_out(&rig.tug, speed_kn));
+            let (ship, line) = rig.ship_and_line();
             escort_cli::polar(escort_cli::PolarArgs {
-                ship: ship.unwrap_or_else(|| asset("vessels/kvlcc2.toml")),
-                line: line.unwrap_or_else(|| asset("towlines/hmpe_80mm.toml")),
-                tug,
-                line_length_m,
+                ship,
+                line,
+                tug: rig.tug,
+                line_length_m: rig.line_length_m,
                 speed_kn,
                 speeds_kn: speeds.unwrap_or_default(),
                 azimuths_deg: azimuths,
                 rpms: rpm,
                 out,
                 progress: !quiet,
+            })
+        }
+        Some(Command::Escort { analysis: EscortAnalysis::Report { rig, speeds, out } }) => {
+            let (ship, line) = rig.ship_and_line();
+            escort_report::report(&escort_report::ReportArgs {
+                ship,
+                line,
+                tug: rig.tug,
+                line_length_m: rig.line_length_m,
+                speeds_kn: speeds.unwrap_or_else(|| vec![8.0, 10.0]),
+                out,
             })
         }
         Some(Command::Bench { json }) => {

@@ -13,6 +13,7 @@ pub mod cli;
 pub mod debrief;
 pub mod escort_cli;
 pub mod escort_plots;
+pub mod escort_report;
 pub mod exercise;
 pub mod files;
 pub mod headless;

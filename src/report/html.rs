@@ -15,7 +15,8 @@ use super::text::{esc, num, time_s, utc, verdict, with_unit};
 /// Most `events.log` lines copied into the report.
 const MAX_LOG_LINES: usize = 5000;
 
-const STYLE: &str = r#"
+/// The report pages' style sheet (also the escort report's).
+pub(crate) const STYLE: &str = r#"
 :root { --pass: #0a7a3d; --fail: #b3261e; }
 body { font: 14px/1.45 system-ui, -apple-system, "Segoe UI", Roboto, "DejaVu Sans", Arial, sans-serif; color: #1b1b1b; margin: 0; background: #fff; }
 main { max-width: 1000px; margin: 0 auto; padding: 24px; }

@@ -15,10 +15,11 @@ mod channels;
 mod charts;
 mod decimate;
 mod html;
+pub(crate) use html::STYLE;
 mod retake;
 mod run_files;
-mod svg;
-mod text;
+pub(crate) mod svg;
+pub(crate) mod text;
 mod timeseries;
 
 use std::path::{Path, PathBuf};

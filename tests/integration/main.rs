@@ -9,6 +9,7 @@ mod cli_gz;
 mod cli_tug_towline;
 mod corpus;
 mod debrief;
+mod escort_report;
 mod exercise;
 mod records;
 mod reliability;

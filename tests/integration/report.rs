@@ -141,11 +141,11 @@ fn link_attributes(html: &str) -> Vec<String> {
 
 /// What headless Chromium did with a page: its screenshot, console messages and the URLs the
 /// page asked the network for.
-struct Rendered {
-    png: PathBuf,
-    console: Vec<String>,
-    requests: Vec<String>,
-    seconds: f64,
+pub(crate) struct Rendered {
+    pub(crate) png: PathBuf,
+    pub(crate) console: Vec<String>,
+    pub(crate) requests: Vec<String>,
+    pub(crate) seconds: f64,
 }
 
 fn chromium_binary() -> PathBuf {
@@ -156,7 +156,7 @@ fn chromium_binary() -> PathBuf {
 }
 
 /// Renders `page` in headless Chromium (own profile, every host unresolvable, killed after 60 s).
-fn render(page: &Path, work: &Path, size: (u32, u32)) -> Rendered {
+pub(crate) fn render(page: &Path, work: &Path, size: (u32, u32)) -> Rendered {
     let profile = work.join("chromium-profile");
     let png = work.join(format!("{}.png", page.file_stem().unwrap().to_string_lossy()));
     let netlog = work.join("netlog.json");
@@ -214,7 +214,7 @@ fn render(page: &Path, work: &Path, size: (u32, u32)) -> Rendered {
 }
 
 /// The fraction of pixels of a PNG that are not white.
-fn ink_fraction(png_path: &Path) -> f64 {
+pub(crate) fn ink_fraction(png_path: &Path) -> f64 {
     let file = std::io::BufReader::new(std::fs::File::open(png_path).expect("screenshot"));
     let mut reader = png::Decoder::new(file).read_info().expect("decode screenshot");
     let mut buf = vec![0; reader.output_buffer_size().unwrap()];

@@ -7,12 +7,14 @@
 //! escaped here. This module holds what the charts share (sizes, colours, axes, legend, event
 //! markers); each chart has its own.
 
+mod scatter;
 mod time;
 mod timeline;
 mod track;
 
 use std::fmt::Write as _;
 
+pub use scatter::{Dot, Group, ScatterChart, scatter_chart};
 pub use time::{Level, Line, Mark, MarkStyle, TimeChart, time_chart};
 pub use timeline::timeline;
 pub use track::{TrackChart, VesselTrack, track_chart};
