@@ -289,19 +289,26 @@ pub fn report(args: &ReportArgs) -> Result<std::process::ExitCode> {
     crate::files::write_atomic(&args.out.join("report.json"), (serde_json::to_string_pretty(&report)? + "\n").as_bytes())?;
     crate::files::write_atomic(&args.out.join("report.html"), html.as_bytes())?;
     for s in &results {
+        let usable_steering = best(&s.points, |p| limits.usable(p), steering).map(steering);
+        let usable_braking = best(&s.points, |p| limits.usable(p), braking).map(braking);
+        if s.summary.capability == 0 {
+            println!("{} kn: no equilibrium in the escort capability (the tug cannot hold a steady escort position)", s.speed_kn);
+            continue;
+        }
+        let t = |x: Option<f64>| x.filter(|x| x.is_finite()).map_or("none".to_string(), |x| format!("{x:.1} t"));
         println!(
-            "{} kn: max steering {:.1} t, braking {:.1} t (capability); usable (within {:.0}° heel and {:.0} t SWL, stable): {:.1} t, {:.1} t",
+            "{} kn: max steering {}, braking {} (capability); usable (within {:.0}° heel and {:.0} t SWL, stable): {}, {}",
             s.speed_kn,
-            s.summary.max_steering_force_t,
-            s.summary.max_braking_force_t,
+            t(Some(s.summary.max_steering_force_t)),
+            t(Some(s.summary.max_braking_force_t)),
             limits.heel_deg,
             limits.swl_t,
-            best(&s.points, |p| limits.usable(p), steering).map_or(f64::NAN, steering),
-            best(&s.points, |p| limits.usable(p), braking).map_or(f64::NAN, braking),
+            t(usable_steering),
+            t(usable_braking),
         );
     }
     println!("escort report in {}", args.out.display());
-    if results.iter().all(|s| s.summary.converged == 0) {
+    if results.iter().all(|s| s.summary.capability == 0) {
         bail!("no equilibrium found at any speed: the tug cannot hold a steady escort position (files in {})", args.out.display());
     }
     Ok(std::process::ExitCode::SUCCESS)

@@ -104,3 +104,28 @@ fn escort_report_refuses_bad_speeds_and_names_a_missing_file() {
     assert!(!out.join("report.json").exists(), "nothing written on an error");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_speed_without_equilibria_is_said_not_printed_as_nan() {
+    // At 3 kn the RAstar has no escort equilibrium abaft the ship (its thrust outweighs the
+    // hull's lift): the report says so and its maxima are null, beside a speed that has them.
+    let dir = scratch("escort-report-none");
+    let tug = asset("vessels/tugs/rastar_3200w.toml");
+    let out = dir.join("r");
+    let o = run(&["escort", "report", "--tug", tug.to_str().unwrap(), "--speeds", "3,10", "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o));
+    let said = text(&o);
+    assert!(!said.contains("NaN") && !said.contains("inf"), "{said}");
+    assert!(said.contains("3 kn: no equilibrium"), "{said}");
+    let r = json(&out.join("report.json"));
+    assert_eq!(r["speeds"][0]["capability_points"], 0);
+    assert!(r["speeds"][0]["max_steering"].is_null() && r["speeds"][0]["max_braking_usable"].is_null());
+    assert!(r["speeds"][1]["max_steering"]["force_t"].as_f64().is_some_and(|x| x > 0.0));
+    let html = std::fs::read_to_string(out.join("report.html")).expect("report.html");
+    assert!(!html.contains("NaN"), "no NaN on the page");
+    // Only speeds without any equilibrium: an error, the files still written.
+    let o = run(&["escort", "report", "--tug", tug.to_str().unwrap(), "--speeds", "3", "--out", out.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o));
+    assert!(text(&o).contains("no equilibrium found"), "{}", text(&o));
+    let _ = std::fs::remove_dir_all(&dir);
+}
