@@ -3,6 +3,7 @@
 //! linear stability and by time-domain marching), the escort polar over azimuth and rpm, and the
 //! tug's escort controller for the full-DOF manoeuvre.
 
+pub mod capability;
 pub mod controller;
 pub mod equilibrium;
 pub mod marching;
