@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use anyhow::{Result, bail};
 use clap::{Parser, Subcommand};
 
-use crate::{assets, bench, escort_cli, escort_report, headless, records, towline_cli, trainer, trial};
+use crate::{assets, bench, escort_cli, escort_report, headless, loads_cli, records, towline_cli, trainer, trial};
 
 /// Real-time escort-tug handling trainer and fast-time escort simulator.
 #[derive(Parser, Debug)]
@@ -66,6 +66,11 @@ enum Command {
     Towline {
         #[command(subcommand)]
         tool: TowlineTool,
+    },
+    /// Environmental loads on a vessel.
+    Loads {
+        #[command(subcommand)]
+        load: LoadKind,
     },
     /// Escort analyses.
     Escort {
@@ -218,6 +223,25 @@ enum ExerciseAction {
         /// when the database cannot be).
         #[arg(long, value_name = "PATH", default_value = records::DEFAULT_DB)]
         db: PathBuf,
+    },
+}
+
+#[derive(Subcommand, Debug)]
+enum LoadKind {
+    /// Wind loads for a relative wind: X_N, Y_N, N_Nm, K_Nm and the coefficients.
+    Wind {
+        /// Vessel file (with a [windage] table).
+        #[arg(long)]
+        vessel: PathBuf,
+        /// Relative wind speed [kn].
+        #[arg(long, allow_negative_numbers = true)]
+        speed_kn: f64,
+        /// Angle the relative wind comes from, off the bow [deg] (0 head wind, 90 from starboard).
+        #[arg(long, allow_negative_numbers = true)]
+        angle_deg: f64,
+        /// JSON output.
+        #[arg(long)]
+        json: bool,
     },
 }
 
@@ -475,6 +499,10 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
                 speeds_kn: speeds.unwrap_or_else(|| vec![8.0, 10.0]),
                 out,
             })
+        }
+        Some(Command::Loads { load: LoadKind::Wind { vessel, speed_kn, angle_deg, json } }) => {
+            loads_cli::wind(&vessel, speed_kn, angle_deg, json)?;
+            Ok(ExitCode::SUCCESS)
         }
         Some(Command::Bench { json }) => {
             let dir = assets::assets_dir().ok_or_else(|| anyhow::anyhow!("cannot find the assets folder (set TUGSIM_ASSETS)"))?;

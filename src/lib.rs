@@ -17,6 +17,7 @@ pub mod escort_report;
 pub mod exercise;
 pub mod files;
 pub mod headless;
+pub mod loads_cli;
 pub mod output;
 pub mod plot;
 pub mod provenance;

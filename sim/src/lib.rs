@@ -32,4 +32,5 @@ pub mod trials;
 pub mod tug;
 pub mod units;
 pub mod vessel;
+pub mod wind;
 pub mod world;

@@ -331,6 +331,17 @@ pub fn read_vessel_file(path: &Path) -> Result<VesselModel, Problems> {
     read_vessel_and_contact(path).map(|(m, _)| m)
 }
 
+/// Reads a vessel file (checking all of it) and its optional `[windage]`.
+pub fn read_vessel_windage(path: &Path) -> Result<(VesselModel, Option<crate::wind::Windage>), Problems> {
+    let (model, _) = read_vessel_and_contact(path)?;
+    let doc = Document::read(path)?;
+    let tree = doc.parse()?;
+    let diag = Diagnostics::new();
+    let root = Table::root(&doc, &diag, &tree);
+    let windage = crate::wind::read_windage(&root);
+    Ok((model, windage))
+}
+
 /// The contact defaults of a vessel model: length, beam, freeboard and draught.
 fn contact_defaults(model: &VesselModel) -> crate::contact::HullDefaults {
     match model {
@@ -373,6 +384,8 @@ pub fn read_vessel_and_contact(path: &Path) -> Result<(VesselModel, crate::conta
         }
     };
     let contact = model.as_ref().and_then(|m| crate::contact::read_contact(&root, contact_defaults(m)));
+    // Checked here with the rest of the file; read for use by `read_vessel_windage`.
+    let _ = crate::wind::read_windage(&root);
     root.finish_if_read(model.is_some() && contact.is_some());
     let (model, contact) = diag.finish((model, contact))?;
     match (model, contact) {
