@@ -135,24 +135,22 @@ pub fn read_windage(root: &Table<'_>) -> Option<Windage> {
     let l = w.number("length_overall_m", Check::Range(0.1, 2000.0));
     let s_l = w.number("lateral_centroid_x_m", Check::Range(-1000.0, 1000.0));
     let s_h = w.number("lateral_centroid_height_m", Check::Range(0.0, 200.0));
-    if let (Some(s_l), Some(l)) = (s_l, l)
-        && s_l.abs() > 0.5 * l
-    {
+    let beyond_ends = matches!((s_l, l), (Some(s_l), Some(l)) if s_l.abs() > 0.5 * l);
+    if let (true, Some(s_l), Some(l)) = (beyond_ends, s_l, l) {
         w.report("lateral_centroid_x_m", format!("{s_l} m from midships is beyond the vessel's ends (length overall {l} m)"));
     }
-    let ok = (|| {
-        Some(Windage {
-            kind: kind?,
-            frontal_area_m2: a_f?,
-            lateral_area_m2: a_l?,
-            length_overall_m: l?,
-            lateral_centroid_x_m: s_l?,
-            lateral_centroid_height_m: s_h?,
-        })
-    })();
-    let valid = ok.filter(|x| x.lateral_centroid_x_m.abs() <= 0.5 * x.length_overall_m);
     w.finish();
-    valid
+    if beyond_ends {
+        return None;
+    }
+    Some(Windage {
+        kind: kind?,
+        frontal_area_m2: a_f?,
+        lateral_area_m2: a_l?,
+        length_overall_m: l?,
+        lateral_centroid_x_m: s_l?,
+        lateral_centroid_height_m: s_h?,
+    })
 }
 
 #[cfg(test)]

@@ -21,6 +21,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Result, bail};
 use serde_json::{Value, json};
+use tugsim_sim::escort::capability::is_usable;
 use tugsim_sim::escort::point::EscortPoint;
 use tugsim_sim::escort::polar::{PolarSummary, direct_polar, summarize};
 use tugsim_sim::escort::{EscortRig, rig_from_files};
@@ -80,7 +81,7 @@ impl Limits {
     /// A usable point: in the capability, inside the operating limits and dynamically stable
     /// (an unstable equilibrium cannot be held without active control).
     pub fn usable(&self, p: &EscortPoint) -> bool {
-        p.in_capability() && p.dynamically_stable && self.exceeded(p).is_empty()
+        is_usable(p, self.heel_deg, self.swl_t)
     }
 }
 

@@ -283,19 +283,24 @@ fn standby(dir: &Path, duration_s: f64) -> std::path::PathBuf {
     crate::support::write_scenario(dir, "standby.toml", &text)
 }
 
+/// Starts a headless run of `scenario` into `out` streaming to a viewer at `port`.
+fn run_with_viewer(scenario: &Path, out: &Path, port: u16) -> std::process::Child {
+    crate::support::bin()
+        .args(["run", scenario.to_str().expect("path"), "--headless", "--rerun", "--out", out.to_str().expect("path")])
+        .env("TUGSIM_RERUN_ADDR", format!("127.0.0.1:{port}"))
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("run tugsim")
+}
+
 #[test]
 fn a_viewer_that_never_reads_neither_stops_nor_hangs_the_run() {
     let port = silent_peer();
     let d = scratch("telemetry-silent");
     let scenario = standby(&d, 3600.0);
     let out = d.join("run");
-    let child = crate::support::bin()
-        .args(["run", scenario.to_str().expect("path"), "--headless", "--rerun", "--out", out.to_str().expect("path")])
-        .env("TUGSIM_RERUN_ADDR", format!("127.0.0.1:{port}"))
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .expect("run tugsim");
+    let child = run_with_viewer(&scenario, &out, port);
     let o = wait_or_kill(child, Duration::from_secs(300));
     let text = crate::support::text(&o);
     assert!(o.status.success(), "{text}");
@@ -312,13 +317,7 @@ fn an_interrupt_with_a_viewer_that_never_reads_stops_the_run_cleanly() {
     let d = scratch("telemetry-silent-int");
     let scenario = standby(&d, 86_400.0);
     let out = d.join("run");
-    let child = crate::support::bin()
-        .args(["run", scenario.to_str().expect("path"), "--headless", "--rerun", "--out", out.to_str().expect("path")])
-        .env("TUGSIM_RERUN_ADDR", format!("127.0.0.1:{port}"))
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .expect("run tugsim");
+    let child = run_with_viewer(&scenario, &out, port);
     let pid = child.id().to_string();
     let csv = out.join("timeseries.csv");
     let started = Instant::now();

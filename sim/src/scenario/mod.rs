@@ -333,13 +333,7 @@ pub fn read_vessel_file(path: &Path) -> Result<VesselModel, Problems> {
 
 /// Reads a vessel file (checking all of it) and its optional `[windage]`.
 pub fn read_vessel_windage(path: &Path) -> Result<(VesselModel, Option<crate::wind::Windage>), Problems> {
-    let (model, _) = read_vessel_and_contact(path)?;
-    let doc = Document::read(path)?;
-    let tree = doc.parse()?;
-    let diag = Diagnostics::new();
-    let root = Table::root(&doc, &diag, &tree);
-    let windage = crate::wind::read_windage(&root);
-    Ok((model, windage))
+    read_vessel_parts(path).map(|(m, _, w)| (m, w))
 }
 
 /// The contact defaults of a vessel model: length, beam, freeboard and draught.
@@ -370,6 +364,11 @@ fn contact_defaults(model: &VesselModel) -> crate::contact::HullDefaults {
 
 /// Reads a vessel file with its `[contact]` hull (outline, band, fenders).
 pub fn read_vessel_and_contact(path: &Path) -> Result<(VesselModel, crate::contact::ContactHull), Problems> {
+    read_vessel_parts(path).map(|(m, c, _)| (m, c))
+}
+
+/// Reads every part of a vessel file: the model, its `[contact]` hull and its `[windage]`.
+fn read_vessel_parts(path: &Path) -> Result<(VesselModel, crate::contact::ContactHull, Option<crate::wind::Windage>), Problems> {
     let doc = Document::read(path)?;
     let tree = doc.parse()?;
     let diag = Diagnostics::new();
@@ -384,12 +383,11 @@ pub fn read_vessel_and_contact(path: &Path) -> Result<(VesselModel, crate::conta
         }
     };
     let contact = model.as_ref().and_then(|m| crate::contact::read_contact(&root, contact_defaults(m)));
-    // Checked here with the rest of the file; read for use by `read_vessel_windage`.
-    let _ = crate::wind::read_windage(&root);
+    let windage = crate::wind::read_windage(&root);
     root.finish_if_read(model.is_some() && contact.is_some());
     let (model, contact) = diag.finish((model, contact))?;
     match (model, contact) {
-        (Some(m), Some(c)) => Ok((m, c)),
+        (Some(m), Some(c)) => Ok((m, c, windage)),
         _ => Err(Problems::single(doc.label(), "", "the vessel file could not be read")),
     }
 }
