@@ -32,5 +32,6 @@ pub mod trials;
 pub mod tug;
 pub mod units;
 pub mod vessel;
+pub mod waves;
 pub mod wind;
 pub mod world;
