@@ -147,6 +147,23 @@ pub enum Command {
         /// On or off.
         enabled: bool,
     },
+    /// A pilot's order to a tug (carried out by its model-based escort controller; for a tug
+    /// the trainee drives, shown on the console).
+    TugOrder {
+        /// The tug.
+        vessel: String,
+        /// `standby`, `steer`, `indirect`, `brake`, `direct`, `arrest` or `stop`.
+        mode: String,
+        /// `port` or `starboard`: the quarter the tug works on.
+        #[serde(default = "default_side")]
+        side: String,
+        /// Ordered force [t]; `None`: the most the tug can give.
+        #[serde(default)]
+        force_t: Option<f64>,
+        /// The order as the pilot says it (`None`: said from the other fields).
+        #[serde(default)]
+        text: Option<String>,
+    },
     /// Triggers a fault.
     Fail {
         /// The fault.
@@ -160,6 +177,10 @@ pub enum Command {
 }
 
 /// Range check of one command value: finite and within [lo, hi].
+fn default_side() -> String {
+    "port".into()
+}
+
 fn in_range(what: &str, v: f64, lo: f64, hi: f64) -> Result<(), String> {
     if v.is_finite() && (lo..=hi).contains(&v) { Ok(()) } else { Err(format!("{what} must be a number in [{lo}, {hi}], got {v}")) }
 }
@@ -212,6 +233,15 @@ impl Command {
             }
             Command::SetAutopilot { heading_deg: Some(h), .. } => in_range("autopilot heading [deg]", *h, -360.0, 360.0),
             Command::SetAutopilot { heading_deg: None, .. } => Ok(()),
+            Command::TugOrder { mode, side, force_t, .. } => {
+                if crate::escort::order::OrderMode::parse(mode).is_none() {
+                    return Err(format!("order mode \"{mode}\" is not one of {}", crate::escort::order::OrderMode::NAMES.join(", ")));
+                }
+                if side != "port" && side != "starboard" {
+                    return Err(format!("order side \"{side}\" is not port or starboard"));
+                }
+                force_t.map_or(Ok(()), |f| in_range("ordered force [t]", f, 0.0, 1000.0))
+            }
             Command::SetEscortController { .. } | Command::Fail { .. } | Command::Restore { .. } => Ok(()),
         }
     }
@@ -237,6 +267,10 @@ impl Command {
             Command::SetEscortController { vessel, enabled } => {
                 format!("{vessel}: escort controller {}", if *enabled { "on" } else { "off" })
             }
+            Command::TugOrder { vessel, .. } => match self.tug_order() {
+                Some(o) => format!("{vessel}: order \"{}\"", o.text),
+                None => format!("{vessel}: an order that is not valid"),
+            },
             Command::SetAutopilot { vessel, heading_deg: Some(h) } => {
                 format!("{vessel}: autopilot on, heading {:03.0}°", h.rem_euclid(360.0))
             }
@@ -244,6 +278,26 @@ impl Command {
             Command::Fail { fault } => format!("FAULT {}", fault.describe()),
             Command::Restore { fault } => format!("RESTORED {}", fault.describe()),
         }
+    }
+}
+
+impl Command {
+    /// The pilot's order a `TugOrder` command carries (`None` for any other command, or when
+    /// its mode or side is not valid).
+    pub fn tug_order(&self) -> Option<crate::escort::order::TugOrder> {
+        use crate::escort::capability::Side;
+        use crate::escort::order::{OrderMode, TugOrder};
+        let Command::TugOrder { mode, side, force_t, text, .. } = self else { return None };
+        let side = match side.as_str() {
+            "port" => Side::Port,
+            "starboard" => Side::Starboard,
+            _ => return None,
+        };
+        let mut o = TugOrder::new(OrderMode::parse(mode)?, side, *force_t);
+        if let Some(t) = text.as_ref().filter(|t| !t.trim().is_empty()) {
+            o.text = t.clone();
+        }
+        Some(o)
     }
 }
 

@@ -363,6 +363,22 @@ impl<'a> Table<'a> {
         self.get(key).and_then(|v| self.expect_number(key, v, check))
     }
 
+    /// An optional number that may also be the word `"max"` (`Ok(None)`: absent or `"max"`, as much as
+    /// there is); anything else is reported.
+    pub fn opt_number_or_max(&self, key: &str, check: Check) -> Option<Option<f64>> {
+        match self.get(key) {
+            None => Some(None),
+            Some(v) => match v.get_ref() {
+                DeValue::String(s) if s.as_ref() == "max" => Some(None),
+                DeValue::String(s) => {
+                    self.problem_at(v.span(), self.field(key), format!("expected a number or \"max\", got \"{}\"", s.escape_debug()));
+                    None
+                }
+                _ => self.expect_number(key, v, check).map(Some),
+            },
+        }
+    }
+
     /// A number with a default when absent.
     pub fn number_or(&self, key: &str, default: f64, check: Check) -> f64 {
         match self.get(key) {

@@ -47,7 +47,7 @@ pub struct ControllerSlot {
     /// The line between them.
     pub line: usize,
     /// The controller.
-    pub controller: crate::escort::controller::EscortController,
+    pub controller: crate::escort::driver::EscortDriver,
 }
 
 /// Something that happened during a step and deserves a line in the event log.
@@ -429,7 +429,7 @@ impl World {
                 }
             }
         }
-        for c in self.controllers.iter_mut().filter(|c| c.controller.enabled) {
+        for c in self.controllers.iter_mut().filter(|c| c.controller.enabled()) {
             let ship = &self.state[self.offsets[c.ship]..self.offsets[c.ship + 1]];
             let tug = &self.state[self.offsets[c.tug]..self.offsets[c.tug + 1]];
             let line = &self.line_states[c.line];
@@ -437,7 +437,9 @@ impl World {
                 VesselModel::Tug(t) => (t.particulars.heel_limit_rad, self.towlines[c.line].props.design_force_n),
                 VesselModel::Tanker(_) => continue,
             };
-            let ship_ned = crate::kinematics::world_from_body(ship[3], ship[4], ship[5]) * glam::DVec3::new(ship[6], ship[7], ship[8]);
+            let ship_axes = crate::kinematics::world_from_body(ship[3], ship[4], ship[5]);
+            let ship_ned = ship_axes * glam::DVec3::new(ship[6], ship[7], ship[8]);
+            let on_ship = ship_axes.transpose() * line.force_a_ned;
             let inputs = crate::escort::controller::EscortInputs {
                 ship_speed_m_s: ship_ned.x.hypot(ship_ned.y),
                 ship_heading_rad: ship[5],
@@ -449,8 +451,14 @@ impl World {
                 tension_n: line.max_tension_n(),
                 design_force_n: design,
                 heel_limit_rad: heel_limit,
+                ship_position_ne_m: (ship[0], ship[1]),
+                steering_n: on_ship.y,
+                braking_n: -on_ship.x,
             };
             let out = c.controller.update(&inputs, self.dt_s);
+            for message in c.controller.take_events() {
+                self.events.push(WorldEvent { time_s: self.time_s, message: format!("{}: {message}", self.vessels[c.tug].name) });
+            }
             if let (Some(req), Some(w)) = (out.winch, self.towlines[c.line].winch.as_mut()) {
                 use crate::escort::controller::WinchRequest;
                 w.command(match req {
@@ -635,14 +643,29 @@ impl World {
                 let slot = self.controllers.iter_mut().find(|c| c.tug == i).ok_or_else(|| {
                     CommandError::BadValue(format!("{vessel} has no escort controller (add an [[escort_controller]] to the scenario)"))
                 })?;
-                if *enabled && !slot.controller.enabled {
-                    // Take over from the current lever positions.
-                    if let crate::vessel::VesselModel::Tug(t) = &self.vessels[i].model {
-                        let lever = t.controls.first().map_or(0.0, |c| c.throttle);
-                        slot.controller.take_over(lever);
+                // Take over from the current lever and azimuth.
+                let (lever, azimuth) = match &self.vessels[i].model {
+                    crate::vessel::VesselModel::Tug(t) => t.controls.first().map_or((0.0, 0.0), |c| (c.throttle, c.azimuth_cmd_rad)),
+                    crate::vessel::VesselModel::Tanker(_) => (0.0, 0.0),
+                };
+                slot.controller.set_enabled(*enabled, lever, azimuth);
+                return Ok(());
+            }
+            Command::TugOrder { vessel, .. } => {
+                let order = command.tug_order().ok_or_else(|| CommandError::BadValue(command.describe()))?;
+                let i = self.vessel_index(vessel).ok_or_else(|| CommandError::UnknownTarget { what: "vessel", name: vessel.clone() })?;
+                let lever_azimuth = match &self.vessels[i].model {
+                    crate::vessel::VesselModel::Tug(t) => t.controls.first().map_or((0.0, 0.0), |c| (c.throttle, c.azimuth_cmd_rad)),
+                    crate::vessel::VesselModel::Tanker(_) => {
+                        return Err(CommandError::BadValue(format!("{vessel} is not a tug: it takes no tug orders")));
                     }
-                }
-                slot.controller.enabled = *enabled;
+                };
+                let slot = self.controllers.iter_mut().find(|c| c.tug == i).ok_or_else(|| {
+                    CommandError::BadValue(format!("{vessel} has no escort controller to carry out \"{}\" (add an [[escort_controller]] with controller = \"model_based\")", order.text))
+                })?;
+                slot.controller.order(order).map_err(|e| CommandError::BadValue(format!("{vessel}: {e}")))?;
+                // An order puts the AI tug to work.
+                slot.controller.set_enabled(true, lever_azimuth.0, lever_azimuth.1);
                 return Ok(());
             }
             Command::Fail { fault } | Command::Restore { fault } => match fault {

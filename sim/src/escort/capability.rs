@@ -133,6 +133,10 @@ pub struct CapabilityTable {
     pub heel_limit_deg: f64,
     /// The tension a usable point may have [t].
     pub tension_limit_t: f64,
+    /// The line's safe working load [t].
+    pub swl_t: f64,
+    /// The ship's length between perpendiculars [m].
+    pub ship_lpp_m: f64,
 }
 
 /// A usable point of a polar: in the capability, dynamically stable, inside the limits.
@@ -159,7 +163,22 @@ impl CapabilityTable {
                 points.iter().filter(|p| is_usable(p, heel_limit_deg, tension_limit_t)).map(SetPoint::of).collect()
             })
             .collect();
-        Self { speeds_kn: speeds, usable, heel_limit_deg, tension_limit_t }
+        Self { speeds_kn: speeds, usable, heel_limit_deg, tension_limit_t, swl_t: n_to_tonnes(rig.line.swl_n), ship_lpp_m: rig.ship_lpp_m }
+    }
+
+    /// One table of the speeds of `parts` (tables of the same rig and margins computed
+    /// separately, e.g. in parallel); a speed in several parts is kept once.
+    pub fn merge(parts: Vec<CapabilityTable>) -> Self {
+        let mut rows: Vec<(f64, Vec<SetPoint>)> = Vec::new();
+        let (mut heel_limit_deg, mut tension_limit_t, mut swl_t, mut ship_lpp_m) = (0.0, 0.0, 0.0, 0.0);
+        for p in parts {
+            (heel_limit_deg, tension_limit_t, swl_t, ship_lpp_m) = (p.heel_limit_deg, p.tension_limit_t, p.swl_t, p.ship_lpp_m);
+            rows.extend(p.speeds_kn.into_iter().zip(p.usable));
+        }
+        rows.sort_by(|a, b| a.0.total_cmp(&b.0));
+        rows.dedup_by(|a, b| a.0 == b.0);
+        let (speeds_kn, usable) = rows.into_iter().unzip();
+        Self { speeds_kn, usable, heel_limit_deg, tension_limit_t, swl_t, ship_lpp_m }
     }
 
     /// The grid speeds [kn], ascending.
@@ -220,6 +239,55 @@ impl CapabilityTable {
             }
         };
         Some(Choice { point, at_edge, grid_speed_kn })
+    }
+
+    /// The usable set-point nearest (in the force plane) to `braking_t`, `steering_t` at
+    /// `speed_kn` on `side`: the neighbouring equilibrium a controller moves to when it walks
+    /// its demand from one force to another.
+    pub fn nearest(&self, speed_kn: f64, side: Side, braking_t: f64, steering_t: f64) -> Option<SetPoint> {
+        let (_, points) = self.usable_at(speed_kn, side)?;
+        let d = |p: &SetPoint| (p.braking_t - braking_t).hypot(p.steering_t - steering_t);
+        points.into_iter().min_by(|a, b| d(a).total_cmp(&d(b)))
+    }
+
+    /// As [`Self::nearest`], among the points whose azimuth is within `max_step_deg` of
+    /// `azimuth_deg` (the next step of a walk changes the units' azimuth by at most that much);
+    /// with none so close, the point of the nearest azimuth.
+    pub fn nearest_step(
+        &self,
+        speed_kn: f64,
+        side: Side,
+        braking_t: f64,
+        steering_t: f64,
+        azimuth_deg: f64,
+        max_step_deg: f64,
+    ) -> Option<SetPoint> {
+        let (_, points) = self.usable_at(speed_kn, side)?;
+        let turn = |p: &SetPoint| crate::units::wrap_to_pi((p.azimuth_deg - azimuth_deg).to_radians()).abs().to_degrees();
+        let d = |p: &SetPoint| (p.braking_t - braking_t).hypot(p.steering_t - steering_t);
+        let near = points.iter().filter(|p| turn(p) <= max_step_deg).min_by(|a, b| d(a).total_cmp(&d(b)));
+        near.copied().or_else(|| points.iter().copied().min_by(|a, b| turn(a).total_cmp(&turn(b))))
+    }
+
+    /// The most braking the tug can give at `speed_kn` on `side` with a steering force within
+    /// `band_t` of `steering_t` (the ship kept on her heading while she is stopped); when no
+    /// usable point steers that way, the point whose steering is closest.
+    pub fn brake_steering(&self, speed_kn: f64, side: Side, steering_t: f64, band_t: f64) -> Option<SetPoint> {
+        let (_, points) = self.usable_at(speed_kn, side)?;
+        let off = |p: &SetPoint| (p.steering_t - steering_t).abs();
+        let within = points.iter().filter(|p| off(p) <= band_t).max_by(|a, b| a.braking_t.total_cmp(&b.braking_t));
+        within.copied().or_else(|| points.iter().copied().min_by(|a, b| off(a).total_cmp(&off(b))))
+    }
+
+    /// The slope ∂ψ_eq/∂δ of the equilibrium heading against azimuth at `point` (both in the
+    /// table at `speed_kn` on `side`), from its neighbour at the same rpm and the nearest
+    /// azimuth [rad/rad]; `None` when the point has no usable neighbour.
+    pub fn heading_slope(&self, speed_kn: f64, side: Side, point: &SetPoint) -> Option<f64> {
+        let (_, points) = self.usable_at(speed_kn, side)?;
+        let gap = |p: &SetPoint| (p.azimuth_deg - point.azimuth_deg).abs();
+        let n =
+            points.iter().filter(|p| p.propeller_rpm == point.propeller_rpm && gap(p) > 1e-9).min_by(|a, b| gap(a).total_cmp(&gap(b)))?;
+        Some((n.heading_rel_deg - point.heading_rel_deg) / (n.azimuth_deg - point.azimuth_deg))
     }
 
     /// A path of usable set-points from `from` to `to` at `speed_kn` on `side`: the usable points

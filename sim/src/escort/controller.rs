@@ -136,6 +136,12 @@ pub struct EscortInputs {
     pub design_force_n: f64,
     /// The tug's escort heel limit [rad].
     pub heel_limit_rad: f64,
+    /// Ship position north, east [m].
+    pub ship_position_ne_m: (f64, f64),
+    /// The line's force on the ship across her, to starboard (the steering force) [N].
+    pub steering_n: f64,
+    /// The line's force on the ship along her, aft (the braking force) [N].
+    pub braking_n: f64,
 }
 
 /// What the winch should do, on a change of mode.
@@ -357,6 +363,9 @@ mod tests {
             tension_n: 1.0e5,
             design_force_n: 1.6e6,
             heel_limit_rad: 15f64.to_radians(),
+            ship_position_ne_m: (0.0, 0.0),
+            steering_n: 0.0,
+            braking_n: 1.0e5,
         }
     }
 

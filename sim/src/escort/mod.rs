@@ -5,8 +5,11 @@
 
 pub mod capability;
 pub mod controller;
+pub mod driver;
 pub mod equilibrium;
 pub mod marching;
+pub mod model_based;
+pub mod order;
 pub mod point;
 pub mod polar;
 pub mod rig;
@@ -43,43 +46,55 @@ pub fn rig_from_files(ship: &Path, tug: &Path, line: &Path, speed_kn: f64, line_
         VesselModel::Tanker(_) => return Err(RigError::Setup(format!("{} is not a tug", tug.display()))),
     };
     let props = read_towline_file(line)?;
-    let stp = ship
-        .towing_points
-        .iter()
-        .find(|(n, _)| n == "stern")
-        .map(|(_, p)| *p)
-        .ok_or_else(|| RigError::Setup("the ship has no `stern` towing point".into()))?;
-    let ttp = tug
-        .towing_points
-        .iter()
-        .find(|(n, _)| n == "bow")
-        .map(|(_, p)| *p)
-        .ok_or_else(|| RigError::Setup("the tug has no `bow` towing point".into()))?;
+    let stp = towing_point(&ship.towing_points, "stern", "the ship")?;
+    let ttp = towing_point(&tug.towing_points, "bow", "the tug")?;
+    let length = line_length_m.unwrap_or(props.default_length_m);
+    let weight = props.weight_air_n_m;
+    let mut rig = rig_from_parts(ship, tug, stp, ttp, props, length, weight)?;
     let speed = crate::units::kn_to_m_s(speed_kn);
-    let free_speed = crate::trials::speed_trial(&tug).map_err(|e| RigError::Setup(e.to_string()))?.speed_m_s;
+    let free_speed = crate::trials::speed_trial(&rig.tug).map_err(|e| RigError::Setup(e.to_string()))?.speed_m_s;
     if !(speed_kn.is_finite() && speed_kn > 0.0) || speed > 0.95 * free_speed {
         return Err(RigError::Setup(format!(
             "escort speed {speed_kn} kn is outside the tug's means: it must be above 0 and below 95 % of the tug's free-running speed ({:.1} kn)",
             crate::units::m_s_to_kn(free_speed)
         )));
     }
-    let length = line_length_m.unwrap_or(props.default_length_m);
-    let min_chord = (stp.z - ttp.z).abs();
-    if !(length.is_finite() && length > min_chord + 1.0) {
+    rig.speed_m_s = speed;
+    Ok(rig)
+}
+
+fn towing_point(points: &[(String, glam::DVec3)], name: &str, whose: &str) -> Result<glam::DVec3, RigError> {
+    points.iter().find(|(n, _)| n == name).map(|(_, p)| *p).ok_or_else(|| RigError::Setup(format!("{whose} has no `{name}` towing point")))
+}
+
+/// Builds the mimic rig from the models: the line of `length_m` and weight `weight_n_m` from
+/// the ship's towing point `ship_point` to the tug's `tug_point` (body frames); the speed is
+/// left at 0 for the caller to set.
+pub fn rig_from_parts(
+    ship: crate::tanker::Tanker,
+    tug: crate::tug::Tug,
+    ship_point: glam::DVec3,
+    tug_point: glam::DVec3,
+    props: crate::towline::properties::LineProperties,
+    length_m: f64,
+    weight_n_m: f64,
+) -> Result<EscortRig, RigError> {
+    let min_chord = (ship_point.z - tug_point.z).abs();
+    if !(length_m.is_finite() && length_m > min_chord + 1.0) {
         return Err(RigError::Setup(format!(
-            "a line of {length} m is shorter than the height between the towing points ({min_chord:.1} m) plus a metre"
+            "a line of {length_m} m is shorter than the height between the towing points ({min_chord:.1} m) plus a metre"
         )));
     }
     let ship_lpp_m = ship.particulars.lpp_m;
     let bp = crate::trials::bollard_pull(&tug).map_err(|e| RigError::Setup(e.to_string()))?.pull_n;
     Ok(EscortRig {
         ship,
-        ship_towing_point: stp,
-        tug_towing_point: ttp,
-        speed_m_s: speed,
-        line_weight_n_m: props.weight_air_n_m,
+        ship_towing_point: ship_point,
+        tug_towing_point: tug_point,
+        speed_m_s: 0.0,
+        line_weight_n_m: weight_n_m,
         line: props,
-        line_length_m: length,
+        line_length_m: length_m,
         bollard_pull_n: bp,
         ship_lpp_m,
         tug,

@@ -34,6 +34,14 @@ pub enum BuildError {
         /// What went wrong.
         reason: String,
     },
+    /// An escort controller could not be set up.
+    #[error("escort controller of {tug}: {reason}")]
+    Controller {
+        /// The tug.
+        tug: String,
+        /// What went wrong.
+        reason: String,
+    },
 }
 
 /// Shortest unstretched length the winch can leave out [m] ([A]).
@@ -229,8 +237,7 @@ impl Scenario {
             else {
                 continue;
             };
-            let mut controller = crate::escort::controller::EscortController::new(c.params.clone());
-            controller.enabled = c.enabled;
+            let controller = super::escort_driver::build_driver(c, &self.vessels[ship], &self.vessels[tug], &self.towlines[line])?;
             world.add_controller(crate::world::ControllerSlot { tug, ship, line, controller });
         }
         for e in &self.events {

@@ -19,6 +19,7 @@ pub fn read_command(t: &Table<'_>) -> Option<Command> {
         "set_clutch",
         "winch",
         "set_escort_controller",
+        "tug_order",
         "set_autopilot",
         "fail",
         "restore",
@@ -34,6 +35,14 @@ pub fn read_command(t: &Table<'_>) -> Option<Command> {
         "set_throttle" => Command::SetThrottle { vessel: vessel(t)?, unit: unit(t)?, frac: t.number("frac", Check::Range(0.0, 1.0))? },
         "set_clutch" => Command::SetClutch { vessel: vessel(t)?, unit: unit(t)?, engaged: t.bool_or("engaged", true) },
         "set_escort_controller" => Command::SetEscortController { vessel: vessel(t)?, enabled: t.bool_or("enabled", true) },
+        "tug_order" => {
+            let mode = t.choice("mode", &crate::escort::order::OrderMode::NAMES, None)?.to_string();
+            let side = t.choice("side", &["port", "starboard"], Some("port"))?.to_string();
+            // `force_t = "max"` (or absent): as much as the tug can give.
+            let force_t = t.opt_number_or_max("force_t", Check::Range(0.0, 1000.0))?;
+            let text = t.opt_string("text").map(str::to_string);
+            Command::TugOrder { vessel: vessel(t)?, mode, side, force_t, text }
+        }
         // `heading_deg` absent: the autopilot off.
         "set_autopilot" => {
             Command::SetAutopilot { vessel: vessel(t)?, heading_deg: t.opt_number("heading_deg", Check::Range(-360.0, 360.0)) }
@@ -83,6 +92,7 @@ pub(super) fn check_target(t: &Table<'_>, c: &Command, vessels: &[VesselSpec], l
         | Command::SetThrottle { vessel, .. }
         | Command::SetClutch { vessel, .. }
         | Command::SetEscortController { vessel, .. }
+        | Command::TugOrder { vessel, .. }
         | Command::SetAutopilot { vessel, .. } => vessel,
         Command::Fail { fault } | Command::Restore { fault } => match fault {
             Fault::TankerPropulsion { vessel, .. } | Fault::TankerSteering { vessel } | Fault::TugEngine { vessel, .. } => vessel,
@@ -114,7 +124,7 @@ fn check_applicable(t: &Table<'_>, c: &Command, target: &VesselSpec) {
         Command::Fail { fault: Fault::TugEngine { unit, .. } } | Command::Restore { fault: Fault::TugEngine { unit, .. } } => Some(*unit),
         _ => None,
     };
-    let for_tug = unit.is_some() || matches!(c, Command::SetEscortController { .. });
+    let for_tug = unit.is_some() || matches!(c, Command::SetEscortController { .. } | Command::TugOrder { .. });
     let name = &target.vessel.name;
     match &target.vessel.model {
         VesselModel::Tanker(_) if for_tug => {

@@ -33,6 +33,7 @@
 mod build;
 mod commands;
 pub mod controller;
+mod escort_driver;
 pub mod towline;
 
 pub use build::BuildError;

@@ -1,0 +1,100 @@
+//! Turning an `[[escort_controller]]` into the controller a tug carries: the baseline one as
+//! it is, the model-based one with the escort capability of the scenario's own ship, tug and
+//! line (the direct polar on the controller's speed grid, `escort::capability`).
+//!
+//! The capability is computed when the world is built, one thread per grid speed (the speeds
+//! are independent; the result does not depend on the threads), and kept for the process:
+//! a rewind, a retake or a second build of the same scenario reuses it.
+
+use std::sync::{Arc, Mutex, OnceLock};
+
+use super::controller::{ControllerKind, ControllerSpec};
+use super::towline::{EndSpec, TowlineSpec};
+use super::{BuildError, VesselSpec};
+use crate::escort::capability::{CapabilityTable, Margins};
+use crate::escort::driver::EscortDriver;
+use crate::escort::model_based::{LeverMap, ModelBasedController, ModelBasedParams};
+use crate::escort::polar::PolarSpec;
+use crate::vessel::VesselModel;
+
+/// The capability tables computed in this process, by the description of what they were
+/// computed from.
+type TableCache = Mutex<Vec<(String, Arc<CapabilityTable>)>>;
+
+fn cache() -> &'static TableCache {
+    static CACHE: OnceLock<TableCache> = OnceLock::new();
+    CACHE.get_or_init(|| Mutex::new(Vec::new()))
+}
+
+/// The controller for `c`, between `ship` and `tug` on `line`.
+pub fn build_driver(c: &ControllerSpec, ship: &VesselSpec, tug: &VesselSpec, line: &TowlineSpec) -> Result<EscortDriver, BuildError> {
+    let params = match &c.kind {
+        ControllerKind::Baseline(p) => {
+            let mut b = crate::escort::controller::EscortController::new(p.clone());
+            b.enabled = c.enabled;
+            return Ok(EscortDriver::Baseline(b));
+        }
+        ControllerKind::ModelBased(p) => p,
+    };
+    let fail = |reason: String| BuildError::Controller { tug: c.tug.clone(), reason };
+    let (VesselModel::Tanker(s), VesselModel::Tug(t)) = (&ship.vessel.model, &tug.vessel.model) else {
+        return Err(fail(format!(
+            "the model-based escort controller needs a ship and a tug ({} and {})",
+            ship.vessel.name, tug.vessel.name
+        )));
+    };
+    let point = |end: &EndSpec| match end {
+        EndSpec::Vessel { point_in_body, .. } => Some(*point_in_body),
+        EndSpec::Fixed { .. } => None,
+    };
+    let (Some(ship_point), Some(tug_point)) = (point(&line.from), point(&line.to)) else {
+        return Err(fail(format!("towline {} must run from the ship to the tug", line.name)));
+    };
+    let rig = crate::escort::rig_from_parts(
+        (**s).clone(),
+        (**t).clone(),
+        ship_point,
+        tug_point,
+        line.props.clone(),
+        line.length_m,
+        line.props.weight(line.weight),
+    )
+    .map_err(|e| fail(e.to_string()))?;
+    let table = capability(&rig, params);
+    let unit = &t.units[0];
+    let levers = LeverMap { idle_rad_s: unit.engine.idle_rad_s, rated_rad_s: unit.engine.rated_rad_s, gear_ratio: unit.shaft.gear_ratio };
+    let mut m = ModelBasedController::new(params.clone(), table, levers);
+    m.enabled = c.enabled;
+    Ok(EscortDriver::ModelBased(Box::new(m)))
+}
+
+/// The sweep the controller's capability uses: as `tugsim escort polar` (azimuth 0–180° by 5°,
+/// eight rpm levels from idle to rated).
+pub fn controller_spec(rig: &crate::escort::EscortRig) -> PolarSpec {
+    let (lo, hi) = (rig.idle_propeller_rpm(), rig.max_propeller_rpm());
+    PolarSpec {
+        azimuths_deg: (0..=36).map(|i| f64::from(i) * 5.0).collect(),
+        propeller_rpms: (0..8).map(|i| lo + (hi - lo) * f64::from(i) / 7.0).collect(),
+    }
+}
+
+/// The capability for `rig` on the controller's grid (from the cache when computed before).
+fn capability(rig: &crate::escort::EscortRig, p: &ModelBasedParams) -> Arc<CapabilityTable> {
+    let spec = controller_spec(rig);
+    let margins = Margins { heel_fraction: p.gains.heel_margin, tension_fraction: p.gains.tension_margin };
+    let key = format!("{rig:?}|{spec:?}|{:?}|{margins:?}", p.speeds_kn);
+    let found = cache().lock().ok().and_then(|c| c.iter().find(|(k, _)| *k == key).map(|(_, t)| t.clone()));
+    if let Some(t) = found {
+        return t;
+    }
+    let spec = &spec;
+    let parts: Vec<CapabilityTable> = std::thread::scope(|s| {
+        let jobs: Vec<_> = p.speeds_kn.iter().map(|&v| s.spawn(move || CapabilityTable::compute(rig, spec, &[v], margins))).collect();
+        jobs.into_iter().filter_map(|j| j.join().ok()).collect()
+    });
+    let table = Arc::new(CapabilityTable::merge(parts));
+    if let Ok(mut c) = cache().lock() {
+        c.push((key, table.clone()));
+    }
+    table
+}
