@@ -5,11 +5,11 @@
 //!
 //! **Choice.** Every `choose_interval_s` the order becomes a target force in the plane (braking,
 //! steering) from the table at the present speed (the highest grid speed at or below it):
-//! - `steer F` / `brake F`: the set-point [`CapabilityTable::choose`] picks for the *effective*
-//!   demand `F_e`, which an integral loop on the measured line force moves so that the force on
-//!   the ship settles at the order (`Ḟ_e = k_F·(F − F_meas)`, `F_meas` low-passed over
-//!   `force_filter_s`; the table answers for a lower speed than the ship's, so it under-states
-//!   what a set-point gives);
+//! - `steer F` / `brake F`: the set-point [`CapabilityTable::choose`] picks for `F`, its rpm
+//!   trimmed by an integral loop on the measured line force so that the force on the ship
+//!   settles at the order (`ṅ_trim = k_F·(F − F_meas)`, at most `max_rpm_trim`, `F_meas`
+//!   low-passed over `force_filter_s`): the table's points are 5° and an rpm level apart, and
+//!   it answers for a lower speed than the ship's;
 //! - `arrest` (and `brake max`): the most braking whose steering is within `steering_band_t` of
 //!   the steering the ship needs to hold her heading (and, with `k_track` > 0, her track):
 //!   `S* = K_h·(e + T_d·r)` [t], `e = ψ − ψ_ref` in degrees, `ψ_ref = ψ₀ − clamp(k_track·y/L,
@@ -101,8 +101,10 @@ pub struct ModelBasedGains {
     pub k_heading_table: f64,
     /// Lever per radian of heading feedback (scaled by sin δ) [1/rad].
     pub k_lever_yaw: f64,
-    /// Force loop gain k_F [1/s].
-    pub k_force_1_s: f64,
+    /// Force loop gain k_F [rpm/(t·s)].
+    pub k_force_rpm_t_s: f64,
+    /// Largest rpm trim of the force loop [rpm].
+    pub max_rpm_trim: f64,
     /// Low-pass of the measured force [s].
     pub force_filter_s: f64,
     /// Line guard, fraction of the SWL.
@@ -151,7 +153,8 @@ impl Default for ModelBasedGains {
             k_heading: 2.0,
             k_heading_table: 0.5,
             k_lever_yaw: 1.0,
-            k_force_1_s: 0.05,
+            k_force_rpm_t_s: 0.1,
+            max_rpm_trim: 30.0,
             force_filter_s: 10.0,
             tension_guard_fraction: 0.92,
             heel_guard_fraction: 0.92,
@@ -224,7 +227,7 @@ pub struct ModelBasedController {
     /// Target and walking demand in the force plane (braking, steering) [t].
     target: (f64, f64),
     demand: (f64, f64),
-    effective_force_t: Option<f64>,
+    rpm_trim: f64,
     set_point: Option<SetPoint>,
     slope: f64,
     azimuth_ff_deg: f64,
@@ -254,7 +257,7 @@ impl ModelBasedController {
             since_choice_s: f64::INFINITY,
             target: (0.0, 0.0),
             demand: (0.0, 0.0),
-            effective_force_t: None,
+            rpm_trim: 0.0,
             set_point: None,
             slope: -1.0,
             azimuth_ff_deg: 0.0,
@@ -294,7 +297,7 @@ impl ModelBasedController {
         if self.enabled {
             self.events.push(format!("order: {}", order.text));
         }
-        self.effective_force_t = order.force_t;
+        self.rpm_trim = 0.0;
         self.order = order;
         self.since_choice_s = f64::INFINITY;
         self.at_edge = false;
@@ -343,7 +346,7 @@ impl ModelBasedController {
                 let (sd, cd) = self.azimuth_ff_deg.to_radians().sin_cos();
                 let yaw = wrap_to_pi(psi_rel - sp.heading_rel_deg.to_radians()) * p.k_heading_table + p.k_rate_s * rate_rel;
                 let az = self.azimuth_ff_deg.to_radians() + self.trim_rad + cd * yaw;
-                (az.to_degrees(), self.levers.lever(self.rpm_ff) + p.k_lever_yaw * sd * yaw)
+                (az.to_degrees(), self.levers.lever(self.rpm_ff + self.rpm_trim) + p.k_lever_yaw * sd * yaw)
             }
             Phase::Direct | Phase::TurnAft => {
                 let bearing = wrap_to_pi(i.line_azimuth_rad - i.ship_heading_rad);
@@ -442,16 +445,16 @@ impl ModelBasedController {
             OrderMode::Steer | OrderMode::Indirect | OrderMode::Brake => {
                 let ordered = if self.order.mode == OrderMode::Indirect { None } else { self.order.force_t };
                 let measured = if self.order.mode == OrderMode::Brake { self.measured.0 } else { self.measured.1.abs() };
-                if let (Some(f), Some(fe)) = (ordered, self.effective_force_t.as_mut()) {
+                if let Some(f) = ordered {
                     // Integrate only once the demand has arrived at the target (no wind-up on the way).
                     let arrived = (self.demand.0 - self.target.0).hypot(self.demand.1 - self.target.1) < 1.0;
                     if arrived && !self.at_edge {
-                        *fe = (*fe + p.k_force_1_s * (f - measured) * dt).clamp(0.5 * f, 1.5 * f);
+                        self.rpm_trim = (self.rpm_trim + p.k_force_rpm_t_s * (f - measured) * dt).clamp(-p.max_rpm_trim, p.max_rpm_trim);
                     }
                 }
                 let demand = match self.order.mode {
-                    OrderMode::Brake => Demand::Brake(self.effective_force_t),
-                    _ => Demand::Steer(if ordered.is_some() { self.effective_force_t } else { None }),
+                    OrderMode::Brake => Demand::Brake(ordered),
+                    _ => Demand::Steer(ordered),
                 };
                 self.table.choose(speed_kn, side, demand).map(|c| {
                     let beyond = c.at_edge && ordered.is_some_and(|f| f > self.force_of(&c.point));

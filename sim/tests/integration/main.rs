@@ -7,6 +7,7 @@ mod body;
 mod common;
 mod contact;
 mod escort;
+mod escort_control;
 mod gz;
 mod tanker;
 mod towline;
