@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use anyhow::{Result, bail};
 use clap::{Parser, Subcommand};
 
-use crate::{assets, bench, escort_cli, escort_report, headless, loads_cli, records, towline_cli, trainer, trial};
+use crate::{assets, bench, escort_cli, escort_report, headless, loads_cli, records, towline_cli, trainer, trial, waves_cli};
 
 /// Real-time escort-tug handling trainer and fast-time escort simulator.
 #[derive(Parser, Debug)]
@@ -72,6 +72,9 @@ enum Command {
         #[command(subcommand)]
         load: LoadKind,
     },
+    /// Realises a sea from its spectrum: the realised Hs and Tp of the elevation at the origin,
+    /// and the target and realised spectra in a PNG.
+    Waves(waves_cli::WavesArgs),
     /// Escort analyses.
     Escort {
         #[command(subcommand)]
@@ -502,6 +505,10 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
         }
         Some(Command::Loads { load: LoadKind::Wind { vessel, speed_kn, angle_deg, json } }) => {
             loads_cli::wind(&vessel, speed_kn, angle_deg, json)?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Some(Command::Waves(args)) => {
+            waves_cli::waves(&args)?;
             Ok(ExitCode::SUCCESS)
         }
         Some(Command::Bench { json }) => {

@@ -31,3 +31,4 @@ pub mod telemetry_viewer;
 pub mod towline_cli;
 pub mod trainer;
 pub mod trial;
+pub mod waves_cli;

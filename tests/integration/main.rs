@@ -7,6 +7,7 @@ mod cli_core;
 mod cli_escort;
 mod cli_gz;
 mod cli_tug_towline;
+mod cli_waves;
 mod cli_wind;
 mod corpus;
 mod debrief;

@@ -20,7 +20,7 @@ pub mod spectrum;
 pub mod spreading;
 
 pub use field::{DEFAULT_COMPONENTS, ENERGY_FRACTION, MAX_COMPONENTS, WaveComponent, WaveConditions, WaveField, WaveSample};
-pub use spectrum::{Spectrum, SpectrumKind, deep_water_wave_number, encounter_frequency};
+pub use spectrum::{Spectrum, SpectrumKind, deep_water_wave_number, encounter_frequency, fitted_peak_period};
 pub use spreading::Spreading;
 
 /// A wave parameter out of its range.

@@ -23,7 +23,8 @@
 //!   rounding of ITTC's constants).
 //!
 //! Moments are integrated numerically (composite Simpson in ln ω, [`Spectrum::moment`]); the
-//! frequency range that holds a given fraction of m0 is [`Spectrum::energy_range`].
+//! frequency range that holds a given fraction of m0 is [`Spectrum::energy_range`]; the peak
+//! period of a measured spectrum, by fitting the family's shape, is [`fitted_peak_period`].
 
 use std::f64::consts::PI;
 
@@ -287,6 +288,55 @@ impl Spectrum {
     }
 }
 
+/// The peak period Tp [s] of the member of a spectral family (`kind`, with its `gamma`) that
+/// best fits a spectrum estimate, given as points (ω [rad/s], S [m²·s/rad]): least squares on
+/// ln S over the points above 5 % of the estimate's largest value, Hs (an additive constant of
+/// ln S) and ω_p free, γ held. `None` with fewer than three usable points.
+///
+/// A measured spectrum of a flat-topped sea (Pierson–Moskowitz) drops by only 3 % within ±5 %
+/// of its peak, so its highest bin wanders with the ripple of the estimate; the fit uses the
+/// whole peak region and its flanks [A].
+pub fn fitted_peak_period(kind: SpectrumKind, gamma: f64, estimate: &[(f64, f64)]) -> Option<f64> {
+    let (w_max, s_max) = estimate.iter().copied().filter(|&(w, s)| w > 0.0 && s.is_finite()).max_by(|a, b| a.1.total_cmp(&b.1))?;
+    if s_max <= 0.0 {
+        return None;
+    }
+    let points: Vec<(f64, f64)> = estimate.iter().filter(|&&(w, s)| w > 0.0 && s > 0.05 * s_max).map(|&(w, s)| (w, s.ln())).collect();
+    if points.len() < 3 {
+        return None;
+    }
+    let ln_gamma = if kind == SpectrumKind::Jonswap { gamma.ln() } else { 0.0 };
+    // The residual sum of squares with the best constant, for a peak frequency wp.
+    let misfit = |wp: f64| {
+        let (mut n, mut sum, mut sum2) = (0.0, 0.0, 0.0);
+        for &(w, ln_s) in &points {
+            let sigma = if w <= wp { SIGMA_BELOW_PEAK } else { SIGMA_ABOVE_PEAK };
+            let r = (w - wp) / (sigma * wp);
+            let shape = -5.0 * w.ln() - 1.25 * (wp / w).powi(4) + ln_gamma * (-0.5 * r * r).exp();
+            let d = ln_s - shape;
+            n += 1.0;
+            sum += d;
+            sum2 += d * d;
+        }
+        sum2 - sum * sum / n
+    };
+    // A scan over 0.6 … 1.6 of the highest point's frequency, then golden-section refinement.
+    let steps = 2000;
+    let at = |j: usize| w_max * (0.6 + j as f64 / steps as f64);
+    let best = (0..=steps).min_by(|&a, &b| misfit(at(a)).total_cmp(&misfit(at(b))))?;
+    let (mut a, mut b) = (at(best.saturating_sub(1)), at((best + 1).min(steps)));
+    let phi = 0.5 * (5f64.sqrt() - 1.0);
+    for _ in 0..80 {
+        let (c, d) = (b - phi * (b - a), a + phi * (b - a));
+        if misfit(c) < misfit(d) {
+            b = d;
+        } else {
+            a = c;
+        }
+    }
+    Some(2.0 * PI / (0.5 * (a + b)))
+}
+
 /// DNV-RP-C205 (2010) §3.5.5.5's peak enhancement factor for a sea state: 5 for
 /// Tp/√Hs ≤ 3.6, exp(5.75 − 1.15·Tp/√Hs) up to 5, 1 beyond (Hs in m, Tp in s). JONSWAP is
 /// "a reasonable model" for 3.6 < Tp/√Hs < 5.
@@ -421,6 +471,22 @@ mod tests {
         let (lo, hi) = p.energy_range(0.995);
         let cdf = |w: f64| (-1.25 * (p.peak_omega() / w).powi(4)).exp();
         assert!(((cdf(hi) - cdf(lo)) - p.moment_between(0, lo, hi) / p.moment(0)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_fitted_peak_period_recovers_the_family_s_peak() {
+        for s in spectra() {
+            let exact: Vec<(f64, f64)> = (1..400).map(|i| 0.01 * f64::from(i)).map(|w| (w, 3.7 * s.density(w))).collect();
+            let tp = fitted_peak_period(s.kind(), s.gamma(), &exact).unwrap();
+            assert!((tp / (2.0 * PI / s.peak_omega()) - 1.0).abs() < 1e-6, "{s:?}: {tp}");
+            // A ±15 % ripple on every point moves it by less than 1 %.
+            let rippled: Vec<(f64, f64)> =
+                exact.iter().enumerate().map(|(i, &(w, d))| (w, d * (1.0 + 0.15 * (f64::from(i as u32) * 2.399).sin()))).collect();
+            let tp = fitted_peak_period(s.kind(), s.gamma(), &rippled).unwrap();
+            assert!((tp / (2.0 * PI / s.peak_omega()) - 1.0).abs() < 0.01, "{s:?}: {tp}");
+        }
+        assert_eq!(fitted_peak_period(SpectrumKind::Jonswap, 3.3, &[(1.0, 1.0), (2.0, 0.0)]), None);
+        assert_eq!(fitted_peak_period(SpectrumKind::Jonswap, 3.3, &[]), None);
     }
 
     #[test]
