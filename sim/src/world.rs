@@ -454,6 +454,7 @@ impl World {
                 ship_position_ne_m: (ship[0], ship[1]),
                 steering_n: on_ship.y,
                 braking_n: -on_ship.x,
+                line_chord_over_length: line.span_m.hypot(line.height_m) / self.towlines[c.line].length_m().max(1e-9),
             };
             let out = c.controller.update(&inputs, self.dt_s);
             for message in c.controller.take_events() {

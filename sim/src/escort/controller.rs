@@ -142,6 +142,8 @@ pub struct EscortInputs {
     pub steering_n: f64,
     /// The line's force on the ship along her, aft (the braking force) [N].
     pub braking_n: f64,
+    /// Chord between the towing points over the line's unstretched length.
+    pub line_chord_over_length: f64,
 }
 
 /// What the winch should do, on a change of mode.
@@ -366,6 +368,7 @@ mod tests {
             ship_position_ne_m: (0.0, 0.0),
             steering_n: 0.0,
             braking_n: 1.0e5,
+            line_chord_over_length: 0.99,
         }
     }
 

@@ -37,8 +37,11 @@
 //! `δ = 180° − (K_ψ·(ψ_rel − ψ*) + K_r·r_rel)`; the lever is the direct lever, eased off below
 //! `ease_off_speed_kn` so that the tug does not pull the stopped ship astern.
 //!
-//! **Stand-by**: units ahead, heading with the ship's, the lever trimmed (integral) so that the
-//! line just carries `standby_tension_t`. **Stop**: units ahead at idle.
+//! **Stand-by**: units ahead, the bow turned towards the ship's wake by half the line's angle off
+//! astern (at most 25°, so that a tug out on the quarter comes back astern instead of being
+//! swept into the ship's side as she turns), the lever trimmed (integral) so that the line just
+//! sits at `standby_chord_fraction` of the line's length (a PI law on the chord: a slack line
+//! says only that the tug is too close, not by how much). **Stop**: units ahead at idle.
 //!
 //! All gains and thresholds are project choices [A], tuned on `escort_propulsion_failure_10kn`
 //! and the order tests; they live in the scenario file. Limits: between grid speeds the table
@@ -131,8 +134,12 @@ pub struct ModelBasedGains {
     pub approach_braking_t: f64,
     /// Below this speed the direct pull eases off (to nothing at a third of it) [kn].
     pub ease_off_speed_kn: f64,
-    /// Line tension held in stand-by [t].
-    pub standby_tension_t: f64,
+    /// Chord between the towing points held in stand-by, fraction of the line's length.
+    pub standby_chord_fraction: f64,
+    /// Bow towards the wake per unit of the line's angle off astern, in stand-by.
+    pub standby_wake_gain: f64,
+    /// Least lever in stand-by (the tug keeps steerage).
+    pub standby_min_lever: f64,
     /// Lever rise rate [1/s] (lowered twice as fast).
     pub lever_rate_1_s: f64,
 }
@@ -168,7 +175,9 @@ impl Default for ModelBasedGains {
             turn_aft_rate_deg_s: 10.0,
             approach_braking_t: 20.0,
             ease_off_speed_kn: 1.5,
-            standby_tension_t: 3.0,
+            standby_chord_fraction: 0.97,
+            standby_min_lever: 0.15,
+            standby_wake_gain: 0.5,
             lever_rate_1_s: 0.05,
         }
     }
@@ -365,12 +374,19 @@ impl ModelBasedController {
                 (az.to_degrees(), if turning { 0.0 } else { p.direct_lever * ease })
             }
             Phase::Standby => {
-                // Tension above the set-point: the tug is being towed, more power; below: less.
-                let err = (n_to_tonnes(i.tension_n) - p.standby_tension_t) / 10.0;
-                self.standby_lever = (self.standby_lever + 0.02 * err * dt).clamp(0.0, 1.0);
+                // Further out than the set chord: the tug is dropping back, more power; closer: less
+                // (PI: 2 of lever per unit of chord error, integral 0.2 /s), never below the
+                // lever that keeps steerage [A].
+                let err = i.line_chord_over_length - p.standby_chord_fraction;
+                self.standby_lever = (self.standby_lever + 0.2 * err * dt).clamp(p.standby_min_lever, 1.0);
+                let lever = (self.standby_lever + 2.0 * err).clamp(p.standby_min_lever, 1.0);
                 self.azimuth_ff_deg = slew(self.azimuth_ff_deg, 0.0, p.azimuth_rate_deg_s * dt);
-                let az = self.azimuth_ff_deg.to_radians() + p.k_heading * psi_rel + p.k_rate_s * rate_rel;
-                (az.to_degrees(), self.standby_lever)
+                // Back to the position astern: the bow turned towards the ship's wake, by a fraction of the
+                // line's angle off astern (at most 25°) [A].
+                let off = wrap_to_pi(i.line_azimuth_rad - i.ship_heading_rad - std::f64::consts::PI);
+                let towards_wake = (p.standby_wake_gain * off).clamp(-25f64.to_radians(), 25f64.to_radians());
+                let az = self.azimuth_ff_deg.to_radians() + p.k_heading * (psi_rel - towards_wake) + p.k_rate_s * rate_rel;
+                (az.to_degrees(), lever)
             }
             Phase::Stop => {
                 self.azimuth_ff_deg = slew(self.azimuth_ff_deg, 0.0, p.azimuth_rate_deg_s * dt);

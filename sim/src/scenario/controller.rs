@@ -112,7 +112,9 @@ fn read_model_based(t: &Table<'_>, side: Side) -> Option<ModelBasedParams> {
         turn_aft_rate_deg_s: n("turn_aft_rate_deg_s", d.turn_aft_rate_deg_s, Check::Range(0.01, 60.0)),
         approach_braking_t: n("approach_braking_t", d.approach_braking_t, Check::Range(0.0, 1000.0)),
         ease_off_speed_kn: n("ease_off_speed_kn", d.ease_off_speed_kn, Check::Range(0.0, 10.0)),
-        standby_tension_t: n("standby_tension_t", d.standby_tension_t, Check::Range(0.0, 1000.0)),
+        standby_chord_fraction: n("standby_chord_fraction", d.standby_chord_fraction, Check::Range(0.5, 1.0)),
+        standby_min_lever: n("standby_min_lever", d.standby_min_lever, Check::Range(0.0, 1.0)),
+        standby_wake_gain: n("standby_wake_gain", d.standby_wake_gain, Check::Range(0.0, 2.0)),
         lever_rate_1_s: n("lever_rate_1_s", d.lever_rate_1_s, Check::Range(0.001, 10.0)),
     };
     Some(ModelBasedParams { order: TugOrder::new(mode, side, force_t), speeds_kn, gains })

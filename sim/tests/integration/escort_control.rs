@@ -139,3 +139,38 @@ fn pilot_orders_settle_at_the_ordered_force_and_an_order_beyond_the_capability_a
     let x = run.world.vessel_state(1);
     assert!(x[3].abs().to_degrees() <= HEEL_LIMIT_DEG, "heel at the edge");
 }
+
+/// Two tugs aft, one on each quarter, each with its own line, winch and AI controller: ordered
+/// to steer 40 t to their own sides, both lines are loaded and the forces cancel — the set-up is
+/// its own mirror, so the tugs' states mirror each other (to millimetres and thousandths of a
+/// degree: the ship alone, rudder midships, is not bit-symmetric either) and the ship holds her
+/// heading; when the starboard tug stops, the port tug's steering alone turns her to starboard.
+#[test]
+fn two_tugs_load_both_lines_mirror_each_other_and_the_ship_answers_to_both() {
+    let (mut position_gap, mut angle_gap): (f64, f64) = (0.0, 0.0);
+    let mut heading_both: f64 = 0.0;
+    let mut loaded = (f64::INFINITY, f64::INFINITY);
+    let (run, _) = run_scenario("escort_two_tugs_10kn.toml", |r| {
+        let t = r.world.time_s();
+        if (150.0..400.0).contains(&t) {
+            let (p, s) = (r.world.vessel_state(1), r.world.vessel_state(2));
+            // Mirror: x unchanged, y, heel and heading change sign.
+            position_gap = position_gap.max((p[0] - s[0]).abs()).max((p[1] + s[1]).abs());
+            angle_gap = angle_gap.max((p[3] + s[3]).abs()).max((p[5] + s[5]).abs());
+            heading_both = heading_both.max(r.world.vessel_state(0)[5].abs());
+            let lines = r.world.line_states();
+            loaded = (loaded.0.min(lines[0].max_tension_n()), loaded.1.min(lines[1].max_tension_n()));
+        }
+    });
+    assert!(loaded.0 > 20.0 * TONNE_FORCE && loaded.1 > 20.0 * TONNE_FORCE, "both lines loaded: {loaded:?} N");
+    assert!(
+        position_gap < 0.01 && angle_gap.to_degrees() < 0.01,
+        "the tugs mirror each other to {position_gap:.4} m, {:.4}°",
+        angle_gap.to_degrees()
+    );
+    assert!(heading_both.to_degrees() < 0.01, "the ship's heading moved {:e}° with both tugs steering", heading_both.to_degrees());
+    // The starboard tug stopped at 400 s: by 700 s the port tug alone has turned the ship.
+    let psi = run.world.vessel_state(0)[5].to_degrees();
+    assert!(psi > 10.0, "heading {psi:.1}° at the end");
+    assert!(!flag(&run, "line_broken") && no_contact(&run));
+}
