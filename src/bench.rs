@@ -263,12 +263,18 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
         marching_polar(&rig, &spec, Some(&direct), MarchOptions::default(), &mut |_, _| {}).map_err(|e| anyhow::anyhow!("{e}"))?;
     let marching_s = t0.elapsed().as_secs_f64();
     let deb = crate::debrief::bench::debrief_times(assets).context("debrief and assessment")?;
+    let ctl = crate::control_bench::control_times(assets).context("escort control")?;
     let value = json!({
         "assessment_30min_ms": deb.assess_s * 1e3,
         "debrief_open_s": deb.open_s,
         "debrief_seek_ms_max": deb.seek_max_s * 1e3,
         "debrief_seek_ms_p50": deb.seek_p50_s * 1e3,
         "realtime_factor": rtf,
+        "two_tugs_realtime_factor": ctl.two_tugs_realtime_factor,
+        "capability_build_s": ctl.capability_build_s,
+        "capability_choice_us": ctl.choice_s * 1e6,
+        "capability_lookup_fraction_of_step": ctl.lookup_fraction_of_step,
+        "model_based_failure_step_us": ctl.failure_step_s * 1e6,
         "realtime_factor_no_contact": rtf_no_contact,
         "contact_cost_apart": rtf_no_contact / rtf - 1.0,
         "pushing_realtime_factor": rtf_push,
@@ -347,6 +353,16 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
         println!(
             "escort polar 36 x 8 at 10 kn: direct {direct_s:.2} s, marching {marching_s:.1} s: direct solver {:.0}x faster",
             marching_s / direct_s
+        );
+        println!(
+            "two tugs on the quarters (KVLCC2 + 2 RAstar 3200-W, model-based controllers): {:.0}x real time; one tug's capability (6 speeds x 296 points) {:.2} s on one thread, off the physics thread",
+            ctl.two_tugs_realtime_factor, ctl.capability_build_s
+        );
+        println!(
+            "model-based controller: one choice {:.1} µs (once a second), {:.2} % of the {:.2} µs physics step on average",
+            ctl.choice_s * 1e6,
+            100.0 * ctl.lookup_fraction_of_step,
+            ctl.failure_step_s * 1e6
         );
         println!(
             "exercise attempt of {:.0} min: assessment from the folder {:.1} ms; debrief opened in {:.2} s, scrubbing to any moment {:.1} ms at most ({:.1} ms median, 200 moves)",

@@ -10,6 +10,7 @@ pub mod assets;
 pub mod bench;
 pub mod branch;
 pub mod cli;
+pub mod control_bench;
 pub mod debrief;
 pub mod escort_cli;
 pub mod escort_plots;

@@ -166,6 +166,11 @@ impl CapabilityTable {
         Self { speeds_kn: speeds, usable, heel_limit_deg, tension_limit_t, swl_t: n_to_tonnes(rig.line.swl_n), ship_lpp_m: rig.ship_lpp_m }
     }
 
+    /// A table with no speed (no usable set-point anywhere).
+    pub fn empty() -> Self {
+        Self::merge(Vec::new())
+    }
+
     /// One table of the speeds of `parts` (tables of the same rig and margins computed
     /// separately, e.g. in parallel); a speed in several parts is kept once.
     pub fn merge(parts: Vec<CapabilityTable>) -> Self {

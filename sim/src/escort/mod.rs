@@ -10,6 +10,7 @@ pub mod equilibrium;
 pub mod marching;
 pub mod model_based;
 pub mod order;
+pub mod pending;
 pub mod point;
 pub mod polar;
 pub mod rig;

@@ -228,7 +228,7 @@ pub struct ModelBasedController {
     pub params: ModelBasedParams,
     /// On or off.
     pub enabled: bool,
-    table: std::sync::Arc<CapabilityTable>,
+    table: std::sync::Arc<super::pending::PendingTable>,
     levers: LeverMap,
     order: TugOrder,
     phase: Phase,
@@ -254,7 +254,7 @@ pub struct ModelBasedController {
 
 impl ModelBasedController {
     /// A controller on `table`, off until enabled.
-    pub fn new(params: ModelBasedParams, table: std::sync::Arc<CapabilityTable>, levers: LeverMap) -> Self {
+    pub fn new(params: ModelBasedParams, table: std::sync::Arc<super::pending::PendingTable>, levers: LeverMap) -> Self {
         let order = params.order.clone();
         Self {
             params,
@@ -284,7 +284,7 @@ impl ModelBasedController {
 
     /// The capability table the controller works from.
     pub fn table(&self) -> &CapabilityTable {
-        &self.table
+        self.table.get()
     }
 
     /// Starts from the present lever and azimuth (no jump when the controller takes over), on
@@ -394,7 +394,7 @@ impl ModelBasedController {
             }
         };
         let mut lever = lever;
-        let t_ratio = n_to_tonnes(i.tension_n) / (p.tension_guard_fraction * self.table.swl_t);
+        let t_ratio = n_to_tonnes(i.tension_n) / (p.tension_guard_fraction * self.table.get().swl_t);
         if t_ratio > 1.0 {
             lever *= (2.0 - t_ratio).clamp(0.0, 1.0);
         }
@@ -416,7 +416,7 @@ impl ModelBasedController {
     fn choose(&mut self, i: &EscortInputs, speed_kn: f64, hold: (f64, f64, f64), dt: f64) {
         let p = self.params.gains;
         let side = self.order.side;
-        let lowest = self.table.speeds_kn().first().copied().unwrap_or(f64::INFINITY);
+        let lowest = self.table.get().speeds_kn().first().copied().unwrap_or(f64::INFINITY);
         let below = speed_kn < lowest;
         let phase = match self.order.mode {
             OrderMode::Stop => Phase::Stop,
@@ -472,7 +472,7 @@ impl ModelBasedController {
                     OrderMode::Brake => Demand::Brake(ordered),
                     _ => Demand::Steer(ordered),
                 };
-                self.table.choose(speed_kn, side, demand).map(|c| {
+                self.table.get().choose(speed_kn, side, demand).map(|c| {
                     let beyond = c.at_edge && ordered.is_some_and(|f| f > self.force_of(&c.point));
                     if beyond && !self.at_edge {
                         self.events.push(format!(
@@ -488,18 +488,18 @@ impl ModelBasedController {
             }
             OrderMode::Arrest if p.k_ship_heading_t_deg == 0.0 => {
                 // The ship's heading left free: the most braking, whatever its steering.
-                self.table.choose(speed_kn, side, Demand::Brake(None)).map(|c| c.point)
+                self.table.get().choose(speed_kn, side, Demand::Brake(None)).map(|c| c.point)
             }
             _ => {
                 // Arrest: the most braking with the steering that holds the ship's heading and track.
                 let (psi0, n0, e0) = hold;
                 let (dn, de) = (i.ship_position_ne_m.0 - n0, i.ship_position_ne_m.1 - e0);
                 let cross = -dn * psi0.sin() + de * psi0.cos();
-                let track = (p.k_track_deg * cross / self.table.ship_lpp_m.max(1.0)).clamp(-10.0, 10.0);
+                let track = (p.k_track_deg * cross / self.table.get().ship_lpp_m.max(1.0)).clamp(-10.0, 10.0);
                 let e = wrap_to_pi(i.ship_heading_rad - psi0).to_degrees() + track;
                 let want = (p.k_ship_heading_t_deg * (e + p.ship_heading_td_s * i.ship_yaw_rate_rad_s.to_degrees()))
                     .clamp(-p.max_hold_steering_t, p.max_hold_steering_t);
-                self.table.brake_steering(speed_kn, side, want, p.steering_band_t)
+                self.table.get().brake_steering(speed_kn, side, want, p.steering_band_t)
             }
         };
         let Some(target) = target else {
@@ -516,11 +516,11 @@ impl ModelBasedController {
         {
             Some(target)
         } else {
-            self.table.nearest_step(speed_kn, side, self.demand.0, self.demand.1, self.azimuth_ff_deg, p.walk_azimuth_step_deg)
+            self.table.get().nearest_step(speed_kn, side, self.demand.0, self.demand.1, self.azimuth_ff_deg, p.walk_azimuth_step_deg)
         };
         if let Some(sp) = at {
             let c = sp.azimuth_deg.to_radians().cos().signum();
-            let slope = self.table.heading_slope(speed_kn, side, &sp).unwrap_or(-c);
+            let slope = self.table.get().heading_slope(speed_kn, side, &sp).unwrap_or(-c);
             // A flat or wrong-signed slope would make the trim loop run away: keep its sign and
             // at least a third of the typical magnitude.
             self.slope = if slope * -c > 0.3 { slope } else { -c * 0.3_f64.max(slope.abs()) };

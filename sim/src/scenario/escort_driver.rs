@@ -2,9 +2,10 @@
 //! it is, the model-based one with the escort capability of the scenario's own ship, tug and
 //! line (the direct polar on the controller's speed grid, `escort::capability`).
 //!
-//! The capability is computed when the world is built, one thread per grid speed (the speeds
-//! are independent; the result does not depend on the threads), and kept for the process:
-//! a rewind, a retake or a second build of the same scenario reuses it.
+//! The capability is computed from when the world is built, off the building thread and one
+//! thread per grid speed (the speeds are independent; the result does not depend on the threads
+//! or on when it is ready: a controller that needs it first waits for it), and kept for the
+//! process: a rewind, a retake or a second build of the same scenario reuses it.
 
 use std::sync::{Arc, Mutex, OnceLock};
 
@@ -14,12 +15,13 @@ use super::{BuildError, VesselSpec};
 use crate::escort::capability::{CapabilityTable, Margins};
 use crate::escort::driver::EscortDriver;
 use crate::escort::model_based::{LeverMap, ModelBasedController, ModelBasedParams};
+use crate::escort::pending::PendingTable;
 use crate::escort::polar::PolarSpec;
 use crate::vessel::VesselModel;
 
 /// The capability tables computed in this process, by the description of what they were
 /// computed from.
-type TableCache = Mutex<Vec<(String, Arc<CapabilityTable>)>>;
+type TableCache = Mutex<Vec<(String, Arc<PendingTable>)>>;
 
 fn cache() -> &'static TableCache {
     static CACHE: OnceLock<TableCache> = OnceLock::new();
@@ -78,23 +80,27 @@ pub fn controller_spec(rig: &crate::escort::EscortRig) -> PolarSpec {
     }
 }
 
-/// The capability for `rig` on the controller's grid (from the cache when computed before).
-fn capability(rig: &crate::escort::EscortRig, p: &ModelBasedParams) -> Arc<CapabilityTable> {
+/// The capability for `rig` on the controller's grid, computed off this thread (one thread per
+/// grid speed), from the cache when computed before in this process.
+fn capability(rig: &crate::escort::EscortRig, p: &ModelBasedParams) -> Arc<PendingTable> {
     let spec = controller_spec(rig);
     let margins = Margins { heel_fraction: p.gains.heel_margin, tension_fraction: p.gains.tension_margin };
     let key = format!("{rig:?}|{spec:?}|{:?}|{margins:?}", p.speeds_kn);
-    let found = cache().lock().ok().and_then(|c| c.iter().find(|(k, _)| *k == key).map(|(_, t)| t.clone()));
-    if let Some(t) = found {
-        return t;
+    let Ok(mut cache) = cache().lock() else {
+        return PendingTable::ready(CapabilityTable::empty());
+    };
+    if let Some((_, t)) = cache.iter().find(|(k, _)| *k == key) {
+        return t.clone();
     }
-    let spec = &spec;
-    let parts: Vec<CapabilityTable> = std::thread::scope(|s| {
-        let jobs: Vec<_> = p.speeds_kn.iter().map(|&v| s.spawn(move || CapabilityTable::compute(rig, spec, &[v], margins))).collect();
-        jobs.into_iter().filter_map(|j| j.join().ok()).collect()
+    let (rig, speeds) = (rig.clone(), p.speeds_kn.clone());
+    let table = PendingTable::spawn(move || {
+        let (rig, spec) = (&rig, &spec);
+        let parts: Vec<CapabilityTable> = std::thread::scope(|s| {
+            let jobs: Vec<_> = speeds.iter().map(|&v| s.spawn(move || CapabilityTable::compute(rig, spec, &[v], margins))).collect();
+            jobs.into_iter().filter_map(|j| j.join().ok()).collect()
+        });
+        CapabilityTable::merge(parts)
     });
-    let table = Arc::new(CapabilityTable::merge(parts));
-    if let Ok(mut c) = cache().lock() {
-        c.push((key, table.clone()));
-    }
+    cache.push((key, table.clone()));
     table
 }
