@@ -163,6 +163,10 @@ pub enum Command {
         /// The order as the pilot says it (`None`: said from the other fields).
         #[serde(default)]
         text: Option<String>,
+        /// The tug's escort controller takes over to carry it out (an AI tug); `false` for the
+        /// tug a trainee drives: the order is shown with the controller's set-point as a hint.
+        #[serde(default = "yes")]
+        take_over: bool,
     },
     /// Triggers a fault.
     Fail {
@@ -177,6 +181,10 @@ pub enum Command {
 }
 
 /// Range check of one command value: finite and within [lo, hi].
+fn yes() -> bool {
+    true
+}
+
 fn default_side() -> String {
     "port".into()
 }

@@ -102,6 +102,8 @@ pub struct World {
     towlines: Vec<Towline>,
     line_states: Vec<LineState>,
     controllers: Vec<ControllerSlot>,
+    /// The pilot's last order to each vessel (tugs only).
+    orders: Vec<Option<crate::escort::order::TugOrder>>,
     ext: Vec<Vec6>,
     state: Vec<f64>,
     previous: Vec<f64>,
@@ -287,6 +289,7 @@ impl World {
             towlines,
             line_states,
             controllers: Vec::new(),
+            orders: vec![None; ext.len()],
             ext,
             state,
             previous,
@@ -410,6 +413,23 @@ impl World {
     /// Adds an escort controller (off until enabled by a command, unless `enabled`).
     pub fn add_controller(&mut self, slot: ControllerSlot) {
         self.controllers.push(slot);
+    }
+
+    /// The pilot's last order to vessel `i` (none given: `None`).
+    pub fn tug_order(&self, i: usize) -> Option<&crate::escort::order::TugOrder> {
+        self.orders.get(i).and_then(Option::as_ref)
+    }
+
+    /// The set-point the escort controller of tug `i` chooses for its order at the escorted
+    /// ship's present speed (the hint shown to a trainee given the order); `None` without a
+    /// model-based controller, an order with a force or outside the capability's speeds.
+    pub fn order_hint(&self, i: usize) -> Option<crate::escort::capability::SetPoint> {
+        let slot = self.controllers.iter().find(|c| c.tug == i)?;
+        let crate::escort::driver::EscortDriver::ModelBased(c) = &slot.controller else { return None };
+        let ship = self.vessel_state(slot.ship);
+        let axes = crate::kinematics::world_from_body(ship[3], ship[4], ship[5]);
+        let v = axes * glam::DVec3::new(ship[6], ship[7], ship[8]);
+        c.hint(crate::units::m_s_to_kn(v.x.hypot(v.y)))
     }
 
     /// The escort controllers.
@@ -661,12 +681,25 @@ impl World {
                         return Err(CommandError::BadValue(format!("{vessel} is not a tug: it takes no tug orders")));
                     }
                 };
-                let slot = self.controllers.iter_mut().find(|c| c.tug == i).ok_or_else(|| {
-                    CommandError::BadValue(format!("{vessel} has no escort controller to carry out \"{}\" (add an [[escort_controller]] with controller = \"model_based\")", order.text))
-                })?;
-                slot.controller.order(order).map_err(|e| CommandError::BadValue(format!("{vessel}: {e}")))?;
-                // An order puts the AI tug to work.
-                slot.controller.set_enabled(true, lever_azimuth.0, lever_azimuth.1);
+                self.orders[i] = Some(order.clone());
+                let take_over = matches!(command, Command::TugOrder { take_over: true, .. });
+                match self.controllers.iter_mut().find(|c| c.tug == i) {
+                    // An order puts the AI tug to work; the trainee's tug (take_over = false) is
+                    // only told, its controller kept for the hint.
+                    Some(slot) => {
+                        slot.controller.order(order).map_err(|e| CommandError::BadValue(format!("{vessel}: {e}")))?;
+                        if take_over {
+                            slot.controller.set_enabled(true, lever_azimuth.0, lever_azimuth.1);
+                        }
+                    }
+                    None if take_over => {
+                        return Err(CommandError::BadValue(format!(
+                            "{vessel} has no escort controller to carry out \"{}\" (add an [[escort_controller]] with controller = \"model_based\", or give the order with take_over = false for a tug a person drives)",
+                            order.text
+                        )));
+                    }
+                    None => {}
+                }
                 return Ok(());
             }
             Command::Fail { fault } | Command::Restore { fault } => match fault {

@@ -271,6 +271,10 @@ pub struct Snapshot {
     pub out_dir: std::path::PathBuf,
     /// The exercise's brief, live criteria and verdict (an exercise run).
     pub exercise: Option<tugsim_ui::ExerciseView>,
+    /// Every tug's name.
+    pub tugs: Vec<String>,
+    /// The pilot's orders in force: one per tug given one.
+    pub orders: Vec<tugsim_ui::view::OrderView>,
 }
 
 fn rpm(rad_s: f64) -> f64 {
@@ -344,6 +348,26 @@ impl Snapshot {
         }
         self.tanker = tanker;
         self.fill_line(world);
+        self.fill_orders(world);
+    }
+
+    /// Every tug, and the orders in force with the escort controller's hint for each.
+    fn fill_orders(&mut self, world: &World) {
+        self.tugs.clear();
+        self.orders.clear();
+        for (i, v) in world.vessels().iter().enumerate() {
+            if !matches!(v.model, VesselModel::Tug(_)) {
+                continue;
+            }
+            self.tugs.push(v.name.clone());
+            let Some(order) = world.tug_order(i) else { continue };
+            let ai = world.controllers().iter().any(|c| c.tug == i && c.controller.enabled());
+            let hint = world.order_hint(i).map(|p| {
+                let side = if p.heading_rel_deg < 0.0 { "port" } else { "starboard" };
+                format!("az {:.0}°, {:.0} rpm, bow {:.0}° to {side}", p.azimuth_deg, p.propeller_rpm, p.heading_rel_deg.abs())
+            });
+            self.orders.push(tugsim_ui::view::OrderView { tug: v.name.clone(), text: order.text.clone(), hint, ai });
+        }
     }
 
     fn fill_tug(&mut self, world: &World, i: usize, t: &Tug) {

@@ -291,6 +291,8 @@ pub fn console_view(s: &Snapshot, history: &History, pad: PadStatus, extra_event
         events,
         pending,
         exercise: s.exercise.clone(),
+        tugs: s.tugs.clone(),
+        orders: s.orders.clone(),
     };
     view.alerts = alerts(&view, s);
     view

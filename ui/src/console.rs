@@ -119,6 +119,11 @@ pub fn console_ui(ui: &mut Ui, view: &ConsoleView, state: &mut UiState) -> Conso
             card(ui, &pal, vec2(w, 68.0), |ui| {
                 instruments::lead_ui(ui, &view.lead, &pal);
             });
+            if !view.orders.is_empty() {
+                card(ui, &pal, vec2(w, instruments::order_height(view.orders.len())), |ui| {
+                    instruments::order_ui(ui, &view.orders, &view.tug_name, &pal);
+                });
+            }
             let rest = ui.available_height();
             let map_h = ((rest - 4.0) * 0.56).max(110.0);
             card(ui, &pal, vec2(w, map_h), |ui| {

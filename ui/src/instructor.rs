@@ -150,6 +150,8 @@ pub fn instructor_ui(ui: &mut Ui, view: &ConsoleView, state: &mut InstructorStat
     ui.add_space(6.0);
     bridge_ui(ui, view, state, pal, when, &mut out.commands);
     ui.add_space(6.0);
+    pilot_orders_ui(ui, view, state, pal, when, &mut out.commands);
+    ui.add_space(6.0);
     pending_ui(ui, view, pal, &mut out.cancels);
     ui.separator();
     event_log_ui(ui, view, state, pal);
@@ -206,6 +208,89 @@ fn bridge_ui(
         }
         if ui.button("Autopilot off").clicked() {
             commands.push((when, Command::SetAutopilot { vessel: vessel.clone(), heading_deg: None }));
+        }
+    });
+}
+
+/// The pilot's orders to the tugs (`tug_order`): tug, mode, side, force. An AI tug's escort
+/// controller carries the order out; the trainee's tug (the one the console drives) is only told,
+/// and its console shows the order with the controller's set-point as a hint.
+fn pilot_orders_ui(
+    ui: &mut Ui,
+    view: &ConsoleView,
+    state: &mut InstructorState,
+    pal: &Palette,
+    when: Option<f64>,
+    commands: &mut Vec<(Option<f64>, Command)>,
+) {
+    use tugsim_sim::escort::order::OrderMode;
+    if view.tugs.is_empty() {
+        return;
+    }
+    state.order_tug = state.order_tug.min(view.tugs.len() - 1);
+    state.order_mode = state.order_mode.min(OrderMode::NAMES.len() - 1);
+    // Folded by default: the event log below keeps its room.
+    egui::CollapsingHeader::new(RichText::new("PILOT'S ORDERS").small().color(pal.dim)).id_salt("pilot_orders").default_open(false).show(
+        ui,
+        |ui| {
+            pilot_order_rows(ui, view, state, when, commands);
+        },
+    );
+}
+
+/// The rows of the pilot's orders: tug and mode, then side, force and the button.
+fn pilot_order_rows(
+    ui: &mut Ui,
+    view: &ConsoleView,
+    state: &mut InstructorState,
+    when: Option<f64>,
+    commands: &mut Vec<(Option<f64>, Command)>,
+) {
+    use tugsim_sim::escort::order::OrderMode;
+    ui.horizontal(|ui| {
+        let label = ui.label("Tug");
+        let shown = |t: &str| if t == view.tug_name { format!("{t} (trainee)") } else { format!("{t} (AI)") };
+        egui::ComboBox::from_id_salt("order_tug")
+            .selected_text(shown(&view.tugs[state.order_tug]))
+            .show_ui(ui, |ui| {
+                for (k, t) in view.tugs.iter().enumerate() {
+                    ui.selectable_value(&mut state.order_tug, k, shown(t));
+                }
+            })
+            .response
+            .labelled_by(label.id);
+        let label = ui.label("Mode");
+        egui::ComboBox::from_id_salt("order_mode")
+            .selected_text(OrderMode::NAMES[state.order_mode])
+            .show_ui(ui, |ui| {
+                for (k, m) in OrderMode::NAMES.iter().enumerate() {
+                    ui.selectable_value(&mut state.order_mode, k, *m);
+                }
+            })
+            .response
+            .labelled_by(label.id);
+    });
+    ui.horizontal(|ui| {
+        ui.radio_value(&mut state.order_starboard, false, "Port");
+        ui.radio_value(&mut state.order_starboard, true, "Starboard");
+        ui.checkbox(&mut state.order_max, "Max");
+        let label = ui.label("Force");
+        ui.add_enabled(!state.order_max, egui::DragValue::new(&mut state.order_force_t).range(0.0..=300.0).speed(1.0).suffix(" t"))
+            .labelled_by(label.id);
+        if ui.button("Give order").clicked() {
+            let tug = view.tugs[state.order_tug].clone();
+            let take_over = tug != view.tug_name;
+            commands.push((
+                when,
+                Command::TugOrder {
+                    vessel: tug,
+                    mode: OrderMode::NAMES[state.order_mode].to_string(),
+                    side: if state.order_starboard { "starboard" } else { "port" }.to_string(),
+                    force_t: if state.order_max { None } else { Some(state.order_force_t) },
+                    text: None,
+                    take_over,
+                },
+            ));
         }
     });
 }

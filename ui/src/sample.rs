@@ -146,6 +146,8 @@ impl ConsoleView {
             ],
             pending: Vec::new(),
             exercise: None,
+            tugs: vec!["tug".to_string()],
+            orders: Vec::new(),
         };
         view.alerts = derive_alerts(&view);
         view

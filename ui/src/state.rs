@@ -57,6 +57,16 @@ pub struct InstructorState {
     pub helm_deg: f64,
     /// The ship's bridge: the autopilot heading to set [deg].
     pub autopilot_heading_deg: f64,
+    /// Pilot's orders: the tug addressed (index into the view's tugs).
+    pub order_tug: usize,
+    /// Pilot's orders: the mode (index into `OrderMode::NAMES`).
+    pub order_mode: usize,
+    /// Pilot's orders: the starboard quarter (else port).
+    pub order_starboard: bool,
+    /// Pilot's orders: the force [t].
+    pub order_force_t: f64,
+    /// Pilot's orders: as much as the tug can give.
+    pub order_max: bool,
 }
 
 impl Default for InstructorState {
@@ -68,6 +78,11 @@ impl Default for InstructorState {
             log_filter: LogFilter::All,
             helm_deg: 0.0,
             autopilot_heading_deg: 0.0,
+            order_tug: 0,
+            order_mode: 1,
+            order_starboard: false,
+            order_force_t: 40.0,
+            order_max: false,
         }
     }
 }

@@ -360,4 +360,21 @@ pub struct ConsoleView {
     pub pending: Vec<PendingView>,
     /// The exercise being run, if any (brief, live criteria, verdict).
     pub exercise: Option<crate::exercise::ExerciseView>,
+    /// Every tug of the run (the instructor addresses orders to them).
+    pub tugs: Vec<String>,
+    /// The pilot's orders in force, one per tug that has been given one.
+    pub orders: Vec<OrderView>,
+}
+
+/// A pilot's order to a tug as the console shows it.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct OrderView {
+    /// The tug.
+    pub tug: String,
+    /// The order as the pilot said it.
+    pub text: String,
+    /// The set-point the escort controller would choose for it, in words (a hint for the trainee).
+    pub hint: Option<String>,
+    /// An AI tug carries it out (its escort controller drives it).
+    pub ai: bool,
 }

@@ -322,6 +322,26 @@ impl ModelBasedController {
         self.set_point.as_ref()
     }
 
+    /// The set-point this controller would choose for its order at `speed_kn` (the order's force,
+    /// or its edge when beyond; the most braking for `arrest`): the hint for a trainee given the
+    /// order. `None` for stand-by, stop and direct braking, outside the table's speeds, or while
+    /// the table is still being computed.
+    pub fn hint(&self, speed_kn: f64) -> Option<SetPoint> {
+        // A display never waits for the table.
+        if !self.table.is_ready() {
+            return None;
+        }
+        let table = self.table.get();
+        let demand = match self.order.mode {
+            OrderMode::Steer => Demand::Steer(self.order.force_t),
+            OrderMode::Indirect => Demand::Steer(None),
+            OrderMode::Brake => Demand::Brake(self.order.force_t),
+            OrderMode::Arrest => Demand::Brake(None),
+            OrderMode::Standby | OrderMode::Direct | OrderMode::Stop => return None,
+        };
+        table.choose(speed_kn, self.order.side, demand).map(|c| c.point)
+    }
+
     /// Messages for the event log since the last call.
     pub fn take_events(&mut self) -> Vec<String> {
         std::mem::take(&mut self.events)

@@ -41,7 +41,7 @@ pub fn read_command(t: &Table<'_>) -> Option<Command> {
             // `force_t = "max"` (or absent): as much as the tug can give.
             let force_t = t.opt_number_or_max("force_t", Check::Range(0.0, 1000.0))?;
             let text = t.opt_string("text").map(str::to_string);
-            Command::TugOrder { vessel: vessel(t)?, mode, side, force_t, text }
+            Command::TugOrder { vessel: vessel(t)?, mode, side, force_t, text, take_over: t.bool_or("take_over", true) }
         }
         // `heading_deg` absent: the autopilot off.
         "set_autopilot" => {

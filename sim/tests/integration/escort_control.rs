@@ -124,7 +124,14 @@ fn pilot_orders_settle_at_the_ordered_force_and_an_order_beyond_the_capability_a
     // Beyond the capability: "steer 300 t to port" settles at the usable edge, with an event.
     let scenario = read_scenario(&asset("scenarios/escort_orders_10kn.toml")).expect("scenario");
     let mut run = Run::new(&scenario).expect("world");
-    let order = Command::TugOrder { vessel: "tug".into(), mode: "steer".into(), side: "port".into(), force_t: Some(300.0), text: None };
+    let order = Command::TugOrder {
+        vessel: "tug".into(),
+        mode: "steer".into(),
+        side: "port".into(),
+        force_t: Some(300.0),
+        text: None,
+        take_over: true,
+    };
     run.world.submit(run.world.step_index() + (200.0 / run.world.dt_s()) as u64, order);
     let (mut events, mut samples) = (Vec::new(), Vec::new());
     while run.world.time_s() < 399.0 {

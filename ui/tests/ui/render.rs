@@ -75,6 +75,18 @@ fn every_instrument_renders() {
     instrument("plots", size, "force plot", |ui, pal| {
         instruments::plots_ui(ui, &v.trends, v.towline.swl_t, pal);
     });
+    let orders = vec![
+        tugsim_ui::view::OrderView {
+            tug: "tug".into(),
+            text: "steer 60 t to port".into(),
+            hint: Some("az 35°, 195 rpm, bow 32° to port".into()),
+            ai: false,
+        },
+        tugsim_ui::view::OrderView { tug: "bow_tug".into(), text: "brake max on the starboard quarter".into(), hint: None, ai: true },
+    ];
+    instrument("order", size, "ORDER: steer 60 t to port, hint az 35°, 195 rpm, bow 32° to port; BOW_TUG (AI): brake max", |ui, pal| {
+        instruments::order_ui(ui, &orders, "tug", pal);
+    });
     instrument_in("alert banner", Vec2::new(900.0, 40.0), "TOWLINE 43 % MBL — ABOVE SWL", Palette::night().warning, |ui, pal| {
         instruments::alert_banner_ui(ui, &v.alerts, pal);
     });
@@ -349,4 +361,44 @@ fn the_ships_bridge_orders_helm_telegraph_and_autopilot() {
             (None, Command::SetRudder { vessel: ship, deg: 0.0 }),
         ]
     );
+}
+
+/// The pilot's orders: to the trainee's tug the order only tells (`take_over = false`, the
+/// console shows it with a hint); to an AI tug its controller takes over.
+#[test]
+fn pilot_orders_tell_the_trainee_and_put_an_ai_tug_to_work() {
+    let mut view = ConsoleView::sample();
+    view.tugs = vec!["tug".into(), "bow_tug".into()];
+    let mut harness = Harness::builder().with_size(Vec2::new(420.0, 760.0)).build_ui_state(
+        move |ui, (state, sent): &mut (InstructorState, Sent)| {
+            let pal = Palette::night();
+            ui.style_mut().visuals = pal.visuals();
+            sent.extend(tugsim_ui::instructor_ui(ui, &view, state, &pal).commands);
+        },
+        (InstructorState::default(), Vec::new()),
+    );
+    harness.run();
+    harness.get_by_label("PILOT'S ORDERS").click();
+    harness.run();
+    harness.get_by_label("Give order").click();
+    harness.run();
+    let order = |vessel: &str, mode: &str, force_t: Option<f64>, take_over: bool| Command::TugOrder {
+        vessel: vessel.into(),
+        mode: mode.into(),
+        side: "port".into(),
+        force_t,
+        text: None,
+        take_over,
+    };
+    assert_eq!(harness.state().1, vec![(None, order("tug", "steer", Some(40.0), false))]);
+    {
+        let state = &mut harness.state_mut().0;
+        state.order_tug = 1;
+        state.order_mode = tugsim_sim::escort::order::OrderMode::NAMES.iter().position(|m| *m == "brake").expect("brake");
+        state.order_max = true;
+    }
+    harness.run();
+    harness.get_by_label("Give order").click();
+    harness.run();
+    assert_eq!(harness.state().1.last(), Some(&(None, order("bow_tug", "brake", None, true))));
 }
