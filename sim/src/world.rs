@@ -712,6 +712,13 @@ impl World {
         };
         let name = vessel_name.unwrap_or_default();
         let i = self.vessel_index(name).ok_or_else(|| CommandError::UnknownTarget { what: "vessel", name: name.to_string() })?;
+        // A person taking the levers of a tug its escort controller drives takes over from it.
+        if matches!(command, Command::SetAzimuth { .. } | Command::SetThrottle { .. } | Command::SetClutch { .. })
+            && let Some(slot) = self.controllers.iter_mut().find(|c| c.tug == i && c.controller.enabled())
+        {
+            slot.controller.set_enabled(false, 0.0, 0.0);
+            self.events.push(WorldEvent { time_s: self.time_s, message: format!("{name}: levers taken, escort controller off") });
+        }
         let (a, b) = (self.offsets[i], self.offsets[i + 1]);
         self.vessels[i].apply(command, &mut self.state[a..b])
     }

@@ -140,6 +140,13 @@ fn pilot_orders_settle_at_the_ordered_force_and_an_order_beyond_the_capability_a
         sample(&run, &mut samples);
     }
     assert!(events.iter().any(|e| e.contains("beyond the tug's usable capability")), "{events:?}");
+    // A person taking the levers takes over from the AI.
+    let lever = Command::SetThrottle { vessel: "tug".into(), unit: 0, frac: 0.2 };
+    run.world.submit(run.world.step_index() + 1, lever);
+    run.step().expect("step");
+    run.step().expect("step");
+    assert!(!run.world.controllers()[0].controller.enabled(), "the controller gave the levers up");
+    assert!(run.world.drain_events().iter().any(|e| e.message.contains("levers taken")));
     let edge = forces(&samples, 330.0, 399.0);
     let most = edge.iter().map(|f| -f.0).fold(0.0, f64::max);
     assert!(most > 65.0 && most <= 130.0, "steering {most:.1} t at the edge");
