@@ -147,6 +147,13 @@ pub enum Command {
         /// On or off.
         enabled: bool,
     },
+    /// Sets the uniform current (the instructor, or a script, changing the tide).
+    SetCurrent {
+        /// Speed [kn].
+        speed_kn: f64,
+        /// Direction it flows towards [deg, from north, clockwise].
+        towards_deg: f64,
+    },
     /// A pilot's order to a tug (carried out by its model-based escort controller; for a tug
     /// the trainee drives, shown on the console).
     TugOrder {
@@ -241,6 +248,9 @@ impl Command {
             }
             Command::SetAutopilot { heading_deg: Some(h), .. } => in_range("autopilot heading [deg]", *h, -360.0, 360.0),
             Command::SetAutopilot { heading_deg: None, .. } => Ok(()),
+            Command::SetCurrent { speed_kn, towards_deg } => {
+                in_range("current speed [kn]", *speed_kn, 0.0, 10.0).and(in_range("current direction [deg]", *towards_deg, -360.0, 360.0))
+            }
             Command::TugOrder { mode, side, force_t, .. } => {
                 if crate::escort::order::OrderMode::parse(mode).is_none() {
                     return Err(format!("order mode \"{mode}\" is not one of {}", crate::escort::order::OrderMode::NAMES.join(", ")));
@@ -274,6 +284,9 @@ impl Command {
             Command::Winch { line, action } => format!("{line}: winch {}", action.describe()),
             Command::SetEscortController { vessel, enabled } => {
                 format!("{vessel}: escort controller {}", if *enabled { "on" } else { "off" })
+            }
+            Command::SetCurrent { speed_kn, towards_deg } => {
+                format!("current {speed_kn:.1} kn towards {:03.0}°", towards_deg.rem_euclid(360.0))
             }
             Command::TugOrder { vessel, .. } => match self.tug_order() {
                 Some(o) => format!("{vessel}: order \"{}\"", o.text),

@@ -68,6 +68,8 @@ pub const BODY_CHANNELS: &[&str] = &[
     "r_deg_s",
     "speed_kn",
     "drift_deg",
+    "speed_through_water_kn",
+    "drift_through_water_deg",
 ];
 
 impl Vessel {
@@ -149,8 +151,11 @@ impl Vessel {
     }
 
     /// All output channel values (body channels first).
-    pub fn channel_values(&self, x: &[f64], tau_ext: &Vec6, out: &mut Vec<f64>) {
+    /// `current_body` is the current in the body axes (Rᵀv_c): the speed and drift over the ground
+    /// come from the state, those through the water and every hydrodynamic load from ν − Rᵀv_c.
+    pub fn channel_values(&self, x: &[f64], tau_ext: &Vec6, current_body: DVec3, out: &mut Vec<f64>) {
         let (u, v) = (x[6], x[7]);
+        let (ur, vr) = (u - current_body.x, v - current_body.y);
         out.extend_from_slice(&[
             x[0],
             x[1],
@@ -166,15 +171,21 @@ impl Vessel {
             x[11].to_degrees(),
             crate::units::m_s_to_kn(u.hypot(v)),
             (-v).atan2(u).to_degrees(),
+            crate::units::m_s_to_kn(ur.hypot(vr)),
+            (-vr).atan2(ur).to_degrees(),
         ]);
+        let mut relative = x.to_vec();
+        for k in 0..3 {
+            relative[6 + k] -= current_body[k];
+        }
         match &self.model {
             VesselModel::Tanker(t) => {
-                let loads = t.loads(x, tau_ext);
-                t.channel_values(x, &loads, out);
+                let loads = t.loads(&relative, tau_ext);
+                t.channel_values(&relative, &loads, out);
             }
             VesselModel::Tug(t) => {
-                let loads = t.loads(x, tau_ext);
-                t.channel_values(x, &loads, out);
+                let loads = t.loads(&relative, tau_ext);
+                t.channel_values(&relative, &loads, out);
             }
         }
     }

@@ -6,6 +6,7 @@
 //! boundaries: each is stamped with the step index it applies at, and every applied command is
 //! recorded in the journal, so a run is reproduced bit-identically by replaying the journal.
 
+use crate::kinematics::world_from_body;
 use serde::{Deserialize, Serialize};
 
 use crate::command::{Command, Fault, WinchAction};
@@ -104,6 +105,9 @@ pub struct World {
     controllers: Vec<ControllerSlot>,
     /// The pilot's last order to each vessel (tugs only).
     orders: Vec<Option<crate::escort::order::TugOrder>>,
+    /// Uniform current, NED [m/s].
+    current_ned: glam::DVec3,
+    relative_scratch: Vec<f64>,
     ext: Vec<Vec6>,
     state: Vec<f64>,
     previous: Vec<f64>,
@@ -182,6 +186,10 @@ struct Dynamics<'a> {
     hulls: &'a [Option<ContactHull>],
     contact_cache: &'a [CachedContact],
     contact_enabled: bool,
+    /// Uniform current, NED [m/s].
+    current: glam::DVec3,
+    /// One vessel's state with its velocity through the water (scratch).
+    relative: &'a mut Vec<f64>,
 }
 
 /// Broad-phase margin: pairs whose bounding circles are farther apart than this are skipped [m].
@@ -249,7 +257,27 @@ impl OdeSystem for Dynamics<'_> {
         }
         for (i, v) in self.vessels.iter().enumerate() {
             let (a, b) = (self.offsets[i], self.offsets[i + 1]);
-            v.derivative(&x[a..b], &self.ext[i], &mut dx[a..b]);
+            if self.current == glam::DVec3::ZERO {
+                v.derivative(&x[a..b], &self.ext[i], &mut dx[a..b]);
+            } else {
+                // In a current every hydrodynamic term sees the velocity through the water
+                // ν_r = ν − Rᵀv_c: the vessel's own dynamics are evaluated at ν_r (they give
+                // ν̇_r and η̇ = J·ν_r), then η̇ = J·ν = J·ν_r + v_c, and, with v_c uniform and
+                // steady, ν̇ = ν̇_r + d(Rᵀv_c)/dt = ν̇_r − ω × Rᵀv_c (Fossen 2011, §10.3).
+                let xi = &x[a..b];
+                let vc = world_from_body(xi[3], xi[4], xi[5]).transpose() * self.current;
+                self.relative.clear();
+                self.relative.extend_from_slice(xi);
+                self.relative[6] -= vc.x;
+                self.relative[7] -= vc.y;
+                self.relative[8] -= vc.z;
+                v.derivative(self.relative, &self.ext[i], &mut dx[a..b]);
+                let turn = glam::DVec3::new(xi[9], xi[10], xi[11]).cross(vc);
+                for k in 0..3 {
+                    dx[a + k] += self.current[k];
+                    dx[a + 6 + k] -= turn[k];
+                }
+            }
             if self.motions[i] == Motion::Prescribed {
                 dx[a + 6..a + 12].fill(0.0);
             }
@@ -290,6 +318,8 @@ impl World {
             line_states,
             controllers: Vec::new(),
             orders: vec![None; ext.len()],
+            current_ned: glam::DVec3::ZERO,
+            relative_scratch: Vec::new(),
             ext,
             state,
             previous,
@@ -415,6 +445,39 @@ impl World {
         self.controllers.push(slot);
     }
 
+    /// Sets the uniform current, NED [m/s] (the horizontal part is used).
+    pub fn set_current_ned(&mut self, current: glam::DVec3) {
+        self.current_ned = glam::DVec3::new(current.x, current.y, 0.0);
+        for line in &mut self.towlines {
+            if let crate::towline::coupling::LineModel::Lumped(l) = &mut line.model {
+                l.set_current(self.current_ned);
+            }
+        }
+    }
+
+    /// The uniform current, NED [m/s].
+    pub fn current_ned(&self) -> glam::DVec3 {
+        self.current_ned
+    }
+
+    /// Vessel `i`'s state with its velocity through the water (ν − Rᵀv_c) in place of the one
+    /// over the ground: what its hydrodynamic loads are evaluated at.
+    pub fn relative_state(&self, i: usize) -> Vec<f64> {
+        let mut x = self.vessel_state(i).to_vec();
+        let vc = world_from_body(x[3], x[4], x[5]).transpose() * self.current_ned;
+        for k in 0..3 {
+            x[6 + k] -= vc[k];
+        }
+        x
+    }
+
+    /// Vessel `i`'s velocity over the ground (NED) and through the water (NED) [m/s].
+    pub fn velocities_ned(&self, i: usize) -> (glam::DVec3, glam::DVec3) {
+        let x = self.vessel_state(i);
+        let over = world_from_body(x[3], x[4], x[5]) * glam::DVec3::new(x[6], x[7], x[8]);
+        (over, over - self.current_ned)
+    }
+
     /// The pilot's last order to vessel `i` (none given: `None`).
     pub fn tug_order(&self, i: usize) -> Option<&crate::escort::order::TugOrder> {
         self.orders.get(i).and_then(Option::as_ref)
@@ -428,7 +491,7 @@ impl World {
         let crate::escort::driver::EscortDriver::ModelBased(c) = &slot.controller else { return None };
         let ship = self.vessel_state(slot.ship);
         let axes = crate::kinematics::world_from_body(ship[3], ship[4], ship[5]);
-        let v = axes * glam::DVec3::new(ship[6], ship[7], ship[8]);
+        let v = axes * glam::DVec3::new(ship[6], ship[7], ship[8]) - self.current_ned;
         c.hint(crate::units::m_s_to_kn(v.x.hypot(v.y)))
     }
 
@@ -458,7 +521,8 @@ impl World {
                 VesselModel::Tanker(_) => continue,
             };
             let ship_axes = crate::kinematics::world_from_body(ship[3], ship[4], ship[5]);
-            let ship_ned = ship_axes * glam::DVec3::new(ship[6], ship[7], ship[8]);
+            // Through the water: the capability is for the water-relative speed.
+            let ship_ned = ship_axes * glam::DVec3::new(ship[6], ship[7], ship[8]) - self.current_ned;
             let on_ship = ship_axes.transpose() * line.force_a_ned;
             let inputs = crate::escort::controller::EscortInputs {
                 ship_speed_m_s: ship_ned.x.hypot(ship_ned.y),
@@ -520,7 +584,8 @@ impl World {
     /// (thrust arrows for displays): (name, position, force).
     pub fn propulsor_forces_ned(&self, i: usize) -> Vec<(String, glam::DVec3, glam::DVec3)> {
         use crate::vessel::VesselModel;
-        let x = self.vessel_state(i);
+        let relative = self.relative_state(i);
+        let x = &relative[..];
         let eta = [x[0], x[1], x[2], x[3], x[4], x[5]];
         let r = crate::kinematics::world_from_body(x[3], x[4], x[5]);
         match &self.vessels[i].model {
@@ -543,7 +608,8 @@ impl World {
     /// Hull force on vessel `i` in NED (planar force of the hydrodynamic hull model).
     pub fn hull_force_ned(&self, i: usize) -> glam::DVec3 {
         use crate::vessel::VesselModel;
-        let x = self.vessel_state(i);
+        let relative = self.relative_state(i);
+        let x = &relative[..];
         let r = crate::kinematics::world_from_body(x[3], x[4], x[5]);
         match &self.vessels[i].model {
             VesselModel::Tug(t) => {
@@ -709,6 +775,12 @@ impl World {
                 Fault::WinchBrake { line } | Fault::TowlineBreak { line } => return self.apply_to_line(line, command),
             },
             Command::Winch { line, .. } => return self.apply_to_line(line, command),
+            Command::SetCurrent { speed_kn, towards_deg } => {
+                let v = crate::units::kn_to_m_s(*speed_kn);
+                let a = towards_deg.to_radians();
+                self.set_current_ned(glam::DVec3::new(v * a.cos(), v * a.sin(), 0.0));
+                return Ok(());
+            }
         };
         let name = vessel_name.unwrap_or_default();
         let i = self.vessel_index(name).ok_or_else(|| CommandError::UnknownTarget { what: "vessel", name: name.to_string() })?;
@@ -786,6 +858,8 @@ impl World {
             hulls: &self.hulls,
             contact_cache: &self.contact_cache,
             contact_enabled: self.contact_enabled,
+            current: self.current_ned,
+            relative: &mut self.relative_scratch,
         };
         self.rk.step(&mut dynamics, self.time_s, self.dt_s, &mut self.state);
         for (i, v) in self.vessels.iter_mut().enumerate() {
@@ -913,7 +987,9 @@ impl World {
         out.push(self.time_s);
         for (i, v) in self.vessels.iter().enumerate() {
             let tau = self.external_forces(i);
-            v.channel_values(self.vessel_state(i), &tau, out);
+            let x = self.vessel_state(i);
+            let current_body = world_from_body(x[3], x[4], x[5]).transpose() * self.current_ned;
+            v.channel_values(x, &tau, current_body, out);
         }
         for (k, l) in self.towlines.iter().enumerate() {
             let st = &self.line_states[k];

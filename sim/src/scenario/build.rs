@@ -227,7 +227,16 @@ impl Scenario {
             }
             list.push((vessel, x));
         }
+        // The initial speeds are through the water: over the ground the current is added.
+        let current = self.environment.current_ned();
+        for (_, x) in &mut list {
+            let over = world_from_body(x[3], x[4], x[5]).transpose() * current;
+            x[6] += over.x;
+            x[7] += over.y;
+            x[8] += over.z;
+        }
         let mut world = World::with_towlines(self.dt_s, list, lines);
+        world.set_current_ned(current);
         for (i, v) in self.vessels.iter().enumerate() {
             world.set_contact_hull(i, v.contact.clone());
         }

@@ -33,6 +33,7 @@
 mod build;
 mod commands;
 pub mod controller;
+pub mod environment;
 mod escort_driver;
 pub mod towline;
 
@@ -133,6 +134,8 @@ pub struct Scenario {
     pub towlines: Vec<towline::TowlineSpec>,
     /// Escort controllers.
     pub controllers: Vec<controller::ControllerSpec>,
+    /// Current (calm by default).
+    pub environment: environment::Environment,
 }
 
 /// Reads and checks a scenario file, and every vessel file it names.
@@ -284,6 +287,7 @@ fn read(root: &Table<'_>) -> Option<Scenario> {
         et.finish_if_read(ok);
     }
     events.sort_by(|a, b| a.t_s.total_cmp(&b.t_s));
+    let environment = environment::read_environment(&root);
 
     Some(Scenario {
         name: name?.to_string(),
@@ -295,6 +299,7 @@ fn read(root: &Table<'_>) -> Option<Scenario> {
         manoeuvre,
         towlines,
         controllers,
+        environment,
     })
 }
 

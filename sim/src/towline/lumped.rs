@@ -255,6 +255,8 @@ pub struct LumpedLine {
     acc2: Vec<DVec3>,
     seg_q: Vec<DVec3>,
     seg_f: Vec<f64>,
+    /// Uniform current, NED [m/s]: the water's velocity in the drag of submerged nodes.
+    current: DVec3,
 }
 
 fn check_vec(field: &'static str, v: DVec3) -> Result<(), LumpedError> {
@@ -289,12 +291,18 @@ impl LumpedLine {
             acc2: zeros,
             seg_q: vec![DVec3::ZERO; n],
             seg_f: vec![0.0; n],
+            current: DVec3::ZERO,
         };
         line.settle_static(a, b)?;
         Ok(line)
     }
 
-    /// Parameters.
+    /// Sets the uniform current the submerged nodes' drag sees, NED [m/s].
+    pub fn set_current(&mut self, current: DVec3) {
+        self.current = current;
+    }
+
+    /// The line's parameters.
     pub fn params(&self) -> &LumpedParams {
         &self.params
     }
@@ -418,7 +426,8 @@ impl LumpedLine {
         let m = p.mass_per_length * lbar;
         let vol = area * lbar;
         let weight = DVec3::new(0.0, 0.0, (m - f.density * vol) * p.gravity);
-        let v_rel = -v;
+        // The fluid's velocity relative to the node: the current under water, still air above.
+        let v_rel = if z > 0.0 { self.current - v } else { -v };
         let v_q = v_rel.dot(q) * q;
         let v_p = v_rel - v_q;
         let drag = 0.5 * f.density * f.cd * p.diameter * lbar * v_p.length() * v_p

@@ -6,6 +6,7 @@ mod autopilot;
 mod body;
 mod common;
 mod contact;
+mod current;
 mod escort;
 mod escort_control;
 mod gz;
