@@ -92,6 +92,9 @@ fn check_time(assets: &Path) -> Result<f64> {
             let s = read_scenario(&p).map_err(|e| anyhow::anyhow!("{e}"))?;
             Run::preflight(&s).map_err(|e| anyhow::anyhow!(e))?;
             worst = worst.max(t0.elapsed().as_secs_f64());
+            // The escort capabilities it started go on off the thread: let them finish before the
+            // next scenario's check (or the next benchmark) is timed.
+            tugsim_sim::scenario::wait_for_capabilities();
         }
     }
     Ok(worst)

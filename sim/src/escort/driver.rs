@@ -10,7 +10,7 @@ use super::order::TugOrder;
 #[derive(Clone, Debug)]
 pub enum EscortDriver {
     /// The supervisory controller of the seed paper's manoeuvre.
-    Baseline(EscortController),
+    Baseline(Box<EscortController>),
     /// The model-based controller (capability table, pilot orders).
     ModelBased(Box<ModelBasedController>),
 }

@@ -34,7 +34,7 @@ pub fn build_driver(c: &ControllerSpec, ship: &VesselSpec, tug: &VesselSpec, lin
         ControllerKind::Baseline(p) => {
             let mut b = crate::escort::controller::EscortController::new(p.clone());
             b.enabled = c.enabled;
-            return Ok(EscortDriver::Baseline(b));
+            return Ok(EscortDriver::Baseline(Box::new(b)));
         }
         ControllerKind::ModelBased(p) => p,
     };
@@ -103,4 +103,13 @@ fn capability(rig: &crate::escort::EscortRig, p: &ModelBasedParams) -> Arc<Pendi
     });
     cache.push((key, table.clone()));
     table
+}
+
+/// Waits until every capability table this process has started is computed (benchmarks time
+/// what follows without the tables' threads running beside it).
+pub fn wait_for_capabilities() {
+    let tables: Vec<Arc<PendingTable>> = cache().lock().map(|c| c.iter().map(|(_, t)| t.clone()).collect()).unwrap_or_default();
+    for t in tables {
+        t.get();
+    }
 }

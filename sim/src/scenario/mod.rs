@@ -40,6 +40,7 @@ pub mod towline;
 pub use build::BuildError;
 use commands::check_target;
 pub use commands::read_command;
+pub use escort_driver::wait_for_capabilities;
 
 use std::path::Path;
 
@@ -287,7 +288,7 @@ fn read(root: &Table<'_>) -> Option<Scenario> {
         et.finish_if_read(ok);
     }
     events.sort_by(|a, b| a.t_s.total_cmp(&b.t_s));
-    let environment = environment::read_environment(&root);
+    let environment = environment::read_environment(root);
 
     Some(Scenario {
         name: name?.to_string(),
