@@ -20,7 +20,6 @@ use anyhow::{Context, Result};
 use serde_json::json;
 use tugsim_sim::escort::marching::{MarchOptions, marching_polar};
 use tugsim_sim::escort::polar::{PolarSpec, direct_polar};
-use tugsim_sim::escort::rig_from_files;
 use tugsim_sim::run::Run;
 use tugsim_sim::scenario::read_scenario;
 use tugsim_sim::towline::catenary::{CatenaryInput, CatenarySolution, solve, solve_next};
@@ -245,14 +244,7 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
     }
     let tug_wall = t0.elapsed().as_secs_f64();
     let cat = catenary_times();
-    let rig = rig_from_files(
-        &assets.join("vessels/kvlcc2.toml"),
-        &assets.join("vessels/tugs/rastar_3200w.toml"),
-        &assets.join("towlines/hmpe_80mm.toml"),
-        10.0,
-        None,
-    )
-    .map_err(|e| anyhow::anyhow!("{e}"))?;
+    let rig = crate::control_bench::default_rig(assets)?;
     let (lo, hi) = (rig.idle_propeller_rpm(), rig.max_propeller_rpm());
     let spec = PolarSpec {
         azimuths_deg: (0..36).map(|i| f64::from(i) * 5.0).collect(),

@@ -10,7 +10,6 @@ use anyhow::{Context, Result, anyhow};
 use tugsim_sim::escort::capability::{CapabilityTable, Demand, Margins, Side};
 use tugsim_sim::escort::driver::EscortDriver;
 use tugsim_sim::escort::model_based::ModelBasedParams;
-use tugsim_sim::escort::polar::PolarSpec;
 use tugsim_sim::escort::rig_from_files;
 use tugsim_sim::run::Run;
 use tugsim_sim::scenario::read_scenario;
@@ -29,22 +28,23 @@ pub struct ControlTimes {
     pub lookup_fraction_of_step: f64,
 }
 
-/// Measures the escort-control figures on the shipped scenarios.
-pub fn control_times(assets: &Path) -> Result<ControlTimes> {
-    let read = |name: &str| read_scenario(&assets.join("scenarios").join(name)).map_err(|p| anyhow!("{p}"));
-    let rig = rig_from_files(
+/// The escort rig the benchmarks time: KVLCC2, the RAstar 3200-W and the 80 mm HMPE line at 10 kn.
+pub fn default_rig(assets: &Path) -> Result<tugsim_sim::escort::EscortRig> {
+    rig_from_files(
         &assets.join("vessels/kvlcc2.toml"),
         &assets.join("vessels/tugs/rastar_3200w.toml"),
         &assets.join("towlines/hmpe_80mm.toml"),
         10.0,
         None,
     )
-    .map_err(|e| anyhow!("{e}"))?;
-    let (lo, hi) = (rig.idle_propeller_rpm(), rig.max_propeller_rpm());
-    let spec = PolarSpec {
-        azimuths_deg: (0..=36).map(|i| f64::from(i) * 5.0).collect(),
-        propeller_rpms: (0..8).map(|i| lo + (hi - lo) * f64::from(i) / 7.0).collect(),
-    };
+    .map_err(|e| anyhow!("{e}"))
+}
+
+/// Measures the escort-control figures on the shipped scenarios.
+pub fn control_times(assets: &Path) -> Result<ControlTimes> {
+    let read = |name: &str| read_scenario(&assets.join("scenarios").join(name)).map_err(|p| anyhow!("{p}"));
+    let rig = default_rig(assets)?;
+    let spec = crate::escort_cli::default_spec(&rig, None, None)?;
     let defaults = ModelBasedParams::default();
     let margins = Margins { heel_fraction: defaults.gains.heel_margin, tension_fraction: defaults.gains.tension_margin };
     let t0 = Instant::now();
