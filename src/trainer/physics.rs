@@ -565,6 +565,8 @@ struct PhysicsThread {
     steps: u64,
     seq: u64,
     ratio: f64,
+    /// The escort capability of the trainee's tug (computed off this thread), for the display.
+    capability: Option<std::sync::Arc<tugsim_sim::escort::pending::PendingTable>>,
 }
 
 impl PhysicsThread {
@@ -595,6 +597,9 @@ impl PhysicsThread {
         };
         let scale = clamp_time_scale(config.time_scale);
         let dt = scenario.dt_s;
+        // The trainee drives the first tug; its capability is drawn as it becomes ready.
+        let first_tug = scenario.vessels.iter().find(|v| v.vessel.kind() == "tug").map(|v| v.vessel.name.clone());
+        let capability = first_tug.and_then(|t| tugsim_sim::scenario::capability_for(&scenario, &t));
         Ok(Self {
             paused: config.start_paused,
             run_dirs: vec![config.out_dir.clone()],
@@ -616,6 +621,7 @@ impl PhysicsThread {
             steps: 0,
             seq: 0,
             ratio: 1.0,
+            capability,
         })
     }
 
@@ -761,6 +767,7 @@ impl PhysicsThread {
         let pacing = self.pacing_stats();
         let snap = self.out.input_buffer_mut();
         snap.fill(&self.attempt.run.world);
+        snap.fill_capability(&self.attempt.run.world, self.capability.as_deref());
         snap.seq = self.seq;
         snap.attempt = self.attempt_no;
         snap.scenario.clone_from(&self.scenario.name);

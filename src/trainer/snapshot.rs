@@ -275,6 +275,8 @@ pub struct Snapshot {
     pub tugs: Vec<String>,
     /// The pilot's orders in force: one per tug given one.
     pub orders: Vec<tugsim_ui::view::OrderView>,
+    /// The trainee's tug's escort envelope at the ship's present speed, with its operating point.
+    pub capability: Option<tugsim_ui::view::CapabilityView>,
 }
 
 fn rpm(rad_s: f64) -> f64 {
@@ -349,6 +351,46 @@ impl Snapshot {
         self.tanker = tanker;
         self.fill_line(world);
         self.fill_orders(world);
+    }
+
+    /// The envelope of `table` (the trainee's tug's capability) at the ship's speed through the
+    /// water, on the side the line leads to, with the tug's operating point and its margins to
+    /// the heel and line limits; none while the table is being computed or below its speeds.
+    pub fn fill_capability(&mut self, world: &World, table: Option<&tugsim_sim::escort::pending::PendingTable>) {
+        use tugsim_sim::escort::capability::Side;
+        use tugsim_ui::view::{CapabilityView, EnvelopeDot};
+        self.capability = None;
+        let (Some(table), Some(tug), Some(tanker), Some(line)) = (table.filter(|t| t.is_ready()), &self.tug, &self.tanker, &self.line)
+        else {
+            return;
+        };
+        let Some(k) = world.towlines().iter().position(|l| l.name == line.name) else { return };
+        if line.broken {
+            return;
+        }
+        let table = table.get();
+        let (_, through) = world.velocities_ned(tanker.vessel);
+        let speed_kn = tugsim_sim::units::m_s_to_kn(through.x.hypot(through.y));
+        let side = if line.bearing_from_a_rad >= 0.0 { Side::Starboard } else { Side::Port };
+        let Some((grid_speed_kn, points)) = table.envelope_at(speed_kn, side) else { return };
+        let (steer, brake) = world.steering_braking_n(k);
+        let heel = world.vessel_state(tug.vessel)[3].abs().to_degrees();
+        let t = tugsim_sim::units::n_to_tonnes;
+        self.capability = Some(CapabilityView {
+            grid_speed_kn,
+            dots: points
+                .iter()
+                .map(|p| EnvelopeDot {
+                    steering_t: p.steering_t,
+                    braking_t: p.braking_t,
+                    usable: p.stable && !p.heel_limited && !p.line_limited,
+                    unstable: !p.stable,
+                })
+                .collect(),
+            operating: (t(steer), t(brake)),
+            heel_margin_deg: tug.heel_limit_rad.to_degrees() - heel,
+            line_margin_t: table.swl_t - t(world.line_states()[k].max_tension_n()),
+        });
     }
 
     /// Every tug, and the orders in force with the escort controller's hint for each.

@@ -293,6 +293,7 @@ pub fn console_view(s: &Snapshot, history: &History, pad: PadStatus, extra_event
         exercise: s.exercise.clone(),
         tugs: s.tugs.clone(),
         orders: s.orders.clone(),
+        capability: s.capability.clone(),
     };
     view.alerts = alerts(&view, s);
     view

@@ -186,6 +186,16 @@ pub fn console_ui(ui: &mut Ui, view: &ConsoleView, state: &mut UiState) -> Conso
     }
 
     out.scene_rect = ui.available_rect_before_wrap();
+    if let Some(cap) = &view.capability {
+        // The live escort envelope, over the 3D view's bottom-left corner.
+        let size = instruments::CAPABILITY_SIZE + vec2(12.0, 12.0);
+        let pos = out.scene_rect.left_bottom() + vec2(8.0, -(size.y + 8.0));
+        egui::Area::new(egui::Id::unique("tugsim_capability")).fixed_pos(pos).order(egui::Order::Foreground).show(ui.ctx(), |ui| {
+            card(ui, &pal, size, |ui| {
+                instruments::capability_ui(ui, cap, &pal);
+            });
+        });
+    }
     if state.show_help {
         help_ui(ui, state, view.pad.mode);
     }

@@ -148,6 +148,7 @@ impl ConsoleView {
             exercise: None,
             tugs: vec!["tug".to_string()],
             orders: Vec::new(),
+            capability: None,
         };
         view.alerts = derive_alerts(&view);
         view

@@ -364,6 +364,38 @@ pub struct ConsoleView {
     pub tugs: Vec<String>,
     /// The pilot's orders in force, one per tug that has been given one.
     pub orders: Vec<OrderView>,
+    /// The trainee's tug's escort envelope at the present speed (none until it is computed).
+    pub capability: Option<CapabilityView>,
+}
+
+/// The escort envelope at the ship's present speed: every equilibrium of the tug's capability
+/// (steering against braking force on the ship), the usable ones and the unstable ones marked,
+/// with the tug's present operating point and its margins.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct CapabilityView {
+    /// The grid speed whose capability is drawn [kn].
+    pub grid_speed_kn: f64,
+    /// The equilibria.
+    pub dots: Vec<EnvelopeDot>,
+    /// The line's present force on the ship: (steering + to starboard, braking) [t].
+    pub operating: (f64, f64),
+    /// Heel limit minus the present heel [deg].
+    pub heel_margin_deg: f64,
+    /// SWL minus the present tension [t].
+    pub line_margin_t: f64,
+}
+
+/// One equilibrium of the envelope.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EnvelopeDot {
+    /// Steering force [t] (+ to starboard).
+    pub steering_t: f64,
+    /// Braking force [t].
+    pub braking_t: f64,
+    /// Stable and inside the heel and line margins.
+    pub usable: bool,
+    /// Dynamically unstable.
+    pub unstable: bool,
 }
 
 /// A pilot's order to a tug as the console shows it.

@@ -129,6 +129,8 @@ pub struct Choice {
 pub struct CapabilityTable {
     speeds_kn: Vec<f64>,
     usable: Vec<Vec<SetPoint>>,
+    /// Every point of the escort capability at each speed, for the envelope display.
+    envelope: Vec<Vec<EnvelopePoint>>,
     /// The heel a usable point may have [deg].
     pub heel_limit_deg: f64,
     /// The tension a usable point may have [t].
@@ -137,6 +139,22 @@ pub struct CapabilityTable {
     pub swl_t: f64,
     /// The ship's length between perpendiculars [m].
     pub ship_lpp_m: f64,
+}
+
+/// A point of the escort capability (an equilibrium abaft the ship on a taut line, statically
+/// stable and above the downflooding angle), as the envelope display draws it (port side).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EnvelopePoint {
+    /// Steering force on the ship [t] (+ to starboard).
+    pub steering_t: f64,
+    /// Braking force on the ship [t] (+ aft).
+    pub braking_t: f64,
+    /// Dynamically stable.
+    pub stable: bool,
+    /// Heeled beyond the table's heel limit.
+    pub heel_limited: bool,
+    /// Loading the line beyond the table's tension limit.
+    pub line_limited: bool,
 }
 
 /// A usable point of a polar: in the capability, dynamically stable, inside the limits.
@@ -154,16 +172,36 @@ impl CapabilityTable {
         speeds.dedup();
         let heel_limit_deg = margins.heel_fraction * rig.tug.particulars.heel_limit_rad.to_degrees();
         let tension_limit_t = margins.tension_fraction * n_to_tonnes(rig.line.swl_n);
-        let usable = speeds
+        let (usable, envelope) = speeds
             .iter()
             .map(|&v| {
                 let mut at = rig.clone();
                 at.speed_m_s = kn_to_m_s(v);
                 let points = direct_polar(&at, spec, &mut |_, _| {});
-                points.iter().filter(|p| is_usable(p, heel_limit_deg, tension_limit_t)).map(SetPoint::of).collect()
+                let usable = points.iter().filter(|p| is_usable(p, heel_limit_deg, tension_limit_t)).map(SetPoint::of).collect();
+                let envelope = points
+                    .iter()
+                    .filter(|p| p.in_capability())
+                    .map(|p| EnvelopePoint {
+                        steering_t: p.steering_t,
+                        braking_t: p.braking_t,
+                        stable: p.dynamically_stable,
+                        heel_limited: p.heel_deg.abs() > heel_limit_deg,
+                        line_limited: p.tension_t > tension_limit_t,
+                    })
+                    .collect();
+                (usable, envelope)
             })
-            .collect();
-        Self { speeds_kn: speeds, usable, heel_limit_deg, tension_limit_t, swl_t: n_to_tonnes(rig.line.swl_n), ship_lpp_m: rig.ship_lpp_m }
+            .unzip();
+        Self {
+            speeds_kn: speeds,
+            usable,
+            envelope,
+            heel_limit_deg,
+            tension_limit_t,
+            swl_t: n_to_tonnes(rig.line.swl_n),
+            ship_lpp_m: rig.ship_lpp_m,
+        }
     }
 
     /// A table with no speed (no usable set-point anywhere).
@@ -174,16 +212,18 @@ impl CapabilityTable {
     /// One table of the speeds of `parts` (tables of the same rig and margins computed
     /// separately, e.g. in parallel); a speed in several parts is kept once.
     pub fn merge(parts: Vec<CapabilityTable>) -> Self {
-        let mut rows: Vec<(f64, Vec<SetPoint>)> = Vec::new();
+        type Row = (f64, (Vec<SetPoint>, Vec<EnvelopePoint>));
+        let mut rows: Vec<Row> = Vec::new();
         let (mut heel_limit_deg, mut tension_limit_t, mut swl_t, mut ship_lpp_m) = (0.0, 0.0, 0.0, 0.0);
         for p in parts {
             (heel_limit_deg, tension_limit_t, swl_t, ship_lpp_m) = (p.heel_limit_deg, p.tension_limit_t, p.swl_t, p.ship_lpp_m);
-            rows.extend(p.speeds_kn.into_iter().zip(p.usable));
+            rows.extend(p.speeds_kn.into_iter().zip(p.usable.into_iter().zip(p.envelope)));
         }
         rows.sort_by(|a, b| a.0.total_cmp(&b.0));
         rows.dedup_by(|a, b| a.0 == b.0);
-        let (speeds_kn, usable) = rows.into_iter().unzip();
-        Self { speeds_kn, usable, heel_limit_deg, tension_limit_t, swl_t, ship_lpp_m }
+        let (speeds_kn, both): (Vec<f64>, Vec<_>) = rows.into_iter().unzip();
+        let (usable, envelope) = both.into_iter().unzip();
+        Self { speeds_kn, usable, envelope, heel_limit_deg, tension_limit_t, swl_t, ship_lpp_m }
     }
 
     /// The grid speeds [kn], ascending.
@@ -197,6 +237,15 @@ impl CapabilityTable {
         let k = self.speeds_kn.iter().rposition(|v| *v <= speed_kn)?;
         let points = self.usable[k].iter().map(|p| if side == Side::Port { *p } else { p.mirrored() }).collect();
         Some((self.speeds_kn[k], points))
+    }
+
+    /// Every point of the escort capability answering for `speed_kn` on `side` (the envelope a
+    /// display draws, with its unstable, heel-limited and line-limited points), with the grid
+    /// speed; `None` below the grid.
+    pub fn envelope_at(&self, speed_kn: f64, side: Side) -> Option<(f64, Vec<EnvelopePoint>)> {
+        let k = self.speeds_kn.iter().rposition(|v| *v <= speed_kn)?;
+        let flip = if side == Side::Port { 1.0 } else { -1.0 };
+        Some((self.speeds_kn[k], self.envelope[k].iter().map(|p| EnvelopePoint { steering_t: flip * p.steering_t, ..*p }).collect()))
     }
 
     /// The largest usable steering (magnitude) and braking forces at `speed_kn` [t].
@@ -381,6 +430,22 @@ mod tests {
         let (steer, brake) = t.envelope(10.0).expect("envelope");
         assert!(steer <= s.max_steering_force_t && brake <= s.max_braking_force_t);
         assert!(steer > 0.5 * s.max_steering_force_t && brake > 0.5 * s.max_braking_force_t, "{steer} {brake}");
+    }
+
+    /// The envelope a display draws at 10 kn is the escort polar's at 10 kn: the same largest
+    /// steering and braking forces, to the last digit.
+    #[test]
+    fn the_envelope_at_a_grid_speed_is_the_escort_polar_there() {
+        let r = rig(10.0);
+        let s = summarize(&r, &direct_polar(&r, &spec(&r), &mut |_, _| {}));
+        let (v, points) = table().envelope_at(10.0, Side::Port).expect("10 kn");
+        assert_eq!(v, 10.0);
+        let steer = points.iter().map(|p| p.steering_t.abs()).fold(0.0, f64::max);
+        let brake = points.iter().map(|p| p.braking_t).fold(0.0, f64::max);
+        assert_eq!((steer, brake), (s.max_steering_force_t, s.max_braking_force_t));
+        assert!(points.iter().any(|p| !p.stable), "the unstable points are kept and marked");
+        let (_, stbd) = table().envelope_at(10.0, Side::Starboard).expect("10 kn");
+        assert!(stbd.iter().zip(&points).all(|(a, b)| a.steering_t == -b.steering_t && a.braking_t == b.braking_t));
     }
 
     #[test]

@@ -113,3 +113,35 @@ pub fn wait_for_capabilities() {
         t.get();
     }
 }
+
+/// The escort capability of tug `tug` on its line to a ship in `scenario` (the first such line),
+/// on the default controller grid and margins, computed off this thread (shared with a default
+/// model-based controller of the same set-up): what the trainer's capability display draws.
+/// `None` when the tug has no line from a ship.
+pub fn capability_for(scenario: &super::Scenario, tug: &str) -> Option<Arc<PendingTable>> {
+    let tug_spec = scenario.vessels.iter().find(|v| v.vessel.name == tug)?;
+    let VesselModel::Tug(t) = &tug_spec.vessel.model else { return None };
+    scenario.towlines.iter().find_map(|line| {
+        let (EndSpec::Vessel { vessel: a, point_in_body: pa, .. }, EndSpec::Vessel { vessel: b, point_in_body: pb, .. }) =
+            (&line.from, &line.to)
+        else {
+            return None;
+        };
+        if b != tug {
+            return None;
+        }
+        let ship = scenario.vessels.iter().find(|v| &v.vessel.name == a)?;
+        let VesselModel::Tanker(s) = &ship.vessel.model else { return None };
+        let rig = crate::escort::rig_from_parts(
+            (**s).clone(),
+            (**t).clone(),
+            *pa,
+            *pb,
+            line.props.clone(),
+            line.length_m,
+            line.props.weight(line.weight),
+        )
+        .ok()?;
+        Some(capability(&rig, &ModelBasedParams::default()))
+    })
+}

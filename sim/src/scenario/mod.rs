@@ -40,7 +40,7 @@ pub mod towline;
 pub use build::BuildError;
 use commands::check_target;
 pub use commands::read_command;
-pub use escort_driver::wait_for_capabilities;
+pub use escort_driver::{capability_for, wait_for_capabilities};
 
 use std::path::Path;
 

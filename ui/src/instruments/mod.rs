@@ -9,6 +9,7 @@
 pub mod alert_banner;
 pub mod attitude;
 pub mod azimuth;
+pub mod capability;
 pub mod clock;
 pub mod common;
 pub mod engine;
@@ -24,6 +25,7 @@ pub mod winch;
 pub use alert_banner::alert_banner_ui;
 pub use attitude::attitude_ui;
 pub use azimuth::azimuth_ui;
+pub use capability::{CAPABILITY_SIZE, capability_ui};
 pub use clock::{ClockView, clock_ui};
 pub use engine::engine_ui;
 pub use lead::lead_ui;

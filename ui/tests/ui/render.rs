@@ -84,6 +84,29 @@ fn every_instrument_renders() {
         },
         tugsim_ui::view::OrderView { tug: "bow_tug".into(), text: "brake max on the starboard quarter".into(), hint: None, ai: true },
     ];
+    let envelope = tugsim_ui::view::CapabilityView {
+        grid_speed_kn: 10.0,
+        dots: (0..20)
+            .map(|k| tugsim_ui::view::EnvelopeDot {
+                steering_t: -95.0 + 5.0 * f64::from(k),
+                braking_t: 15.0 + 7.0 * f64::from(k),
+                usable: true,
+                unstable: false,
+            })
+            .chain([tugsim_ui::view::EnvelopeDot { steering_t: -111.0, braking_t: 27.0, usable: false, unstable: true }])
+            .collect(),
+        operating: (-40.0, 12.0),
+        heel_margin_deg: 9.5,
+        line_margin_t: 120.0,
+    };
+    instrument(
+        "capability",
+        size,
+        "capability at 10 kn: usable steering up to 95 t, braking up to 148 t; operating point steering -40 t, braking 12 t; heel margin 9.5° · line margin 120 t",
+        |ui, pal| {
+            instruments::capability_ui(ui, &envelope, pal);
+        },
+    );
     instrument("order", size, "ORDER: steer 60 t to port, hint az 35°, 195 rpm, bow 32° to port; BOW_TUG (AI): brake max", |ui, pal| {
         instruments::order_ui(ui, &orders, "tug", pal);
     });
