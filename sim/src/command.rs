@@ -147,6 +147,13 @@ pub enum Command {
         /// On or off.
         enabled: bool,
     },
+    /// Sets the steady wind (10 m height, mean).
+    SetWind {
+        /// Speed [kn].
+        speed_kn: f64,
+        /// Direction it comes from [deg, from north, clockwise].
+        from_deg: f64,
+    },
     /// Sets the uniform current (the instructor, or a script, changing the tide).
     SetCurrent {
         /// Speed [kn].
@@ -248,6 +255,9 @@ impl Command {
             }
             Command::SetAutopilot { heading_deg: Some(h), .. } => in_range("autopilot heading [deg]", *h, -360.0, 360.0),
             Command::SetAutopilot { heading_deg: None, .. } => Ok(()),
+            Command::SetWind { speed_kn, from_deg } => {
+                in_range("wind speed [kn]", *speed_kn, 0.0, 150.0).and(in_range("wind direction [deg]", *from_deg, -360.0, 360.0))
+            }
             Command::SetCurrent { speed_kn, towards_deg } => {
                 in_range("current speed [kn]", *speed_kn, 0.0, 10.0).and(in_range("current direction [deg]", *towards_deg, -360.0, 360.0))
             }
@@ -285,6 +295,7 @@ impl Command {
             Command::SetEscortController { vessel, enabled } => {
                 format!("{vessel}: escort controller {}", if *enabled { "on" } else { "off" })
             }
+            Command::SetWind { speed_kn, from_deg } => format!("wind {speed_kn:.0} kn from {:03.0}°", from_deg.rem_euclid(360.0)),
             Command::SetCurrent { speed_kn, towards_deg } => {
                 format!("current {speed_kn:.1} kn towards {:03.0}°", towards_deg.rem_euclid(360.0))
             }

@@ -108,6 +108,10 @@ pub struct World {
     /// Uniform current, NED [m/s].
     current_ned: glam::DVec3,
     relative_scratch: Vec<f64>,
+    /// Steady wind: speed [m/s], the direction it comes from [rad].
+    wind: Option<(f64, f64)>,
+    /// Each vessel's windage (none: no wind loads on it).
+    windages: Vec<Option<crate::wind::Windage>>,
     ext: Vec<Vec6>,
     state: Vec<f64>,
     previous: Vec<f64>,
@@ -190,6 +194,10 @@ struct Dynamics<'a> {
     current: glam::DVec3,
     /// One vessel's state with its velocity through the water (scratch).
     relative: &'a mut Vec<f64>,
+    /// Steady wind: speed [m/s], the direction it comes from [rad].
+    wind: Option<(f64, f64)>,
+    /// Each vessel's windage.
+    windages: &'a [Option<crate::wind::Windage>],
 }
 
 /// Broad-phase margin: pairs whose bounding circles are farther apart than this are skipped [m].
@@ -254,6 +262,16 @@ impl OdeSystem for Dynamics<'_> {
                     ext[j][k] += wj[k];
                 }
             });
+        }
+        if let Some((speed, from)) = self.wind {
+            for (i, w) in self.windages.iter().enumerate() {
+                if let Some(w) = w {
+                    let (wrench, _) = crate::wind::wind_wrench(w, speed, from, &x[self.offsets[i]..self.offsets[i + 1]]);
+                    for (e, f) in self.ext[i].iter_mut().zip(wrench) {
+                        *e += f;
+                    }
+                }
+            }
         }
         for (i, v) in self.vessels.iter().enumerate() {
             let (a, b) = (self.offsets[i], self.offsets[i + 1]);
@@ -320,6 +338,8 @@ impl World {
             orders: vec![None; ext.len()],
             current_ned: glam::DVec3::ZERO,
             relative_scratch: Vec::new(),
+            wind: None,
+            windages: vec![None; ext.len()],
             ext,
             state,
             previous,
@@ -443,6 +463,32 @@ impl World {
     /// Adds an escort controller (off until enabled by a command, unless `enabled`).
     pub fn add_controller(&mut self, slot: ControllerSlot) {
         self.controllers.push(slot);
+    }
+
+    /// Sets the steady wind: speed [m/s] and the direction it comes from, NED [rad] (`None`: calm).
+    pub fn set_wind(&mut self, wind: Option<(f64, f64)>) {
+        self.wind = wind.filter(|(v, _)| *v > 0.0);
+    }
+
+    /// The steady wind: speed [m/s], the direction it comes from [rad].
+    pub fn wind(&self) -> Option<(f64, f64)> {
+        self.wind
+    }
+
+    /// Gives vessel `i` its windage (the wind loads on it).
+    pub fn set_windage(&mut self, i: usize, windage: Option<crate::wind::Windage>) {
+        if let Some(w) = self.windages.get_mut(i) {
+            *w = windage;
+        }
+    }
+
+    /// The wind's wrench on vessel `i` at the present state, body axes (zero in calm air or
+    /// without windage).
+    pub fn wind_wrench(&self, i: usize) -> Vec6 {
+        match (self.wind, self.windages.get(i).and_then(Option::as_ref)) {
+            (Some((speed, from)), Some(w)) => crate::wind::wind_wrench(w, speed, from, self.vessel_state(i)).0,
+            _ => [0.0; 6],
+        }
     }
 
     /// Sets the uniform current, NED [m/s] (the horizontal part is used).
@@ -688,6 +734,10 @@ impl World {
                 }
             });
         }
+        let wind = self.wind_wrench(i);
+        for k in 0..6 {
+            ext[i][k] += wind[k];
+        }
         ext[i]
     }
 
@@ -775,6 +825,10 @@ impl World {
                 Fault::WinchBrake { line } | Fault::TowlineBreak { line } => return self.apply_to_line(line, command),
             },
             Command::Winch { line, .. } => return self.apply_to_line(line, command),
+            Command::SetWind { speed_kn, from_deg } => {
+                self.set_wind(Some((crate::units::kn_to_m_s(*speed_kn), from_deg.to_radians())));
+                return Ok(());
+            }
             Command::SetCurrent { speed_kn, towards_deg } => {
                 let v = crate::units::kn_to_m_s(*speed_kn);
                 let a = towards_deg.to_radians();
@@ -860,6 +914,8 @@ impl World {
             contact_enabled: self.contact_enabled,
             current: self.current_ned,
             relative: &mut self.relative_scratch,
+            wind: self.wind,
+            windages: &self.windages,
         };
         self.rk.step(&mut dynamics, self.time_s, self.dt_s, &mut self.state);
         for (i, v) in self.vessels.iter_mut().enumerate() {
@@ -954,6 +1010,12 @@ impl World {
                 names.push(format!("{}_{c}", v.name));
             }
         }
+        names.extend(["wind_speed_kn".to_string(), "wind_from_deg".to_string()]);
+        for v in &self.vessels {
+            for c in WIND_CHANNELS {
+                names.push(format!("{}_{c}", v.name));
+            }
+        }
         names
     }
 
@@ -1024,8 +1086,17 @@ impl World {
             let p = self.proximity(i).unwrap_or(Proximity { other: i, clearance_m: 0.0, closing_speed_m_s: 0.0 });
             out.extend_from_slice(&[p.clearance_m, p.closing_speed_m_s, self.contact_force_n(i)]);
         }
+        let (speed, from) = self.wind.unwrap_or((0.0, 0.0));
+        out.extend_from_slice(&[crate::units::m_s_to_kn(speed), from.to_degrees().rem_euclid(360.0)]);
+        for i in 0..self.vessels.len() {
+            let w = self.wind_wrench(i);
+            out.extend_from_slice(&[w[0], w[1], w[5]]);
+        }
     }
 }
+
+/// Wind-load channels of every vessel (after its name), at the end of the row.
+const WIND_CHANNELS: [&str; 3] = ["X_wind_N", "Y_wind_N", "N_wind_Nm"];
 
 /// Output channels of a vessel with fenders (after its name): the clearance to the nearest other
 /// hull (negative while a fender is compressed), the closing speed, the contact normal force.

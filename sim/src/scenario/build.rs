@@ -237,8 +237,10 @@ impl Scenario {
         }
         let mut world = World::with_towlines(self.dt_s, list, lines);
         world.set_current_ned(current);
+        world.set_wind(self.environment.wind);
         for (i, v) in self.vessels.iter().enumerate() {
             world.set_contact_hull(i, v.contact.clone());
+            world.set_windage(i, v.windage);
         }
         for c in &self.controllers {
             let (Some(tug), Some(ship), Some(line)) =

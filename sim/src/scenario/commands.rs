@@ -21,6 +21,7 @@ pub fn read_command(t: &Table<'_>) -> Option<Command> {
         "set_escort_controller",
         "tug_order",
         "set_current",
+        "set_wind",
         "set_autopilot",
         "fail",
         "restore",
@@ -36,6 +37,10 @@ pub fn read_command(t: &Table<'_>) -> Option<Command> {
         "set_throttle" => Command::SetThrottle { vessel: vessel(t)?, unit: unit(t)?, frac: t.number("frac", Check::Range(0.0, 1.0))? },
         "set_clutch" => Command::SetClutch { vessel: vessel(t)?, unit: unit(t)?, engaged: t.bool_or("engaged", true) },
         "set_escort_controller" => Command::SetEscortController { vessel: vessel(t)?, enabled: t.bool_or("enabled", true) },
+        "set_wind" => Command::SetWind {
+            speed_kn: t.number("speed_kn", Check::Range(0.0, 150.0))?,
+            from_deg: t.number("from_deg", Check::Range(-360.0, 360.0))?,
+        },
         "set_current" => Command::SetCurrent {
             speed_kn: t.number("speed_kn", Check::Range(0.0, 10.0))?,
             towards_deg: t.number("towards_deg", Check::Range(-360.0, 360.0))?,
@@ -104,7 +109,7 @@ pub(super) fn check_target(t: &Table<'_>, c: &Command, vessels: &[VesselSpec], l
             Fault::WinchBrake { line } | Fault::TowlineBreak { line } => return check_line(t, line, lines),
         },
         Command::Winch { line, .. } => return check_line(t, line, lines),
-        Command::SetCurrent { .. } => return,
+        Command::SetCurrent { .. } | Command::SetWind { .. } => return,
     };
     let Some(target) = vessels.iter().find(|v| &v.vessel.name == name) else {
         t.report("vessel", format!("no vessel named \"{name}\" in this scenario"));

@@ -100,6 +100,8 @@ pub struct VesselSpec {
     pub initial: InitialState,
     /// Its hull for contact with other vessels.
     pub contact: crate::contact::ContactHull,
+    /// Its windage (`[windage]` of the vessel file; none: no wind loads).
+    pub windage: Option<crate::wind::Windage>,
     /// Where its table is (`file:line:column: vessel[i]`), for problems found only when the
     /// world is built or run.
     pub defined_at: String,
@@ -318,17 +320,18 @@ fn read_vessel(vt: &Table<'_>) -> Option<VesselSpec> {
         vt.report("file", format!("cannot read the vessel file {} (looked for {})", file, path.display()));
         return None;
     }
-    let (model, contact) = match read_vessel_and_contact(&path) {
-        Ok((m, c)) => (Some(m), Some(c)),
+    let (model, contact, windage) = match read_vessel_parts(&path) {
+        Ok((m, c, w)) => (Some(m), Some(c), w),
         Err(p) => {
             vt.diagnostics().extend(p);
-            (None, None)
+            (None, None, None)
         }
     };
     Some(VesselSpec {
         vessel: Vessel { name: name?.to_string(), model: model? },
         initial: initial?,
         contact: contact?,
+        windage,
         defined_at: vt.here(),
     })
 }

@@ -13,3 +13,4 @@ mod gz;
 mod tanker;
 mod towline;
 mod tug;
+mod wind_dynamics;
