@@ -224,18 +224,39 @@ fn pilot_orders_ui(
     commands: &mut Vec<(Option<f64>, Command)>,
 ) {
     use tugsim_sim::escort::order::OrderMode;
-    if view.tugs.is_empty() {
-        return;
-    }
-    state.order_tug = state.order_tug.min(view.tugs.len() - 1);
+    state.order_tug = state.order_tug.min(view.tugs.len().saturating_sub(1));
     state.order_mode = state.order_mode.min(OrderMode::NAMES.len() - 1);
-    // Folded by default: the event log below keeps its room.
-    egui::CollapsingHeader::new(RichText::new("PILOT'S ORDERS").small().color(pal.dim)).id_salt("pilot_orders").default_open(false).show(
-        ui,
-        |ui| {
+    // Folded by default, orders and environment under one header: the event log keeps its room.
+    let header = RichText::new("PILOT'S ORDERS · ENVIRONMENT").small().color(pal.dim);
+    egui::CollapsingHeader::new(header).id_salt("pilot_orders").default_open(false).show(ui, |ui| {
+        if !view.tugs.is_empty() {
             pilot_order_rows(ui, view, state, when, commands);
-        },
-    );
+        }
+        environment_rows(ui, state, when, commands);
+    });
+}
+
+/// The environment: a steady wind (speed, where it comes from) and a uniform current (speed,
+/// where it sets to), as `set_wind` and `set_current` commands at the time chosen above.
+fn environment_rows(ui: &mut Ui, state: &mut InstructorState, when: Option<f64>, commands: &mut Vec<(Option<f64>, Command)>) {
+    ui.horizontal(|ui| {
+        let label = ui.label("Wind");
+        ui.add(egui::DragValue::new(&mut state.wind_kn).range(0.0..=80.0).speed(1.0).suffix(" kn")).labelled_by(label.id);
+        let label = ui.label("from");
+        ui.add(egui::DragValue::new(&mut state.wind_from_deg).range(0.0..=359.0).speed(1.0).suffix("°")).labelled_by(label.id);
+        if ui.button("Set wind").clicked() {
+            commands.push((when, Command::SetWind { speed_kn: state.wind_kn, from_deg: state.wind_from_deg }));
+        }
+    });
+    ui.horizontal(|ui| {
+        let label = ui.label("Current");
+        ui.add(egui::DragValue::new(&mut state.current_kn).range(0.0..=6.0).speed(0.1).suffix(" kn")).labelled_by(label.id);
+        let label = ui.label("towards");
+        ui.add(egui::DragValue::new(&mut state.current_towards_deg).range(0.0..=359.0).speed(1.0).suffix("°")).labelled_by(label.id);
+        if ui.button("Set current").clicked() {
+            commands.push((when, Command::SetCurrent { speed_kn: state.current_kn, towards_deg: state.current_towards_deg }));
+        }
+    });
 }
 
 /// The rows of the pilot's orders: tug and mode, then side, force and the button.

@@ -67,6 +67,14 @@ pub struct InstructorState {
     pub order_force_t: f64,
     /// Pilot's orders: as much as the tug can give.
     pub order_max: bool,
+    /// Environment: the wind to set [kn].
+    pub wind_kn: f64,
+    /// Environment: where the wind comes from [deg].
+    pub wind_from_deg: f64,
+    /// Environment: the current to set [kn].
+    pub current_kn: f64,
+    /// Environment: the current's set, where it flows to [deg].
+    pub current_towards_deg: f64,
 }
 
 impl Default for InstructorState {
@@ -83,6 +91,10 @@ impl Default for InstructorState {
             order_starboard: false,
             order_force_t: 40.0,
             order_max: false,
+            wind_kn: 20.0,
+            wind_from_deg: 45.0,
+            current_kn: 1.0,
+            current_towards_deg: 90.0,
         }
     }
 }

@@ -401,7 +401,7 @@ fn pilot_orders_tell_the_trainee_and_put_an_ai_tug_to_work() {
         (InstructorState::default(), Vec::new()),
     );
     harness.run();
-    harness.get_by_label("PILOT'S ORDERS").click();
+    harness.get_by_label("PILOT'S ORDERS · ENVIRONMENT").click();
     harness.run();
     harness.get_by_label("Give order").click();
     harness.run();
@@ -424,4 +424,30 @@ fn pilot_orders_tell_the_trainee_and_put_an_ai_tug_to_work() {
     harness.get_by_label("Give order").click();
     harness.run();
     assert_eq!(harness.state().1.last(), Some(&(None, order("bow_tug", "brake", None, true))));
+}
+
+/// The instructor sets the wind and the current: `set_wind` and `set_current` commands.
+#[test]
+fn the_instructor_sets_wind_and_current() {
+    let mut view = ConsoleView::sample();
+    view.tugs = vec!["tug".into()];
+    let mut harness = Harness::builder().with_size(Vec2::new(420.0, 820.0)).build_ui_state(
+        move |ui, (state, sent): &mut (InstructorState, Sent)| {
+            let pal = Palette::night();
+            ui.style_mut().visuals = pal.visuals();
+            sent.extend(tugsim_ui::instructor_ui(ui, &view, state, &pal).commands);
+        },
+        (InstructorState::default(), Vec::new()),
+    );
+    harness.run();
+    harness.get_by_label("PILOT'S ORDERS · ENVIRONMENT").click();
+    harness.run();
+    harness.get_by_label("Set wind").click();
+    harness.run();
+    harness.get_by_label("Set current").click();
+    harness.run();
+    assert_eq!(
+        harness.state().1,
+        vec![(None, Command::SetWind { speed_kn: 20.0, from_deg: 45.0 }), (None, Command::SetCurrent { speed_kn: 1.0, towards_deg: 90.0 })]
+    );
 }
