@@ -535,10 +535,17 @@ impl World {
     pub fn order_hint(&self, i: usize) -> Option<crate::escort::capability::SetPoint> {
         let slot = self.controllers.iter().find(|c| c.tug == i)?;
         let crate::escort::driver::EscortDriver::ModelBased(c) = &slot.controller else { return None };
-        let ship = self.vessel_state(slot.ship);
-        let axes = crate::kinematics::world_from_body(ship[3], ship[4], ship[5]);
-        let v = axes * glam::DVec3::new(ship[6], ship[7], ship[8]) - self.current_ned;
-        c.hint(crate::units::m_s_to_kn(v.x.hypot(v.y)))
+        let (_, through) = self.velocities_ned(slot.ship);
+        c.hint(crate::units::m_s_to_kn(through.x.hypot(through.y)))
+    }
+
+    /// Tug `i`'s first unit's lever and azimuth command (`None` for a vessel that is no tug):
+    /// where an escort controller takes over from.
+    fn tug_levers(&self, i: usize) -> Option<(f64, f64)> {
+        match &self.vessels[i].model {
+            crate::vessel::VesselModel::Tug(t) => Some(t.controls.first().map_or((0.0, 0.0), |c| (c.throttle, c.azimuth_cmd_rad))),
+            crate::vessel::VesselModel::Tanker(_) => None,
+        }
     }
 
     /// The escort controllers.
@@ -777,26 +784,19 @@ impl World {
             | Command::SetAutopilot { vessel, .. } => Some(vessel.as_str()),
             Command::SetEscortController { vessel, enabled } => {
                 let i = self.vessel_index(vessel).ok_or_else(|| CommandError::UnknownTarget { what: "vessel", name: vessel.clone() })?;
+                // Take over from the current lever and azimuth.
+                let (lever, azimuth) = self.tug_levers(i).unwrap_or((0.0, 0.0));
                 let slot = self.controllers.iter_mut().find(|c| c.tug == i).ok_or_else(|| {
                     CommandError::BadValue(format!("{vessel} has no escort controller (add an [[escort_controller]] to the scenario)"))
                 })?;
-                // Take over from the current lever and azimuth.
-                let (lever, azimuth) = match &self.vessels[i].model {
-                    crate::vessel::VesselModel::Tug(t) => t.controls.first().map_or((0.0, 0.0), |c| (c.throttle, c.azimuth_cmd_rad)),
-                    crate::vessel::VesselModel::Tanker(_) => (0.0, 0.0),
-                };
                 slot.controller.set_enabled(*enabled, lever, azimuth);
                 return Ok(());
             }
             Command::TugOrder { vessel, .. } => {
                 let order = command.tug_order().ok_or_else(|| CommandError::BadValue(command.describe()))?;
                 let i = self.vessel_index(vessel).ok_or_else(|| CommandError::UnknownTarget { what: "vessel", name: vessel.clone() })?;
-                let lever_azimuth = match &self.vessels[i].model {
-                    crate::vessel::VesselModel::Tug(t) => t.controls.first().map_or((0.0, 0.0), |c| (c.throttle, c.azimuth_cmd_rad)),
-                    crate::vessel::VesselModel::Tanker(_) => {
-                        return Err(CommandError::BadValue(format!("{vessel} is not a tug: it takes no tug orders")));
-                    }
-                };
+                let lever_azimuth =
+                    self.tug_levers(i).ok_or_else(|| CommandError::BadValue(format!("{vessel} is not a tug: it takes no tug orders")))?;
                 self.orders[i] = Some(order.clone());
                 let take_over = matches!(command, Command::TugOrder { take_over: true, .. });
                 match self.controllers.iter_mut().find(|c| c.tug == i) {

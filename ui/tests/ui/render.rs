@@ -249,8 +249,12 @@ fn help_overlay_lists_every_key_and_pad_control() {
 type Sent = Vec<(Option<f64>, Command)>;
 
 fn instructor_harness<'a>() -> Harness<'a, (InstructorState, Sent)> {
-    let view = ConsoleView::sample();
-    Harness::builder().with_size(Vec2::new(420.0, 520.0)).build_ui_state(
+    instructor_harness_of(ConsoleView::sample(), 520.0)
+}
+
+/// The instructor station of `view`, 420 points wide and `height` high.
+fn instructor_harness_of<'a>(view: ConsoleView, height: f32) -> Harness<'a, (InstructorState, Sent)> {
+    Harness::builder().with_size(Vec2::new(420.0, height)).build_ui_state(
         move |ui, (state, sent): &mut (InstructorState, Sent)| {
             let pal = Palette::night();
             ui.style_mut().visuals = pal.visuals();
@@ -392,14 +396,7 @@ fn the_ships_bridge_orders_helm_telegraph_and_autopilot() {
 fn pilot_orders_tell_the_trainee_and_put_an_ai_tug_to_work() {
     let mut view = ConsoleView::sample();
     view.tugs = vec!["tug".into(), "bow_tug".into()];
-    let mut harness = Harness::builder().with_size(Vec2::new(420.0, 760.0)).build_ui_state(
-        move |ui, (state, sent): &mut (InstructorState, Sent)| {
-            let pal = Palette::night();
-            ui.style_mut().visuals = pal.visuals();
-            sent.extend(tugsim_ui::instructor_ui(ui, &view, state, &pal).commands);
-        },
-        (InstructorState::default(), Vec::new()),
-    );
+    let mut harness = instructor_harness_of(view, 760.0);
     harness.run();
     harness.get_by_label("PILOT'S ORDERS · ENVIRONMENT").click();
     harness.run();
@@ -431,14 +428,7 @@ fn pilot_orders_tell_the_trainee_and_put_an_ai_tug_to_work() {
 fn the_instructor_sets_wind_and_current() {
     let mut view = ConsoleView::sample();
     view.tugs = vec!["tug".into()];
-    let mut harness = Harness::builder().with_size(Vec2::new(420.0, 820.0)).build_ui_state(
-        move |ui, (state, sent): &mut (InstructorState, Sent)| {
-            let pal = Palette::night();
-            ui.style_mut().visuals = pal.visuals();
-            sent.extend(tugsim_ui::instructor_ui(ui, &view, state, &pal).commands);
-        },
-        (InstructorState::default(), Vec::new()),
-    );
+    let mut harness = instructor_harness_of(view, 820.0);
     harness.run();
     harness.get_by_label("PILOT'S ORDERS · ENVIRONMENT").click();
     harness.run();
