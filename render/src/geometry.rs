@@ -62,7 +62,7 @@ pub(crate) fn build_frame(mesh: &mut FrameMesh, hulls: &mut HullCache, frame: &S
     for vessel in &frame.vessels {
         add_vessel(mesh, hulls, vessel, rig, palette);
     }
-    if let Some(line) = &frame.towline {
+    for line in &frame.towlines {
         add_towline(mesh, line, rig, palette);
     }
     for track in &frame.tracks {
@@ -187,7 +187,7 @@ mod tests {
                 euler_rad: [0.0, 0.0, 0.3],
                 colour: [0.8, 0.1, 0.1],
             }],
-            towline: Some(Towline { points_ned_m: vec![[0.0; 3], [5.0, 0.0, 1.0], [10.0, 0.0, 0.0]], tension_fraction: 0.5 }),
+            towlines: vec![Towline { points_ned_m: vec![[0.0; 3], [5.0, 0.0, 1.0], [10.0, 0.0, 0.0]], tension_fraction: 0.5 }],
             arrows: vec![Arrow { origin_ned_m: [0.0; 3], vector_ned_m: [0.0, 20.0, 0.0], colour: [1.0, 1.0, 0.0] }],
             tracks: vec![Track { points_ned_m: vec![[0.0; 3], [1.0, 0.0, 0.0], [2.0, 1.0, 0.0]], colour: [1.0, 1.0, 1.0] }],
             camera: Camera::default(),

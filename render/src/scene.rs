@@ -156,8 +156,8 @@ impl Default for Camera {
 pub struct SceneFrame {
     /// Vessels to draw.
     pub vessels: Vec<VesselInstance>,
-    /// The towline, if one is connected.
-    pub towline: Option<Towline>,
+    /// The towlines that are connected (one per tug made fast).
+    pub towlines: Vec<Towline>,
     /// Force arrows. Parts hidden behind or inside other geometry are drawn faintly through it.
     pub arrows: Vec<Arrow>,
     /// Tracks on the sea surface.

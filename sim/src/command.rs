@@ -147,6 +147,14 @@ pub enum Command {
         /// On or off.
         enabled: bool,
     },
+    /// Gives the trainee the con of a tug (the instructor's choice in the trainer). The tug the
+    /// trainee leaves becomes an AI tug: its escort controller, if the scenario gives it one,
+    /// takes over and carries out its order in force. The new tug's controller is switched off
+    /// (kept for the order hint) and its levers are the trainee's from here.
+    SetTraineeTug {
+        /// The tug the trainee takes.
+        vessel: String,
+    },
     /// Sets the steady wind (10 m height, mean).
     SetWind {
         /// Speed [kn].
@@ -270,7 +278,7 @@ impl Command {
                 }
                 force_t.map_or(Ok(()), |f| in_range("ordered force [t]", f, 0.0, 1000.0))
             }
-            Command::SetEscortController { .. } | Command::Fail { .. } | Command::Restore { .. } => Ok(()),
+            Command::SetEscortController { .. } | Command::SetTraineeTug { .. } | Command::Fail { .. } | Command::Restore { .. } => Ok(()),
         }
     }
 
@@ -295,6 +303,7 @@ impl Command {
             Command::SetEscortController { vessel, enabled } => {
                 format!("{vessel}: escort controller {}", if *enabled { "on" } else { "off" })
             }
+            Command::SetTraineeTug { vessel } => format!("{vessel}: the trainee takes the con"),
             Command::SetWind { speed_kn, from_deg } => format!("wind {speed_kn:.0} kn from {:03.0}°", from_deg.rem_euclid(360.0)),
             Command::SetCurrent { speed_kn, towards_deg } => {
                 format!("current {speed_kn:.1} kn towards {:03.0}°", towards_deg.rem_euclid(360.0))

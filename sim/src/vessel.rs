@@ -297,7 +297,9 @@ impl Vessel {
             (_, Command::SetAzimuth { .. } | Command::SetThrottle { .. } | Command::SetClutch { .. }) => {
                 Err(self.not_applicable("take an azimuth-drive order"))
             }
-            (_, Command::SetEscortController { .. }) => Err(self.not_applicable("run an escort controller")),
+            (_, Command::SetEscortController { .. } | Command::SetTraineeTug { .. }) => {
+                Err(self.not_applicable("run an escort controller"))
+            }
             (_, Command::TugOrder { .. }) => Err(self.not_applicable("take a tug order")),
             (_, Command::SetAutopilot { .. }) => Err(self.not_applicable("take a heading autopilot order")),
             (_, _) => Err(self.not_applicable("take this fault")),

@@ -105,6 +105,9 @@ pub struct World {
     controllers: Vec<ControllerSlot>,
     /// The pilot's last order to each vessel (tugs only).
     orders: Vec<Option<crate::escort::order::TugOrder>>,
+    /// The tug a person drives (the trainer's console; the first tug until the instructor
+    /// gives the trainee another one).
+    trainee: Option<usize>,
     /// Uniform current, NED [m/s].
     current_ned: glam::DVec3,
     relative_scratch: Vec<f64>,
@@ -336,6 +339,7 @@ impl World {
             line_states,
             controllers: Vec::new(),
             orders: vec![None; ext.len()],
+            trainee: None,
             current_ned: glam::DVec3::ZERO,
             relative_scratch: Vec::new(),
             wind: None,
@@ -522,6 +526,12 @@ impl World {
         let x = self.vessel_state(i);
         let over = world_from_body(x[3], x[4], x[5]) * glam::DVec3::new(x[6], x[7], x[8]);
         (over, over - self.current_ned)
+    }
+
+    /// The tug the trainee drives: the first tug until a [`Command::SetTraineeTug`] gives the
+    /// trainee another (`None` without tugs).
+    pub fn trainee_tug(&self) -> Option<usize> {
+        self.trainee.or_else(|| self.vessels.iter().position(|v| matches!(v.model, crate::vessel::VesselModel::Tug(_))))
     }
 
     /// The pilot's last order to vessel `i` (none given: `None`).
@@ -792,6 +802,7 @@ impl World {
                 slot.controller.set_enabled(*enabled, lever, azimuth);
                 return Ok(());
             }
+            Command::SetTraineeTug { vessel } => return self.hand_con_to(vessel),
             Command::TugOrder { vessel, .. } => {
                 let order = command.tug_order().ok_or_else(|| CommandError::BadValue(command.describe()))?;
                 let i = self.vessel_index(vessel).ok_or_else(|| CommandError::UnknownTarget { what: "vessel", name: vessel.clone() })?;
@@ -847,6 +858,35 @@ impl World {
         }
         let (a, b) = (self.offsets[i], self.offsets[i + 1]);
         self.vessels[i].apply(command, &mut self.state[a..b])
+    }
+
+    /// The trainee takes tug `name`: its escort controller goes off (kept for the order hint),
+    /// and the tug the trainee leaves is handed to its escort controller, if it has one, which
+    /// carries out the order in force from the levers as they are.
+    fn hand_con_to(&mut self, name: &str) -> Result<(), CommandError> {
+        let i = self.vessel_index(name).ok_or_else(|| CommandError::UnknownTarget { what: "vessel", name: name.to_string() })?;
+        if self.tug_levers(i).is_none() {
+            return Err(CommandError::BadValue(format!("{name} is not a tug: the trainee drives tugs")));
+        }
+        let left = self.trainee_tug().filter(|&k| k != i);
+        self.trainee = Some(i);
+        if let Some(slot) = self.controllers.iter_mut().find(|c| c.tug == i && c.controller.enabled()) {
+            slot.controller.set_enabled(false, 0.0, 0.0);
+            self.events
+                .push(WorldEvent { time_s: self.time_s, message: format!("{name}: escort controller off, the trainee has the con") });
+        }
+        let Some(k) = left else { return Ok(()) };
+        let left_name = self.vessels[k].name.clone();
+        let (lever, azimuth) = self.tug_levers(k).unwrap_or((0.0, 0.0));
+        let message = match self.controllers.iter_mut().find(|c| c.tug == k) {
+            Some(slot) => {
+                slot.controller.set_enabled(true, lever, azimuth);
+                format!("{left_name}: AI tug, escort controller on")
+            }
+            None => format!("{left_name}: no escort controller, its levers stay where the trainee left them"),
+        };
+        self.events.push(WorldEvent { time_s: self.time_s, message });
+        Ok(())
     }
 
     fn apply_to_line(&mut self, name: &str, command: &Command) -> Result<(), CommandError> {

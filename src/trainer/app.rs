@@ -418,7 +418,9 @@ impl TrainerApp {
         }
         self.time_scale = snap.pacing.time_scale;
         self.view = console_view(snap, &self.history, self.controls.pad_status(), &self.local_events);
-        if !self.synced {
+        // A new attempt, or the instructor gave the trainee another tug: the levers start
+        // from where that tug's are.
+        if !self.synced || self.controls.levers.vessel != self.view.tug_name {
             self.controls.levers.sync_from_view(&self.view);
             self.synced = true;
         }

@@ -565,8 +565,9 @@ struct PhysicsThread {
     steps: u64,
     seq: u64,
     ratio: f64,
-    /// The escort capability of the trainee's tug (computed off this thread), for the display.
-    capability: Option<std::sync::Arc<tugsim_sim::escort::pending::PendingTable>>,
+    /// The escort capability of the trainee's tug (computed off this thread), for the display,
+    /// with the tug it is for.
+    capability: Option<(usize, Option<std::sync::Arc<tugsim_sim::escort::pending::PendingTable>>)>,
 }
 
 impl PhysicsThread {
@@ -597,9 +598,6 @@ impl PhysicsThread {
         };
         let scale = clamp_time_scale(config.time_scale);
         let dt = scenario.dt_s;
-        // The trainee drives the first tug; its capability is drawn as it becomes ready.
-        let first_tug = scenario.vessels.iter().find(|v| v.vessel.kind() == "tug").map(|v| v.vessel.name.clone());
-        let capability = first_tug.and_then(|t| tugsim_sim::scenario::capability_for(&scenario, &t));
         Ok(Self {
             paused: config.start_paused,
             run_dirs: vec![config.out_dir.clone()],
@@ -621,12 +619,27 @@ impl PhysicsThread {
             steps: 0,
             seq: 0,
             ratio: 1.0,
-            capability,
+            capability: None,
         })
     }
 
     fn dt(&self) -> f64 {
         self.scenario.dt_s
+    }
+
+    /// Keeps the displayed capability that of the tug the trainee drives (it is computed off
+    /// this thread, once per tug and process, and drawn as it becomes ready).
+    fn follow_trainee(&mut self) {
+        let world = &self.attempt.run.world;
+        let Some(i) = world.trainee_tug() else {
+            self.capability = None;
+            return;
+        };
+        if self.capability.as_ref().is_some_and(|(k, _)| *k == i) {
+            return;
+        }
+        let name = world.vessels()[i].name.clone();
+        self.capability = Some((i, tugsim_sim::scenario::capability_for(&self.scenario, &name)));
     }
 
     fn pacing_stats(&self) -> PacingStats {
@@ -765,9 +778,11 @@ impl PhysicsThread {
         self.seq += 1;
         self.jitter.update(false);
         let pacing = self.pacing_stats();
+        self.follow_trainee();
         let snap = self.out.input_buffer_mut();
         snap.fill(&self.attempt.run.world);
-        snap.fill_capability(&self.attempt.run.world, self.capability.as_deref());
+        snap.fill_capability(&self.attempt.run.world, self.capability.as_ref().and_then(|(_, t)| t.as_deref()));
+        snap.fill_ghost(&self.attempt.run.world, self.capability.as_ref().and_then(|(_, t)| t.as_deref()));
         snap.seq = self.seq;
         snap.attempt = self.attempt_no;
         snap.scenario.clone_from(&self.scenario.name);

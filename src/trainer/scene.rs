@@ -14,7 +14,10 @@
 //!   scroll wheel;
 //! * **Top-down**: a north-up plan over ship and tug, zoomed with the scroll wheel.
 //!
-//! Both tracks are drawn on the water in the orbit and plan views.
+//! Both tracks are drawn on the water in the orbit and plan views. Every towline is drawn (one
+//! per tug made fast), and, in every view, the **ghost** of the trainee's tug: its waterline
+//! outline where the equilibrium that delivers the pilot's present order would put it
+//! ([`Snapshot::ghost`], from the escort capability).
 
 use tugsim_render::{Arrow, Camera, HullKind, HullShape, Lighting, SceneFrame, Towline, Track, VesselInstance};
 use tugsim_sim::units::TONNE_FORCE;
@@ -35,6 +38,8 @@ pub const TUG_COLOUR: [f32; 3] = [0.92, 0.40, 0.08];
 pub const LINE_FORCE_COLOUR: [f32; 3] = [1.0, 0.78, 0.1];
 /// Colour of the thrust arrows.
 pub const THRUST_COLOUR: [f32; 3] = [0.1, 0.8, 1.0];
+/// Colour of the ghost: where the trainee's tug would lie to deliver the order.
+pub const GHOST_COLOUR: [f32; 3] = [0.85, 0.95, 1.0];
 /// Colour of the hull-force arrow.
 pub const HULL_FORCE_COLOUR: [f32; 3] = [0.9, 0.3, 0.9];
 
@@ -157,10 +162,10 @@ pub fn scene_frame(s: &Snapshot, history: &History, mode: CameraMode, orbit: &Or
             colour,
         });
     }
-    if let Some(l) = &s.line {
+    for l in &s.lines {
         if !l.broken && l.shape_ned_m.len() >= 2 {
             let fraction = if l.mbl_n > 0.0 { (l.tension_max_n / l.mbl_n) as f32 } else { 0.0 };
-            frame.towline = Some(Towline { points_ned_m: l.shape_ned_m.clone(), tension_fraction: fraction });
+            frame.towlines.push(Towline { points_ned_m: l.shape_ned_m.clone(), tension_fraction: fraction });
         }
         if l.a_vessel.is_some() && big_enough(l.force_a_ned_n) {
             frame.arrows.push(Arrow { origin_ned_m: l.a_ned_m, vector_ned_m: scaled(l.force_a_ned_n), colour: LINE_FORCE_COLOUR });
@@ -194,8 +199,20 @@ pub fn scene_frame(s: &Snapshot, history: &History, mode: CameraMode, orbit: &Or
             frame.tracks.push(Track { points_ned_m: track.points().map(|p| [p[0], p[1], 0.0]).collect(), colour });
         }
     }
+    if let (Some(g), Some(v)) = (s.ghost, s.tug_vessel()) {
+        frame.tracks.push(Track { points_ned_m: ghost_outline(g, v.dims_m[0], v.dims_m[1]), colour: GHOST_COLOUR });
+    }
     frame.camera = camera(s, mode, orbit);
     frame
+}
+
+/// The ghost's outline on the water: the tug's waterline footprint (a pointed bow, a square
+/// transom) of `length` × `beam` [m] at `[north, east, heading]`, closed.
+pub fn ghost_outline(g: [f64; 3], length: f64, beam: f64) -> Vec<[f64; 3]> {
+    let (h, b) = (length / 2.0, beam / 2.0);
+    let body = [[h, 0.0], [0.2 * h, b], [-h, 0.9 * b], [-h, -0.9 * b], [0.2 * h, -b], [h, 0.0]];
+    let (sp, cp) = g[2].sin_cos();
+    body.iter().map(|p| [g[0] + cp * p[0] - sp * p[1], g[1] + sp * p[0] + cp * p[1], 0.0]).collect()
 }
 
 /// The camera for a mode.

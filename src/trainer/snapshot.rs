@@ -116,6 +116,10 @@ pub struct TugSnap {
     pub closing_speed_m_s: Option<f64>,
     /// When the tug capsized [s], if it did.
     pub capsized_at_s: Option<f64>,
+    /// Its escort controller drives it (an AI tug).
+    pub ai: bool,
+    /// Its towline (index into [`Snapshot::lines`]), if one is made fast to it.
+    pub line: Option<usize>,
 }
 
 /// The escorted ship's steering and propulsion.
@@ -252,12 +256,20 @@ pub struct Snapshot {
     pub pacing: PacingStats,
     /// Vessels in scenario order.
     pub vessels: Vec<VesselSnap>,
-    /// The first tug, if any.
+    /// The trainee's tug, if any (the first tug until the instructor gives the trainee another).
     pub tug: Option<TugSnap>,
+    /// Every tug, in scenario order (the trainee's among them).
+    pub fleet: Vec<TugSnap>,
     /// The first tanker, if any.
     pub tanker: Option<TankerSnap>,
-    /// The first towline, if any.
+    /// The trainee's tug's towline (else the first towline), if any.
     pub line: Option<LineSnap>,
+    /// Every towline, in scenario order.
+    pub lines: Vec<LineSnap>,
+    /// Where the trainee's tug would lie at the equilibrium that delivers its present order:
+    /// `[north m, east m, heading rad]` (none without an order a single equilibrium delivers,
+    /// or before the capability is computed).
+    pub ghost: Option<[f64; 3]>,
     /// Number of commands in the journal.
     pub journal_len: usize,
     /// Latest event-log lines, oldest first, lever movements coalesced (the run folder's
@@ -310,8 +322,8 @@ impl Snapshot {
         self.journal_len = world.journal().len();
         let n = world.vessels().len();
         self.vessels.resize_with(n, VesselSnap::default);
-        let mut tug = None;
         let mut tanker = None;
+        let mut fleet = 0;
         for (i, v) in world.vessels().iter().enumerate() {
             let x = world.vessel_state(i);
             let s = &mut self.vessels[i];
@@ -338,18 +350,21 @@ impl Snapshot {
                 }
                 VesselModel::Tug(tg) => {
                     s.kind = VesselKind::Tug;
-                    if tug.is_none() {
-                        tug = Some(i);
-                        self.fill_tug(world, i, tg);
+                    if self.fleet.len() <= fleet {
+                        self.fleet.push(TugSnap::default());
                     }
+                    fill_tug(&mut self.fleet[fleet], world, i, tg);
+                    fleet += 1;
                 }
             }
         }
-        if tug.is_none() {
-            self.tug = None;
-        }
+        self.fleet.truncate(fleet);
         self.tanker = tanker;
-        self.fill_line(world);
+        self.fill_lines(world);
+        let trainee = world.trainee_tug();
+        self.tug = self.fleet.iter().find(|t| Some(t.vessel) == trainee).cloned();
+        let line = self.tug.as_ref().and_then(|t| t.line).unwrap_or(0);
+        self.line = self.lines.get(line).cloned();
         self.fill_orders(world);
     }
 
@@ -404,112 +419,154 @@ impl Snapshot {
             self.tugs.push(v.name.clone());
             let Some(order) = world.tug_order(i) else { continue };
             let ai = world.controllers().iter().any(|c| c.tug == i && c.controller.enabled());
-            let hint = world.order_hint(i).map(|p| {
-                let side = if p.heading_rel_deg < 0.0 { "port" } else { "starboard" };
-                format!("az {:.0}°, {:.0} rpm, bow {:.0}° to {side}", p.azimuth_deg, p.propeller_rpm, p.heading_rel_deg.abs())
-            });
+            let hint = world.order_hint(i).as_ref().map(hint_text);
             self.orders.push(tugsim_ui::view::OrderView { tug: v.name.clone(), text: order.text.clone(), hint, ai });
         }
     }
 
-    fn fill_tug(&mut self, world: &World, i: usize, t: &Tug) {
-        let x = world.vessel_state(i);
-        let loads = t.loads(x, &[0.0; 6]);
-        let forces = world.propulsor_forces_ned(i);
-        let snap = self.tug.get_or_insert_with(TugSnap::default);
-        snap.vessel = i;
-        snap.deck_edge_rad = t.particulars.deck_edge_rad;
-        snap.heel_limit_rad = t.particulars.heel_limit_rad;
-        snap.hull_force_ned_n = world.hull_force_ned(i).to_array();
-        // Hull proximity from the world's contact model (None without another hull).
-        (snap.clearance_m, snap.closing_speed_m_s) =
-            world.proximity(i).map_or((None, None), |p| (Some(p.clearance_m), Some(p.closing_speed_m_s)));
-        snap.capsized_at_s = world.capsized(i);
-        // Eye height: the wheelhouse deck some 6 m above the main deck, a little forward of midships.
-        let deck_z = -(t.particulars.depth_m - t.particulars.draught_m);
-        snap.wheelhouse_in_body_m = [0.12 * t.particulars.loa_m, 0.0, deck_z - 6.0];
-        snap.units.resize_with(t.units.len(), UnitSnap::default);
-        for (k, ((unit, ctl), u)) in t.units.iter().zip(&t.controls).zip(snap.units.iter_mut()).enumerate() {
-            let ux = &x[Tug::unit_range(k)];
-            let gear = unit.shaft.gear_ratio.max(f64::EPSILON);
-            let e = &unit.engine;
-            u.name.clone_from(&unit.name);
-            u.azimuth_rad = ux[AZIMUTH];
-            u.azimuth_cmd_rad = ctl.azimuth_cmd_rad;
-            u.prop_rpm = rpm(ux[SHAFT]);
-            u.engine_rpm = rpm(ux[ENGINE]);
-            u.engine_rpm_cmd = if ctl.engine_running { rpm(e.set_point_rad_s(ctl.throttle)) } else { 0.0 };
-            u.engine_rpm_rated = rpm(e.rated_rad_s);
-            u.prop_rpm_cmd = if ctl.clutched { u.engine_rpm_cmd / gear } else { 0.0 };
-            u.prop_rpm_max = u.engine_rpm_rated / gear;
-            let torque = loads.units.get(k).map_or(0.0, |l| l.engine_torque_nm);
-            u.engine_load_pct = if e.rated_power_w > 0.0 { 100.0 * torque * ux[ENGINE] / e.rated_power_w } else { 0.0 };
-            u.throttle = ctl.throttle;
-            u.clutched = ctl.clutched;
-            u.engine_running = ctl.engine_running;
-            match forces.get(k) {
-                Some((_, at, f)) => {
-                    u.position_ned_m = at.to_array();
-                    u.force_ned_n = f.to_array();
-                }
-                None => {
-                    u.position_ned_m = [x[0], x[1], x[2]];
-                    u.force_ned_n = [0.0; 3];
-                }
-            }
+    /// The ghost of the trainee's tug at the equilibrium that delivers its order (from its
+    /// escort controller's choice, else from `table`, the trainee's tug's capability), and the
+    /// order's hint from the same equilibrium when the controller gave none.
+    pub fn fill_ghost(&mut self, world: &World, table: Option<&tugsim_sim::escort::pending::PendingTable>) {
+        self.ghost = None;
+        let (Some(tug), Some(tanker)) = (&self.tug, &self.tanker) else { return };
+        let (i, ship) = (tug.vessel, tanker.vessel);
+        let (_, through) = world.velocities_ned(ship);
+        let speed_kn = tugsim_sim::units::m_s_to_kn(through.x.hypot(through.y));
+        let from_table = || {
+            let table = table.filter(|t| t.is_ready())?;
+            world.tug_order(i)?.set_point(table.get(), speed_kn)
+        };
+        let Some(p) = world.order_hint(i).or_else(from_table) else { return };
+        let x = world.vessel_state(ship);
+        let (sp, cp) = x[5].sin_cos();
+        self.ghost =
+            Some([x[0] + cp * p.x_rel_m - sp * p.y_rel_m, x[1] + sp * p.x_rel_m + cp * p.y_rel_m, x[5] + p.heading_rel_deg.to_radians()]);
+        let name = &world.vessels()[i].name;
+        if let Some(o) = self.orders.iter_mut().find(|o| &o.tug == name && o.hint.is_none()) {
+            o.hint = Some(hint_text(&p));
         }
     }
 
-    fn fill_line(&mut self, world: &World) {
-        let Some((line, st)) = world.towlines().first().zip(world.line_states().first()) else {
-            self.line = None;
-            return;
+    /// Every towline, and each tug's line.
+    fn fill_lines(&mut self, world: &World) {
+        let n = world.towlines().len();
+        self.lines.resize_with(n, LineSnap::default);
+        for k in 0..n {
+            fill_line(&mut self.lines[k], world, k);
+        }
+        let ends_at = |line: &tugsim_sim::towline::coupling::Towline, i: usize| {
+            [&line.a, &line.b].into_iter().any(|e| matches!(e, LineEnd::Vessel { index, .. } if index == &i))
         };
-        let s = self.line.get_or_insert_with(LineSnap::default);
-        s.name.clone_from(&line.name);
-        s.tension_a_n = st.tension_a_n;
-        s.tension_b_n = st.tension_b_n;
-        s.tension_max_n = st.max_tension_n();
-        s.mbl_n = line.props.mbl_n;
-        s.swl_n = line.props.swl_n;
-        s.broken = line.broken;
-        s.force_a_ned_n = st.force_a_ned.to_array();
-        s.shape_ned_m.clear();
-        s.shape_ned_m.extend(world.line_shape_ned(0, LINE_SHAPE_POINTS).iter().map(|p| p.to_array()));
-        let end = |e: &LineEnd| -> ([f64; 3], Option<usize>) {
-            match e {
-                LineEnd::Vessel { index, point_in_body } => {
-                    let x = world.vessel_state(*index);
-                    let eta = [x[0], x[1], x[2], x[3], x[4], x[5]];
-                    (body_to_ned(&eta, point_in_body.to_array()), Some(*index))
-                }
-                LineEnd::Fixed { point_ned } => (point_ned.to_array(), None),
-            }
-        };
-        let heading_a = match &line.a {
-            LineEnd::Vessel { index, .. } => world.vessel_state(*index)[5],
-            LineEnd::Fixed { .. } => 0.0,
-        };
-        s.bearing_from_a_rad = tugsim_sim::units::wrap_to_pi(st.alpha_h_rad - heading_a);
-        s.alpha_v_b_rad = st.alpha_v_b_rad();
-        let (a, a_vessel) = end(&line.a);
-        s.a_ned_m = a;
-        s.a_vessel = a_vessel;
-        s.b_ned_m = end(&line.b).0;
-        let (steer, brake) = world.steering_braking_n(0);
-        s.steering_n = steer;
-        s.braking_n = brake;
-        s.winch = line.winch.as_ref().map(|w| WinchSnap {
-            line_out_m: w.length(),
-            mode: w.mode(),
-            brake_on: w.brake_engaged(),
-            brake_failed: w.brake_failed(),
-            brake_slipping: w.brake_slipping(),
-            speed_m_s: w.speed(),
-            max_speed_m_s: w.params().max_pay_out_speed,
-        });
+        for t in &mut self.fleet {
+            t.line = world.towlines().iter().position(|l| ends_at(l, t.vessel));
+        }
     }
+}
 
+/// A set-point in words, as the trainee reads it: "az 35°, 195 rpm, bow 32° to port".
+fn hint_text(p: &tugsim_sim::escort::capability::SetPoint) -> String {
+    let side = if p.heading_rel_deg < 0.0 { "port" } else { "starboard" };
+    format!("az {:.0}°, {:.0} rpm, bow {:.0}° to {side}", p.azimuth_deg, p.propeller_rpm, p.heading_rel_deg.abs())
+}
+
+/// Tug `i` of `world` into `snap`.
+fn fill_tug(snap: &mut TugSnap, world: &World, i: usize, t: &Tug) {
+    let x = world.vessel_state(i);
+    let loads = t.loads(x, &[0.0; 6]);
+    let forces = world.propulsor_forces_ned(i);
+    snap.vessel = i;
+    snap.ai = world.controllers().iter().any(|c| c.tug == i && c.controller.enabled());
+    snap.deck_edge_rad = t.particulars.deck_edge_rad;
+    snap.heel_limit_rad = t.particulars.heel_limit_rad;
+    snap.hull_force_ned_n = world.hull_force_ned(i).to_array();
+    // Hull proximity from the world's contact model (None without another hull).
+    (snap.clearance_m, snap.closing_speed_m_s) =
+        world.proximity(i).map_or((None, None), |p| (Some(p.clearance_m), Some(p.closing_speed_m_s)));
+    snap.capsized_at_s = world.capsized(i);
+    // Eye height: the wheelhouse deck some 6 m above the main deck, a little forward of midships.
+    let deck_z = -(t.particulars.depth_m - t.particulars.draught_m);
+    snap.wheelhouse_in_body_m = [0.12 * t.particulars.loa_m, 0.0, deck_z - 6.0];
+    snap.units.resize_with(t.units.len(), UnitSnap::default);
+    for (k, ((unit, ctl), u)) in t.units.iter().zip(&t.controls).zip(snap.units.iter_mut()).enumerate() {
+        let ux = &x[Tug::unit_range(k)];
+        let gear = unit.shaft.gear_ratio.max(f64::EPSILON);
+        let e = &unit.engine;
+        u.name.clone_from(&unit.name);
+        u.azimuth_rad = ux[AZIMUTH];
+        u.azimuth_cmd_rad = ctl.azimuth_cmd_rad;
+        u.prop_rpm = rpm(ux[SHAFT]);
+        u.engine_rpm = rpm(ux[ENGINE]);
+        u.engine_rpm_cmd = if ctl.engine_running { rpm(e.set_point_rad_s(ctl.throttle)) } else { 0.0 };
+        u.engine_rpm_rated = rpm(e.rated_rad_s);
+        u.prop_rpm_cmd = if ctl.clutched { u.engine_rpm_cmd / gear } else { 0.0 };
+        u.prop_rpm_max = u.engine_rpm_rated / gear;
+        let torque = loads.units.get(k).map_or(0.0, |l| l.engine_torque_nm);
+        u.engine_load_pct = if e.rated_power_w > 0.0 { 100.0 * torque * ux[ENGINE] / e.rated_power_w } else { 0.0 };
+        u.throttle = ctl.throttle;
+        u.clutched = ctl.clutched;
+        u.engine_running = ctl.engine_running;
+        match forces.get(k) {
+            Some((_, at, f)) => {
+                u.position_ned_m = at.to_array();
+                u.force_ned_n = f.to_array();
+            }
+            None => {
+                u.position_ned_m = [x[0], x[1], x[2]];
+                u.force_ned_n = [0.0; 3];
+            }
+        }
+    }
+}
+
+/// Towline `k` of `world` into `s`.
+fn fill_line(s: &mut LineSnap, world: &World, k: usize) {
+    let (line, st) = (&world.towlines()[k], &world.line_states()[k]);
+    s.name.clone_from(&line.name);
+    s.tension_a_n = st.tension_a_n;
+    s.tension_b_n = st.tension_b_n;
+    s.tension_max_n = st.max_tension_n();
+    s.mbl_n = line.props.mbl_n;
+    s.swl_n = line.props.swl_n;
+    s.broken = line.broken;
+    s.force_a_ned_n = st.force_a_ned.to_array();
+    s.shape_ned_m.clear();
+    s.shape_ned_m.extend(world.line_shape_ned(k, LINE_SHAPE_POINTS).iter().map(|p| p.to_array()));
+    let end = |e: &LineEnd| -> ([f64; 3], Option<usize>) {
+        match e {
+            LineEnd::Vessel { index, point_in_body } => {
+                let x = world.vessel_state(*index);
+                let eta = [x[0], x[1], x[2], x[3], x[4], x[5]];
+                (body_to_ned(&eta, point_in_body.to_array()), Some(*index))
+            }
+            LineEnd::Fixed { point_ned } => (point_ned.to_array(), None),
+        }
+    };
+    let heading_a = match &line.a {
+        LineEnd::Vessel { index, .. } => world.vessel_state(*index)[5],
+        LineEnd::Fixed { .. } => 0.0,
+    };
+    s.bearing_from_a_rad = tugsim_sim::units::wrap_to_pi(st.alpha_h_rad - heading_a);
+    s.alpha_v_b_rad = st.alpha_v_b_rad();
+    let (a, a_vessel) = end(&line.a);
+    s.a_ned_m = a;
+    s.a_vessel = a_vessel;
+    s.b_ned_m = end(&line.b).0;
+    let (steer, brake) = world.steering_braking_n(k);
+    s.steering_n = steer;
+    s.braking_n = brake;
+    s.winch = line.winch.as_ref().map(|w| WinchSnap {
+        line_out_m: w.length(),
+        mode: w.mode(),
+        brake_on: w.brake_engaged(),
+        brake_failed: w.brake_failed(),
+        brake_slipping: w.brake_slipping(),
+        speed_m_s: w.speed(),
+        max_speed_m_s: w.params().max_pay_out_speed,
+    });
+}
+
+impl Snapshot {
     /// The tug's vessel entry.
     pub fn tug_vessel(&self) -> Option<&VesselSnap> {
         self.tug.as_ref().and_then(|t| self.vessels.get(t.vessel))

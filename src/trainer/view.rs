@@ -12,11 +12,12 @@ use tugsim_sim::towline::winch::WinchMode;
 use tugsim_sim::units::{m_s_to_kn, n_to_tonnes};
 use tugsim_ui::input::wrap_deg;
 use tugsim_ui::view::{
-    DriveView, MapView, PadStatus, ShipForcesView, ShipView, TREND_WINDOW_S, TowlineView, TrendSample, Trends, TugAttitudeView, WinchView,
+    DriveView, MapTug, MapView, PadStatus, ShipForcesView, ShipView, TREND_WINDOW_S, TowlineView, TrendSample, Trends, TugAttitudeView,
+    TugPanelView, WinchView,
 };
 use tugsim_ui::{Alert, AlertLevel, ConsoleView, LeadView, LogLine, PendingView, derive_alerts};
 
-use super::snapshot::{Snapshot, UnitSnap, VesselSnap};
+use super::snapshot::{LineSnap, Snapshot, TugSnap, UnitSnap, VesselSnap};
 
 /// Track points kept per vessel.
 pub const TRACK_POINTS: usize = 1800;
@@ -74,6 +75,8 @@ pub struct History {
     last_trend_t: Option<f64>,
     attempt: Option<u32>,
     last_t: f64,
+    /// The vessel the tug track follows (the trainee's tug: a new one starts a new track).
+    tug_vessel: Option<usize>,
 }
 
 impl History {
@@ -88,6 +91,11 @@ impl History {
         self.last_t = s.time_s;
         if let Some(v) = s.tanker_vessel() {
             self.ship.sample(s.time_s, [v.eta[0], v.eta[1]]);
+        }
+        let tug_vessel = s.tug.as_ref().map(|t| t.vessel);
+        if tug_vessel != self.tug_vessel {
+            self.tug = Track::default();
+            self.tug_vessel = tug_vessel;
         }
         if let Some(v) = s.tug_vessel() {
             self.tug.sample(s.time_s, [v.eta[0], v.eta[1]]);
@@ -186,10 +194,8 @@ pub fn console_view(s: &Snapshot, history: &History, pad: PadStatus, extra_event
     let tug_v = s.tug_vessel();
     let ship_v = s.tanker_vessel();
     let units = s.tug.as_ref().map(|t| t.units.as_slice()).unwrap_or_default();
-    let (tension_t, swl_t, mbl_t, pct, broken) = s.line.as_ref().map_or((0.0, 0.0, 0.0, 0.0, false), |l| {
-        let t = if l.broken { 0.0 } else { l.tension_max_n };
-        (n_to_tonnes(t), n_to_tonnes(l.swl_n), n_to_tonnes(l.mbl_n), if l.mbl_n > 0.0 { 100.0 * t / l.mbl_n } else { 0.0 }, l.broken)
-    });
+    let towline = s.line.as_ref().map(towline_view).unwrap_or_default();
+    let broken = towline.broken;
     let winch = s.line.as_ref().and_then(|l| l.winch.as_ref());
     let ship = match (&s.tanker, ship_v) {
         (Some(t), Some(v)) => {
@@ -257,6 +263,8 @@ pub fn console_view(s: &Snapshot, history: &History, pad: PadStatus, extra_event
         tug_beam_m,
         line,
         north_up: true,
+        other_tugs: others(s).map(|(t, v)| map_tug(s, t, v)).collect(),
+        ghost: s.ghost.map(|g| ([g[0], g[1]], heading_deg(g[2]))),
     };
     let mut events: Vec<LogLine> = s.events.iter().chain(extra_events).cloned().collect();
     events.sort_by(|a, b| a.t_s.total_cmp(&b.t_s));
@@ -279,7 +287,7 @@ pub fn console_view(s: &Snapshot, history: &History, pad: PadStatus, extra_event
             line_speed_max_m_s: winch.map_or(1.0, |w| w.max_speed_m_s.max(0.1)),
             parted: broken,
         },
-        towline: TowlineView { tension_t, swl_t, mbl_t, pct_mbl: pct, broken },
+        towline,
         ship,
         tug,
         forces,
@@ -294,9 +302,55 @@ pub fn console_view(s: &Snapshot, history: &History, pad: PadStatus, extra_event
         tugs: s.tugs.clone(),
         orders: s.orders.clone(),
         capability: s.capability.clone(),
+        other_tugs: others(s).map(|(t, v)| tug_panel(s, t, v)).collect(),
     };
     view.alerts = alerts(&view, s);
     view
+}
+
+/// The tugs other than the trainee's, with their vessel entries.
+fn others(s: &Snapshot) -> impl Iterator<Item = (&TugSnap, &VesselSnap)> {
+    let trainee = s.tug.as_ref().map(|t| t.vessel);
+    s.fleet.iter().filter(move |t| Some(t.vessel) != trainee).filter_map(|t| Some((t, s.vessels.get(t.vessel)?)))
+}
+
+/// The towline view of a line snapshot (tension at its larger end).
+fn towline_view(l: &LineSnap) -> TowlineView {
+    let (tension_t, mbl_t) = (n_to_tonnes(l.tension_max_n), n_to_tonnes(l.mbl_n));
+    TowlineView {
+        tension_t: if l.broken { 0.0 } else { tension_t },
+        swl_t: n_to_tonnes(l.swl_n),
+        mbl_t,
+        pct_mbl: if mbl_t > 0.0 && !l.broken { 100.0 * tension_t / mbl_t } else { 0.0 },
+        broken: l.broken,
+    }
+}
+
+/// Another tug on the plan, with its line while fast.
+fn map_tug(s: &Snapshot, t: &TugSnap, v: &VesselSnap) -> MapTug {
+    let line = t
+        .line
+        .and_then(|k| s.lines.get(k))
+        .filter(|l| !l.broken && !l.shape_ned_m.is_empty())
+        .map(|l| ([l.a_ned_m[0], l.a_ned_m[1]], [l.b_ned_m[0], l.b_ned_m[1]]));
+    MapTug { pose: ([v.eta[0], v.eta[1]], heading_deg(v.eta[5])), length_m: v.dims_m[0], beam_m: v.dims_m[1], line }
+}
+
+/// Another tug's console panel.
+fn tug_panel(s: &Snapshot, t: &TugSnap, v: &VesselSnap) -> TugPanelView {
+    TugPanelView {
+        name: v.name.clone(),
+        ai: t.ai,
+        order: s.orders.iter().find(|o| o.tug == v.name).map(|o| o.text.clone()),
+        towline: t.line.and_then(|k| s.lines.get(k)).map(towline_view).unwrap_or_default(),
+        heel_deg: v.eta[3].to_degrees(),
+        deck_edge_deg: t.deck_edge_rad.to_degrees(),
+        heel_limit_deg: t.heel_limit_rad.to_degrees(),
+        speed_kn: speed_kn(v),
+        drives: t.units.iter().map(|u| (u.azimuth_rad.to_degrees(), u.prop_rpm, u.engine_running)).collect(),
+        capsized: t.capsized_at_s.is_some(),
+        contact: t.clearance_m.is_some_and(|c| c < 0.0),
+    }
 }
 
 /// Angle of a line off the stern [°] from its bearing relative to the ship's heading [rad]:

@@ -586,3 +586,78 @@ fn the_scene_follows_the_console_palette() {
     assert!(night < dusk, "night {night} darker than dusk {dusk}");
     h.state_mut().shutdown();
 }
+
+/// The two-tug escort shortened to `duration_s`, with absolute asset paths.
+fn two_tugs(dir: &Path, duration_s: f64) -> PathBuf {
+    let text = std::fs::read_to_string(support::asset("scenarios/escort_two_tugs_10kn.toml")).unwrap();
+    let text = text
+        .replace("../vessels/", "@VESSELS@/")
+        .replace("../towlines/", "@VESSELS@/../towlines/")
+        .replace("duration_s = 900.0", &format!("duration_s = {duration_s:.1}"));
+    support::write_scenario(dir, "two_tugs_short.toml", &text)
+}
+
+/// The instructor hands the trainee the other tug: the console's tug and line follow, the tug
+/// left becomes an AI tug (its controller on), the one taken has its controller off, the AI
+/// tug gets its own panel, the ghost of the trainee's tug lies on its side of the ship near
+/// where the AI had it, and the run replays bit for bit.
+#[test]
+fn the_trainee_takes_the_other_tug_and_the_run_replays() {
+    let dir = support::scratch("trainer-handover");
+    let scenario = two_tugs(&dir, 750.0);
+    let out = dir.join("run");
+    let mut p = manual(&scenario, &out);
+    p.advance(5000); // 100 s: both tugs steering 40 t under their controllers since 60 s
+    assert!(p.sync(SYNC));
+    let s = p.latest().clone();
+    let name = |i: usize| s.vessels[i].name.clone();
+    assert_eq!(s.fleet.len(), 2);
+    assert_eq!(s.lines.len(), 2);
+    let trainee = s.tug.as_ref().unwrap();
+    assert_eq!(name(trainee.vessel), "port_tug", "the first tug until the instructor chooses");
+    assert_eq!(s.line.as_ref().unwrap().name, "port_line");
+    assert!(s.fleet.iter().all(|t| t.ai), "both tugs carry out their orders");
+
+    p.send(When::Now, Command::SetTraineeTug { vessel: "stbd_tug".into() });
+    p.advance(1);
+    assert!(p.sync(SYNC));
+    let s = p.latest().clone();
+    let name = |i: usize| s.vessels[i].name.clone();
+    let trainee = s.tug.as_ref().unwrap();
+    assert_eq!(name(trainee.vessel), "stbd_tug");
+    assert!(!trainee.ai, "the trainee has the con: the controller is off");
+    assert_eq!(s.line.as_ref().unwrap().name, "stbd_line");
+    let left = s.fleet.iter().find(|t| name(t.vessel) == "port_tug").unwrap();
+    assert!(left.ai, "the tug left is an AI tug");
+    let view = tugsim::trainer::view::console_view(&s, &tugsim::trainer::view::History::default(), Default::default(), &[]);
+    assert_eq!(view.tug_name, "stbd_tug");
+    assert_eq!(view.other_tugs.len(), 1);
+    assert_eq!(view.other_tugs[0].name, "port_tug");
+    assert!(view.other_tugs[0].towline.tension_t > 10.0, "its line is loaded: {:?}", view.other_tugs[0].towline);
+    assert_eq!(view.map.other_tugs.len(), 1);
+    // The ghost: the order's equilibrium, its bow staple a taut line's chord (80 m line) from
+    // the starboard quarter chock (-150, +20) m, the tug's bow turned out to starboard.
+    let ghost = s.ghost.expect("the order steer 40 t to starboard has an equilibrium");
+    let ship = s.tanker_vessel().unwrap();
+    let (sp, cp) = ship.eta[5].sin_cos();
+    let chock = [ship.eta[0] + cp * -150.0 - sp * 20.0, ship.eta[1] + sp * -150.0 + cp * 20.0];
+    let staple = [ghost[0] + 14.0 * ghost[2].cos(), ghost[1] + 14.0 * ghost[2].sin()];
+    let chord = (staple[0] - chock[0]).hypot(staple[1] - chock[1]);
+    assert!((68.0..=81.6).contains(&chord), "the ghost's staple is {chord:.1} m from the chock: {ghost:?}");
+    assert!(ghost[1] > chock[1], "the ghost lies outboard of the starboard chock: {ghost:?}");
+    let bow_out = tugsim_sim::units::wrap_to_pi(ghost[2] - ship.eta[5]).to_degrees();
+    assert!((0.0..90.0).contains(&bow_out), "the ghost's bow is turned out to starboard: {bow_out:.1}°");
+    assert!(s.events.iter().any(|l| l.text.contains("port_tug: AI tug")), "{:?}", s.events);
+    p.advance(100_000);
+    assert!(p.sync(SYNC));
+    p.shutdown().unwrap();
+    assert!(journal(&out).iter().any(|(_, c)| matches!(c, Command::SetTraineeTug { .. })));
+    let replay = dir.join("replayed");
+    let o = support::run(&["replay", out.to_str().unwrap(), "--out", replay.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", support::text(&o));
+    for file in ["timeseries.csv", "events.log", "summary.json"] {
+        let a = std::fs::read(out.join(file)).unwrap();
+        let b = std::fs::read(replay.join(file)).unwrap();
+        assert!(a == b, "{file} differs between the trainer run and its replay");
+    }
+}

@@ -3,7 +3,8 @@
 //! engine and drive: port on the left, starboard on the right, as the hands are), a narrow right
 //! column (ship, line force on the ship, tug attitude, line lead and hull clearance, mini-map,
 //! force plot), the instructor
-//! station on the left when shown, and the help overlay. The central area stays free for the 3D
+//! station on the left when shown, the other tugs' panels over the 3D view's top-right corner
+//! and the escort envelope over its bottom-left, and the help overlay. The central area stays free for the 3D
 //! view; [`console_ui`] returns its rect.
 
 use egui::{Color32, Frame, Margin, Rect, RichText, Stroke, Ui, vec2};
@@ -194,6 +195,20 @@ pub fn console_ui(ui: &mut Ui, view: &ConsoleView, state: &mut UiState) -> Conso
             card(ui, &pal, size, |ui| {
                 instruments::capability_ui(ui, cap, &pal);
             });
+        });
+    }
+    if !view.other_tugs.is_empty() {
+        // The AI tugs, one panel each, down the 3D view's top-right corner.
+        let size = instruments::TUG_PANEL_SIZE;
+        // Below the 3D view's arrow legend (one line at its top-right corner).
+        let pos = out.scene_rect.right_top() + vec2(-(size.x + 8.0), 34.0);
+        egui::Area::new(egui::Id::unique("tugsim_other_tugs")).fixed_pos(pos).order(egui::Order::Foreground).show(ui.ctx(), |ui| {
+            ui.spacing_mut().item_spacing = vec2(0.0, 4.0);
+            for t in &view.other_tugs {
+                card(ui, &pal, size, |ui| {
+                    instruments::tug_panel_ui(ui, t, &pal);
+                });
+            }
         });
     }
     if state.show_help {

@@ -229,6 +229,9 @@ fn pilot_orders_ui(
     // Folded by default, orders and environment under one header: the event log keeps its room.
     let header = RichText::new("PILOT'S ORDERS · ENVIRONMENT").small().color(pal.dim);
     egui::CollapsingHeader::new(header).id_salt("pilot_orders").default_open(false).show(ui, |ui| {
+        if view.tugs.len() > 1 {
+            trainee_row(ui, view, state, when, commands);
+        }
         if !view.tugs.is_empty() {
             pilot_order_rows(ui, view, state, when, commands);
         }
@@ -255,6 +258,34 @@ fn environment_rows(ui: &mut Ui, state: &mut InstructorState, when: Option<f64>,
         ui.add(egui::DragValue::new(&mut state.current_towards_deg).range(0.0..=359.0).speed(1.0).suffix("°")).labelled_by(label.id);
         if ui.button("Set current").clicked() {
             commands.push((when, Command::SetCurrent { speed_kn: state.current_kn, towards_deg: state.current_towards_deg }));
+        }
+    });
+}
+
+/// Which tug the trainee drives (`set_trainee_tug`): the others are AI tugs, carried by their
+/// escort controllers.
+fn trainee_row(
+    ui: &mut Ui,
+    view: &ConsoleView,
+    state: &mut InstructorState,
+    when: Option<f64>,
+    commands: &mut Vec<(Option<f64>, Command)>,
+) {
+    state.trainee_pick = state.trainee_pick.min(view.tugs.len() - 1);
+    ui.horizontal(|ui| {
+        let label = ui.label("Trainee drives");
+        egui::ComboBox::from_id_salt("trainee_tug")
+            .selected_text(&view.tugs[state.trainee_pick])
+            .show_ui(ui, |ui| {
+                for (k, t) in view.tugs.iter().enumerate() {
+                    ui.selectable_value(&mut state.trainee_pick, k, t);
+                }
+            })
+            .response
+            .labelled_by(label.id);
+        let pick = &view.tugs[state.trainee_pick];
+        if ui.add_enabled(pick != &view.tug_name, egui::Button::new("Hand over")).clicked() {
+            commands.push((when, Command::SetTraineeTug { vessel: pick.clone() }));
         }
     });
 }

@@ -128,6 +128,8 @@ impl ConsoleView {
                 tug_beam_m: 12.8,
                 line: Some((stern, tug_bow)),
                 north_up: true,
+                other_tugs: Vec::new(),
+                ghost: None,
             },
             alerts: Vec::new(),
             trends,
@@ -149,6 +151,7 @@ impl ConsoleView {
             tugs: vec!["tug".to_string()],
             orders: Vec::new(),
             capability: None,
+            other_tugs: Vec::new(),
         };
         view.alerts = derive_alerts(&view);
         view

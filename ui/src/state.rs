@@ -59,6 +59,8 @@ pub struct InstructorState {
     pub autopilot_heading_deg: f64,
     /// Pilot's orders: the tug addressed (index into the view's tugs).
     pub order_tug: usize,
+    /// The tug to hand the trainee (index into the view's tugs).
+    pub trainee_pick: usize,
     /// Pilot's orders: the mode (index into `OrderMode::NAMES`).
     pub order_mode: usize,
     /// Pilot's orders: the starboard quarter (else port).
@@ -87,6 +89,7 @@ impl Default for InstructorState {
             helm_deg: 0.0,
             autopilot_heading_deg: 0.0,
             order_tug: 0,
+            trainee_pick: 0,
             order_mode: 1,
             order_starboard: false,
             order_force_t: 40.0,

@@ -61,7 +61,7 @@ pub struct WinchView {
 }
 
 /// The towline's load against its limits.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct TowlineView {
     /// Tension at the tug's winch [t].
     pub tension_t: f64,
@@ -154,6 +154,51 @@ pub struct MapView {
     /// Default orientation: north up (true) or ship's head up (false). The console's own
     /// [`crate::UiState::map_north_up`] takes precedence there.
     pub north_up: bool,
+    /// The other tugs (AI tugs), with their lines' end points while fast.
+    pub other_tugs: Vec<MapTug>,
+    /// Where the trainee's tug would lie at the equilibrium that delivers its order (the ghost).
+    pub ghost: Option<Pose>,
+}
+
+/// Another tug on the plan.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct MapTug {
+    /// Midship position and heading.
+    pub pose: Pose,
+    /// Length [m].
+    pub length_m: f64,
+    /// Beam [m].
+    pub beam_m: f64,
+    /// Its towline's end points (ship end, tug end) while fast.
+    pub line: Option<([f64; 2], [f64; 2])>,
+}
+
+/// Another tug of the run (an AI tug, or one left with its levers as they were) as its console
+/// panel shows it.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct TugPanelView {
+    /// The tug's name.
+    pub name: String,
+    /// Its escort controller drives it.
+    pub ai: bool,
+    /// The pilot's order in force, if any.
+    pub order: Option<String>,
+    /// Its towline: tension, SWL, MBL, parted (a zero line when none is made fast).
+    pub towline: TowlineView,
+    /// Heel [°] (+ to starboard), the deck-edge immersion and the escort heel limit [°].
+    pub heel_deg: f64,
+    /// Heel at which the deck edge immerses [°].
+    pub deck_edge_deg: f64,
+    /// Escort heel limit [°].
+    pub heel_limit_deg: f64,
+    /// Speed over the ground [kn].
+    pub speed_kn: f64,
+    /// Each drive: (azimuth [°], propeller speed [rpm], engine running), port first.
+    pub drives: Vec<(f64, f64, bool)>,
+    /// Capsized.
+    pub capsized: bool,
+    /// Its hull touches the ship's.
+    pub contact: bool,
 }
 
 /// Recent history as `[sim time s, value]` pairs, oldest first, for the trend graphs.
@@ -366,6 +411,8 @@ pub struct ConsoleView {
     pub orders: Vec<OrderView>,
     /// The trainee's tug's escort envelope at the present speed (none until it is computed).
     pub capability: Option<CapabilityView>,
+    /// The other tugs' panels (AI tugs), in scenario order.
+    pub other_tugs: Vec<TugPanelView>,
 }
 
 /// The escort envelope at the ship's present speed: every equilibrium of the tug's capability

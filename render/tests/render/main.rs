@@ -87,7 +87,7 @@ fn escort_frame(camera: Camera, tension: f32) -> SceneFrame {
             VesselInstance { shape: HullShape::kvlcc2(), position_ned_m: TANKER_POS, euler_rad: [0.0, 0.0, 0.0], colour: TANKER_COLOUR },
             VesselInstance { shape: HullShape::escort_tug(), position_ned_m: tug, euler_rad: [0.0, 0.0, 0.0], colour: TUG_COLOUR },
         ],
-        towline: Some(Towline { points_ned_m: sagging_line(staple, fairlead, 1.5, 24), tension_fraction: tension }),
+        towlines: vec![Towline { points_ned_m: sagging_line(staple, fairlead, 1.5, 24), tension_fraction: tension }],
         arrows: vec![
             Arrow { origin_ned_m: fairlead, vector_ned_m: [-35.0, 0.0, 0.0], colour: [1.0, 0.85, 0.1] },
             Arrow { origin_ned_m: add(tug, [-11.0, -3.2, -2.0]), vector_ned_m: [12.0, -4.0, 0.0], colour: [0.1, 0.8, 1.0] },
@@ -116,7 +116,7 @@ fn escort_frame(camera: Camera, tension: f32) -> SceneFrame {
 }
 
 fn sea_only(frame: &SceneFrame) -> SceneFrame {
-    SceneFrame { vessels: vec![], towline: None, arrows: vec![], tracks: vec![], ..frame.clone() }
+    SceneFrame { vessels: vec![], towlines: vec![], arrows: vec![], tracks: vec![], ..frame.clone() }
 }
 
 fn pixel(rgba: &[u8], width: u32, p: [f64; 2]) -> [i32; 3] {

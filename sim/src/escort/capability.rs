@@ -9,6 +9,9 @@
 //! The polar sweeps azimuths 0–180° (thrust to starboard), which puts the tug on the ship's
 //! **port** quarter (steering force to port, y < 0); the starboard side is its exact mirror
 //! (azimuth, y, heading and steering change sign), which the escort tests check on the polar.
+//! On an off-centre towing point (a quarter chock) the two sides differ: the starboard side is
+//! then the mirror of the port side of the rig reflected in the centreline, computed as a table
+//! of its own ([`CapabilityTable::with_starboard`]).
 //!
 //! Between grid speeds the table answers with the **highest grid speed at or below** the ship's
 //! speed: the escort forces grow with speed (hull lift and drag ∝ U²), so the set-point of a
@@ -139,6 +142,10 @@ pub struct CapabilityTable {
     pub swl_t: f64,
     /// The ship's length between perpendiculars [m].
     pub ship_lpp_m: f64,
+    /// The starboard side's own table when a towing point is off the centreline (a quarter
+    /// chock): the port-side table of the rig reflected in the centreline, whose mirror image
+    /// the starboard side is. `None`: the starboard side is this table's mirror image.
+    starboard: Option<Box<CapabilityTable>>,
 }
 
 /// A point of the escort capability (an equilibrium abaft the ship on a taut line, statically
@@ -201,6 +208,23 @@ impl CapabilityTable {
             tension_limit_t,
             swl_t: n_to_tonnes(rig.line.swl_n),
             ship_lpp_m: rig.ship_lpp_m,
+            starboard: None,
+        }
+    }
+
+    /// This table (computed for a rig's port side) with `twin`, the port-side table of the
+    /// same rig reflected in the centreline ([`EscortRig::mirrored`]), answering for the
+    /// starboard side: the capability of a tug on an off-centre chock, both sides right.
+    pub fn with_starboard(mut self, twin: CapabilityTable) -> Self {
+        self.starboard = Some(Box::new(twin));
+        self
+    }
+
+    /// The table whose port-side rows, mirrored for the starboard side, answer for `side`.
+    fn rows_for(&self, side: Side) -> &Self {
+        match (side, &self.starboard) {
+            (Side::Starboard, Some(twin)) => twin,
+            _ => self,
         }
     }
 
@@ -223,7 +247,7 @@ impl CapabilityTable {
         rows.dedup_by(|a, b| a.0 == b.0);
         let (speeds_kn, both): (Vec<f64>, Vec<_>) = rows.into_iter().unzip();
         let (usable, envelope) = both.into_iter().unzip();
-        Self { speeds_kn, usable, envelope, heel_limit_deg, tension_limit_t, swl_t, ship_lpp_m }
+        Self { speeds_kn, usable, envelope, heel_limit_deg, tension_limit_t, swl_t, ship_lpp_m, starboard: None }
     }
 
     /// The grid speeds [kn], ascending.
@@ -234,18 +258,20 @@ impl CapabilityTable {
     /// The usable set-points answering for `speed_kn` (those of the highest grid speed at or
     /// below it) on `side`, with that grid speed; `None` below the grid.
     pub fn usable_at(&self, speed_kn: f64, side: Side) -> Option<(f64, Vec<SetPoint>)> {
-        let k = self.speeds_kn.iter().rposition(|v| *v <= speed_kn)?;
-        let points = self.usable[k].iter().map(|p| if side == Side::Port { *p } else { p.mirrored() }).collect();
-        Some((self.speeds_kn[k], points))
+        let t = self.rows_for(side);
+        let k = t.speeds_kn.iter().rposition(|v| *v <= speed_kn)?;
+        let points = t.usable[k].iter().map(|p| if side == Side::Port { *p } else { p.mirrored() }).collect();
+        Some((t.speeds_kn[k], points))
     }
 
     /// Every point of the escort capability answering for `speed_kn` on `side` (the envelope a
     /// display draws, with its unstable, heel-limited and line-limited points), with the grid
     /// speed; `None` below the grid.
     pub fn envelope_at(&self, speed_kn: f64, side: Side) -> Option<(f64, Vec<EnvelopePoint>)> {
-        let k = self.speeds_kn.iter().rposition(|v| *v <= speed_kn)?;
+        let t = self.rows_for(side);
+        let k = t.speeds_kn.iter().rposition(|v| *v <= speed_kn)?;
         let flip = if side == Side::Port { 1.0 } else { -1.0 };
-        Some((self.speeds_kn[k], self.envelope[k].iter().map(|p| EnvelopePoint { steering_t: flip * p.steering_t, ..*p }).collect()))
+        Some((t.speeds_kn[k], t.envelope[k].iter().map(|p| EnvelopePoint { steering_t: flip * p.steering_t, ..*p }).collect()))
     }
 
     /// The largest usable steering (magnitude) and braking forces at `speed_kn` [t].

@@ -331,15 +331,7 @@ impl ModelBasedController {
         if !self.table.is_ready() {
             return None;
         }
-        let table = self.table.get();
-        let demand = match self.order.mode {
-            OrderMode::Steer => Demand::Steer(self.order.force_t),
-            OrderMode::Indirect => Demand::Steer(None),
-            OrderMode::Brake => Demand::Brake(self.order.force_t),
-            OrderMode::Arrest => Demand::Brake(None),
-            OrderMode::Standby | OrderMode::Direct | OrderMode::Stop => return None,
-        };
-        table.choose(speed_kn, self.order.side, demand).map(|c| c.point)
+        self.order.set_point(self.table.get(), speed_kn)
     }
 
     /// Messages for the event log since the last call.

@@ -15,7 +15,7 @@
 
 use std::fmt;
 
-use super::capability::Side;
+use super::capability::{CapabilityTable, Demand, SetPoint, Side};
 
 /// What the tug is ordered to do.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -105,6 +105,27 @@ impl TugOrder {
             OrderMode::Arrest => format!("arrest the ship from the {side} quarter"),
             OrderMode::Stop => "stop pulling, units to idle".into(),
         }
+    }
+}
+
+impl TugOrder {
+    /// The steady force the order asks of the capability (`None` for the orders no single
+    /// equilibrium delivers: standby, direct, stop).
+    pub fn demand(&self) -> Option<Demand> {
+        match self.mode {
+            OrderMode::Steer => Some(Demand::Steer(self.force_t)),
+            OrderMode::Indirect => Some(Demand::Steer(None)),
+            OrderMode::Brake => Some(Demand::Brake(self.force_t)),
+            OrderMode::Arrest => Some(Demand::Brake(None)),
+            OrderMode::Standby | OrderMode::Direct | OrderMode::Stop => None,
+        }
+    }
+
+    /// The equilibrium of `table` that delivers the order at `speed_kn` (the ghost the trainer
+    /// draws, the hint it gives): `None` when no single equilibrium does, or the speed is off
+    /// the table.
+    pub fn set_point(&self, table: &CapabilityTable, speed_kn: f64) -> Option<SetPoint> {
+        table.choose(speed_kn, self.side, self.demand()?).map(|c| c.point)
     }
 }
 

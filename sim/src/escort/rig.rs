@@ -64,6 +64,21 @@ pub struct LineSolution {
 }
 
 impl EscortRig {
+    /// The rig reflected in the ship's centreline: both towing points with y of the other
+    /// sign (the hulls and the tug's pair of drives are symmetric). Its port-side equilibria are
+    /// the mirror images of this rig's starboard-side ones.
+    pub fn mirrored(&self) -> Self {
+        let flip = |p: DVec3| DVec3::new(p.x, -p.y, p.z);
+        Self { ship_towing_point: flip(self.ship_towing_point), tug_towing_point: flip(self.tug_towing_point), ..self.clone() }
+    }
+
+    /// True when a towing point is off the centreline: the two sides of the ship then differ.
+    pub fn is_asymmetric(&self) -> bool {
+        self.ship_towing_point.y != 0.0 || self.tug_towing_point.y != 0.0
+    }
+}
+
+impl EscortRig {
     /// The ship's towing point in NED at t = 0.
     pub fn ship_point_ned(&self) -> DVec3 {
         self.ship_towing_point

@@ -19,6 +19,7 @@ pub fn read_command(t: &Table<'_>) -> Option<Command> {
         "set_clutch",
         "winch",
         "set_escort_controller",
+        "set_trainee_tug",
         "tug_order",
         "set_current",
         "set_wind",
@@ -37,6 +38,7 @@ pub fn read_command(t: &Table<'_>) -> Option<Command> {
         "set_throttle" => Command::SetThrottle { vessel: vessel(t)?, unit: unit(t)?, frac: t.number("frac", Check::Range(0.0, 1.0))? },
         "set_clutch" => Command::SetClutch { vessel: vessel(t)?, unit: unit(t)?, engaged: t.bool_or("engaged", true) },
         "set_escort_controller" => Command::SetEscortController { vessel: vessel(t)?, enabled: t.bool_or("enabled", true) },
+        "set_trainee_tug" => Command::SetTraineeTug { vessel: vessel(t)? },
         "set_wind" => Command::SetWind {
             speed_kn: t.number("speed_kn", Check::Range(0.0, 150.0))?,
             from_deg: t.number("from_deg", Check::Range(-360.0, 360.0))?,
@@ -102,6 +104,7 @@ pub(super) fn check_target(t: &Table<'_>, c: &Command, vessels: &[VesselSpec], l
         | Command::SetThrottle { vessel, .. }
         | Command::SetClutch { vessel, .. }
         | Command::SetEscortController { vessel, .. }
+        | Command::SetTraineeTug { vessel }
         | Command::TugOrder { vessel, .. }
         | Command::SetAutopilot { vessel, .. } => vessel,
         Command::Fail { fault } | Command::Restore { fault } => match fault {
@@ -135,7 +138,8 @@ fn check_applicable(t: &Table<'_>, c: &Command, target: &VesselSpec) {
         Command::Fail { fault: Fault::TugEngine { unit, .. } } | Command::Restore { fault: Fault::TugEngine { unit, .. } } => Some(*unit),
         _ => None,
     };
-    let for_tug = unit.is_some() || matches!(c, Command::SetEscortController { .. } | Command::TugOrder { .. });
+    let for_tug =
+        unit.is_some() || matches!(c, Command::SetEscortController { .. } | Command::SetTraineeTug { .. } | Command::TugOrder { .. });
     let name = &target.vessel.name;
     match &target.vessel.model {
         VesselModel::Tanker(_) if for_tug => {

@@ -80,9 +80,30 @@ pub fn controller_spec(rig: &crate::escort::EscortRig) -> PolarSpec {
     }
 }
 
-/// The capability for `rig` on the controller's grid, computed off this thread (one thread per
-/// grid speed), from the cache when computed before in this process.
+/// The capability for `rig` on the controller's grid, both sides of the ship: the port side's
+/// table, and, for a towing point off the centreline, the starboard side's from the mirrored
+/// rig (each computed once per process and shared).
 fn capability(rig: &crate::escort::EscortRig, p: &ModelBasedParams) -> Arc<PendingTable> {
+    let port = port_side_table(rig, p);
+    if !rig.is_asymmetric() {
+        return port;
+    }
+    let twin = port_side_table(&rig.mirrored(), p);
+    let key = format!("both sides|{rig:?}|{:?}|{:?}", p.speeds_kn, p.gains);
+    let Ok(mut cache) = cache().lock() else {
+        return PendingTable::ready(CapabilityTable::empty());
+    };
+    if let Some((_, t)) = cache.iter().find(|(k, _)| *k == key) {
+        return t.clone();
+    }
+    let table = PendingTable::spawn(move || port.get().clone().with_starboard(twin.get().clone()));
+    cache.push((key, table.clone()));
+    table
+}
+
+/// The port side's capability for `rig` on the controller's grid, computed off this thread
+/// (one thread per grid speed), from the cache when computed before in this process.
+fn port_side_table(rig: &crate::escort::EscortRig, p: &ModelBasedParams) -> Arc<PendingTable> {
     let spec = controller_spec(rig);
     let margins = Margins { heel_fraction: p.gains.heel_margin, tension_fraction: p.gains.tension_margin };
     let key = format!("{rig:?}|{spec:?}|{:?}|{margins:?}", p.speeds_kn);

@@ -188,3 +188,30 @@ fn two_tugs_load_both_lines_mirror_each_other_and_the_ship_answers_to_both() {
     assert!(psi > 10.0, "heading {psi:.1}° at the end");
     assert!(!flag(&run, "line_broken") && no_contact(&run));
 }
+
+/// The capability of a tug on a quarter chock: on either side, every usable set-point puts the
+/// tug's bow staple a chord of the taut line (0.85 of its 80 m, up to its length plus the
+/// elastic stretch below SWL, < 2 %) from its own chock — the
+/// starboard side is computed for the starboard chock, not mirrored from the port side of it.
+#[test]
+fn a_quarter_chocks_capability_puts_the_tug_on_its_line_from_that_chock_on_both_sides() {
+    use tugsim_sim::escort::capability::Side;
+    let scenario = read_scenario(&asset("scenarios/escort_two_tugs_10kn.toml")).expect("scenario");
+    let (chock, staple, length) = ([-150.0, 20.0, -10.2], [14.0, 0.0, -3.58], 80.0);
+    let table = tugsim_sim::scenario::capability_for(&scenario, "stbd_tug").expect("a line from the ship");
+    let table = table.get();
+    for side in [Side::Port, Side::Starboard] {
+        let (_, points) = table.usable_at(10.0, side).expect("10 kn");
+        assert!(points.len() > 10, "{side:?}: {} usable points", points.len());
+        for p in &points {
+            let (s, c) = p.heading_rel_deg.to_radians().sin_cos();
+            let bow = [p.x_rel_m + c * staple[0], p.y_rel_m + s * staple[0]];
+            let chord = (bow[0] - chock[0]).hypot(bow[1] - chock[1]);
+            assert!((0.85 * length..=1.02 * length).contains(&chord), "{side:?}: staple {chord:.1} m from the chock at {p:?}");
+        }
+    }
+    // The two sides differ on an off-centre chock: the port side is not the starboard's mirror.
+    let port = table.choose(10.0, Side::Port, tugsim_sim::escort::capability::Demand::Steer(Some(40.0))).expect("port");
+    let stbd = table.choose(10.0, Side::Starboard, tugsim_sim::escort::capability::Demand::Steer(Some(40.0))).expect("stbd");
+    assert!((port.point.y_rel_m + stbd.point.y_rel_m).abs() > 10.0, "{port:?} vs {stbd:?}");
+}

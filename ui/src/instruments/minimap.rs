@@ -1,5 +1,6 @@
 //! Mini-map: plan view of ship and tug with their tracks, the towline and a scale bar, north-up or
-//! ship's-head-up. Clicking it toggles the orientation (the console does that through its state).
+//! ship's-head-up; the other tugs with their lines, and the ghost of the trainee's tug (dashed)
+//! where the equilibrium that delivers its order would put it. Clicking it toggles the orientation (the console does that through its state).
 
 use egui::{Align2, Pos2, Sense, Shape, Stroke, StrokeKind, Ui, pos2, vec2};
 
@@ -54,9 +55,9 @@ pub fn minimap_oriented_ui(ui: &mut Ui, data: &MapView, north_up: bool, pal: &Pa
     track(&data.ship_track, mix(pal.water, pal.regular, 0.55));
     track(&data.tug_track, mix(pal.water, pal.enhanced, 0.55));
 
-    // Line.
-    if let Some((a, b)) = data.line {
-        painter.line_segment([to_screen(a), to_screen(b)], Stroke::new(1.5, pal.caution));
+    // Lines.
+    for (a, b) in data.line.iter().chain(data.other_tugs.iter().filter_map(|t| t.line.as_ref())) {
+        painter.line_segment([to_screen(*a), to_screen(*b)], Stroke::new(1.5, pal.caution));
     }
 
     // Vessels (at least a few points long so they stay visible).
@@ -69,6 +70,20 @@ pub fn minimap_oriented_ui(ui: &mut Ui, data: &MapView, north_up: bool, pal: &Pa
     let tug_beam = ((data.tug_beam_m * scale) as f32).max(3.5);
     let tug = common::hull_outline(to_screen(tug_p), screen_dir(tug_h), tug_len, tug_beam, true);
     painter.add(Shape::convex_polygon(tug, pal.enhanced, Stroke::NONE));
+    // The other tugs, outlined; the ghost of the trainee's tug at its order's equilibrium, dashed.
+    for t in &data.other_tugs {
+        let len = ((t.length_m * scale) as f32).max(7.0);
+        let beam = ((t.beam_m * scale) as f32).max(3.5);
+        let hull = common::hull_outline(to_screen(t.pose.0), screen_dir(t.pose.1), len, beam, true);
+        painter.add(Shape::convex_polygon(hull, mix(pal.water, pal.regular, 0.45), Stroke::new(1.0, pal.regular)));
+    }
+    if let Some((p, h)) = data.ghost {
+        let mut ghost = common::hull_outline(to_screen(p), screen_dir(h), tug_len, tug_beam, true);
+        if let Some(first) = ghost.first().copied() {
+            ghost.push(first);
+        }
+        painter.add(Shape::dashed_line(&ghost, Stroke::new(1.0, pal.enhanced), 3.0, 2.0));
+    }
 
     // North arrow and orientation.
     let na = pos2(map.right() - 14.0, map.top() + 16.0);

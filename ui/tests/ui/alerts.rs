@@ -102,3 +102,34 @@ fn most_urgent_first() {
     assert_eq!(levels, vec![AlertLevel::Alarm, AlertLevel::Alarm, AlertLevel::Warning, AlertLevel::Caution]);
     assert_eq!(derive_alerts(&v)[0].text, "TOWLINE 97 % MBL");
 }
+
+/// Another tug's dangers are named after it, at the trainee's own thresholds.
+#[test]
+fn another_tugs_alerts_are_named() {
+    let mut v = quiet();
+    let mut t = tugsim_ui::view::TugPanelView {
+        name: "tug_stbd".into(),
+        ai: true,
+        towline: tugsim_ui::view::TowlineView { tension_t: 50.0, swl_t: 165.0, mbl_t: 412.0, pct_mbl: 50.0 / 412.0 * 100.0, broken: false },
+        heel_deg: 3.0,
+        deck_edge_deg: 12.0,
+        heel_limit_deg: 15.0,
+        drives: vec![(0.0, 100.0, true), (0.0, 100.0, true)],
+        ..Default::default()
+    };
+    v.other_tugs.push(t.clone());
+    assert!(derive_alerts(&v).is_empty(), "{:?}", derive_alerts(&v));
+    t.towline.tension_t = 0.85 * 412.0;
+    t.towline.pct_mbl = 85.0;
+    t.heel_deg = -16.0;
+    t.drives[1].2 = false;
+    v.other_tugs[0] = t.clone();
+    let texts: Vec<(AlertLevel, String)> = derive_alerts(&v).into_iter().map(|a| (a.level, a.text)).collect();
+    assert!(texts.contains(&(AlertLevel::Warning, "TUG_STBD TOWLINE 85 % MBL".into())), "{texts:?}");
+    assert!(texts.contains(&(AlertLevel::Alarm, "TUG_STBD HEEL 16° — GIRTING RISK".into())), "{texts:?}");
+    assert!(texts.contains(&(AlertLevel::Alarm, "TUG_STBD STBD ENGINE LOST".into())), "{texts:?}");
+    t.capsized = true;
+    v.other_tugs[0] = t;
+    let texts: Vec<String> = derive_alerts(&v).into_iter().map(|a| a.text).collect();
+    assert_eq!(texts, vec!["TUG_STBD CAPSIZED".to_string()]);
+}

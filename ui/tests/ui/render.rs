@@ -441,3 +441,90 @@ fn the_instructor_sets_wind_and_current() {
         vec![(None, Command::SetWind { speed_kn: 20.0, from_deg: 45.0 }), (None, Command::SetCurrent { speed_kn: 1.0, towards_deg: 90.0 })]
     );
 }
+
+/// The instructor hands the trainee another tug (`set_trainee_tug`); the button is off for the
+/// tug the trainee already drives.
+#[test]
+fn the_instructor_hands_the_trainee_another_tug() {
+    let mut view = ConsoleView::sample();
+    view.tugs = vec!["tug".into(), "bow_tug".into()];
+    let mut harness = instructor_harness_of(view, 820.0);
+    harness.run();
+    harness.get_by_label("PILOT'S ORDERS · ENVIRONMENT").click();
+    harness.run();
+    harness.get_by_label("Hand over").click();
+    harness.run();
+    assert!(harness.state().1.is_empty(), "the trainee already drives the tug picked");
+    harness.state_mut().0.trainee_pick = 1;
+    harness.run();
+    harness.get_by_label("Hand over").click();
+    harness.run();
+    assert_eq!(harness.state().1, vec![(None, Command::SetTraineeTug { vessel: "bow_tug".into() })]);
+}
+
+fn ai_tug() -> tugsim_ui::view::TugPanelView {
+    tugsim_ui::view::TugPanelView {
+        name: "tug_stbd".into(),
+        ai: true,
+        order: Some("brake 80 t on the starboard quarter".into()),
+        towline: tugsim_ui::view::TowlineView { tension_t: 82.0, swl_t: 165.0, mbl_t: 412.0, pct_mbl: 82.0 / 412.0 * 100.0, broken: false },
+        heel_deg: 6.2,
+        deck_edge_deg: 12.2,
+        heel_limit_deg: 15.0,
+        speed_kn: 9.8,
+        drives: vec![(45.0, 198.0, true), (40.0, 196.0, true)],
+        capsized: false,
+        contact: false,
+    }
+}
+
+/// An AI tug's panel: its name, who drives it, its order, line, heel and drives; a heel past
+/// the limit turns to the alarm colour.
+#[test]
+fn an_ai_tugs_panel_reads_its_order_line_and_heel() {
+    let t = ai_tug();
+    instrument(
+        "tug panel",
+        Vec2::new(320.0, 120.0),
+        "tug_stbd: AI, order brake 80 t on the starboard quarter, line 82 t, heel S 6.2°, 9.8 kn, drives 45° 198, 40° 196",
+        |ui, pal| {
+            instruments::tug_panel_ui(ui, &t, pal);
+        },
+    );
+    let mut heeled = ai_tug();
+    heeled.heel_deg = -16.0;
+    instrument_in("heeled tug panel", Vec2::new(320.0, 120.0), "heel P 16.0°", Palette::night().alarm, |ui, pal| {
+        instruments::tug_panel_ui(ui, &heeled, pal);
+    });
+}
+
+/// The plan shows the other tugs and the ghost of the trainee's tug: each covers water the
+/// plan without them shows.
+#[test]
+fn the_plan_draws_other_tugs_and_the_ghost() {
+    let pal = Palette::night();
+    let plain = ConsoleView::sample();
+    let count = |map: tugsim_ui::view::MapView, colour: Color32| {
+        let mut harness = Harness::builder().with_size(Vec2::new(320.0, 240.0)).build_ui(move |ui| {
+            ui.style_mut().visuals = pal.visuals();
+            instruments::minimap_ui(ui, &map, &pal);
+        });
+        harness.run();
+        count_color(&mut harness, colour, 6)
+    };
+    let mut with_other = plain.map.clone();
+    let (tug_p, tug_h) = plain.map.tug_pose;
+    with_other.other_tugs.push(tugsim_ui::view::MapTug {
+        pose: ([tug_p[0] + 20.0, tug_p[1] - 60.0], tug_h),
+        length_m: 32.0,
+        beam_m: 12.8,
+        line: Some((plain.map.ship_pose.0, [tug_p[0] + 20.0, tug_p[1] - 60.0])),
+    });
+    // Whatever is drawn covers the water.
+    let (a, b) = (count(with_other, pal.water), count(plain.map.clone(), pal.water));
+    assert!(a + 40 < b, "the other tug and its line cover the water: {a} against {b} water pixels");
+    let mut with_ghost = plain.map.clone();
+    with_ghost.ghost = Some(([tug_p[0] - 30.0, tug_p[1] + 25.0], tug_h + 30.0));
+    let (a, b) = (count(with_ghost, pal.water), count(plain.map, pal.water));
+    assert!(a + 10 < b, "the ghost is drawn: {a} against {b} water pixels");
+}
