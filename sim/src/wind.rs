@@ -19,8 +19,39 @@
 //! coming from forward of the beam, turns her bow to port (N < 0). The MSS docstring swaps s_H
 //! and s_L; here, as in its code and in Blendermann's meaning, s_H is the vertical arm and s_L
 //! the horizontal one (reference §1.3). ρ_a = 1.224 kg/m³ as in MSS [C].
+//!
+//! The wind of the world, [`Wind`], is a mean speed at 10 m and the direction it comes from, with
+//! optional gusts ([`gusts`]: NPD or Harris spectra, seeded) that make its speed a function of
+//! time.
+
+pub mod gusts;
+
+pub use gusts::{GustConditions, GustSpectrum, Gusts};
 
 use crate::config::{Check, Table};
+
+/// The wind of the world: a mean speed and the direction it comes from, with its gusts.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Wind {
+    /// Mean speed at 10 m (with gusts, the 1-hour mean) [m/s].
+    pub mean_m_s: f64,
+    /// The direction it comes from, NED [rad] (steady, gusts or not [A]).
+    pub from_rad: f64,
+    /// The gusts about the mean (`None`: a steady wind).
+    pub gusts: Option<Gusts>,
+}
+
+impl Wind {
+    /// A wind of mean `mean_m_s` from `from_rad`, with the gusts of `gusts` about that mean.
+    pub fn new(mean_m_s: f64, from_rad: f64, gusts: Option<GustConditions>) -> Self {
+        Self { mean_m_s, from_rad, gusts: gusts.map(|c| Gusts::new(c, mean_m_s)) }
+    }
+
+    /// The speed at time `t_s` [m/s]: the mean, or with gusts U(t) = max(U_mean + u(t), 0).
+    pub fn speed_m_s(&self, t_s: f64) -> f64 {
+        self.gusts.as_ref().map_or(self.mean_m_s, |g| g.speed_m_s(t_s))
+    }
+}
 
 /// Air density [kg/m³] (MSS `isherwood72.m` [C]).
 pub const RHO_AIR_KG_M3: f64 = 1.224;

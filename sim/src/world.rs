@@ -111,8 +111,10 @@ pub struct World {
     /// Uniform current, NED [m/s].
     current_ned: glam::DVec3,
     relative_scratch: Vec<f64>,
-    /// Steady wind: speed [m/s], the direction it comes from [rad].
-    wind: Option<(f64, f64)>,
+    /// The wind: mean speed, the direction it comes from, its gusts (`None`: calm air).
+    wind: Option<crate::wind::Wind>,
+    /// The gusts of the scenario, kept through calm air for the next `set_wind`.
+    gust_conditions: Option<crate::wind::GustConditions>,
     /// Each vessel's windage (none: no wind loads on it).
     windages: Vec<Option<crate::wind::Windage>>,
     ext: Vec<Vec6>,
@@ -197,8 +199,8 @@ struct Dynamics<'a> {
     current: glam::DVec3,
     /// One vessel's state with its velocity through the water (scratch).
     relative: &'a mut Vec<f64>,
-    /// Steady wind: speed [m/s], the direction it comes from [rad].
-    wind: Option<(f64, f64)>,
+    /// The wind (its speed a function of time with gusts).
+    wind: Option<&'a crate::wind::Wind>,
     /// Each vessel's windage.
     windages: &'a [Option<crate::wind::Windage>],
 }
@@ -248,7 +250,7 @@ fn pair_contact(a: &ContactHull, xa: &[f64], b: &ContactHull, xb: &[f64]) -> (Pa
 }
 
 impl OdeSystem for Dynamics<'_> {
-    fn derivative(&mut self, _t: f64, x: &[f64], dx: &mut [f64]) {
+    fn derivative(&mut self, t: f64, x: &[f64], dx: &mut [f64]) {
         for e in self.ext.iter_mut() {
             *e = [0.0; 6];
         }
@@ -266,7 +268,9 @@ impl OdeSystem for Dynamics<'_> {
                 }
             });
         }
-        if let Some((speed, from)) = self.wind {
+        if let Some(wind) = self.wind {
+            // The gusts are a function of time only: the speed at this stage's time.
+            let (speed, from) = (wind.speed_m_s(t), wind.from_rad);
             for (i, w) in self.windages.iter().enumerate() {
                 if let Some(w) = w {
                     let (wrench, _) = crate::wind::wind_wrench(w, speed, from, &x[self.offsets[i]..self.offsets[i + 1]]);
@@ -343,6 +347,7 @@ impl World {
             current_ned: glam::DVec3::ZERO,
             relative_scratch: Vec::new(),
             wind: None,
+            gust_conditions: None,
             windages: vec![None; ext.len()],
             ext,
             state,
@@ -469,14 +474,35 @@ impl World {
         self.controllers.push(slot);
     }
 
-    /// Sets the steady wind: speed [m/s] and the direction it comes from, NED [rad] (`None`: calm).
+    /// Sets the wind: mean speed [m/s] and the direction it comes from, NED [rad] (`None` or a
+    /// zero speed: calm). With gusts ([`World::set_gusts`]) they are rebuilt about the new mean:
+    /// the same spectrum and seed, so the same frequencies and phases, with the amplitudes of the
+    /// spectrum at the new mean (a `set_wind` during a run keeps the scenario's gust model, scaled
+    /// to the new wind, and its gusts keep their timing).
     pub fn set_wind(&mut self, wind: Option<(f64, f64)>) {
-        self.wind = wind.filter(|(v, _)| *v > 0.0);
+        self.wind = wind.filter(|(v, _)| *v > 0.0).map(|(v, from)| crate::wind::Wind::new(v, from, self.gust_conditions));
     }
 
-    /// The steady wind: speed [m/s], the direction it comes from [rad].
+    /// Sets the gusts (`None`: a steady wind), for the present wind and every later `set_wind`.
+    pub fn set_gusts(&mut self, gusts: Option<crate::wind::GustConditions>) {
+        self.gust_conditions = gusts;
+        let mean = self.wind();
+        self.set_wind(mean);
+    }
+
+    /// The mean wind: speed [m/s], the direction it comes from [rad].
     pub fn wind(&self) -> Option<(f64, f64)> {
-        self.wind
+        self.wind.as_ref().map(|w| (w.mean_m_s, w.from_rad))
+    }
+
+    /// The gusts of the present wind (`None`: calm or steady).
+    pub fn gusts(&self) -> Option<&crate::wind::Gusts> {
+        self.wind.as_ref().and_then(|w| w.gusts.as_ref())
+    }
+
+    /// The wind speed at the present time, gusts included [m/s] (zero in calm air).
+    pub fn wind_speed_m_s(&self) -> f64 {
+        self.wind.as_ref().map_or(0.0, |w| w.speed_m_s(self.time_s))
     }
 
     /// Gives vessel `i` its windage (the wind loads on it).
@@ -489,8 +515,8 @@ impl World {
     /// The wind's wrench on vessel `i` at the present state, body axes (zero in calm air or
     /// without windage).
     pub fn wind_wrench(&self, i: usize) -> Vec6 {
-        match (self.wind, self.windages.get(i).and_then(Option::as_ref)) {
-            (Some((speed, from)), Some(w)) => crate::wind::wind_wrench(w, speed, from, self.vessel_state(i)).0,
+        match (&self.wind, self.windages.get(i).and_then(Option::as_ref)) {
+            (Some(wind), Some(w)) => crate::wind::wind_wrench(w, wind.speed_m_s(self.time_s), wind.from_rad, self.vessel_state(i)).0,
             _ => [0.0; 6],
         }
     }
@@ -954,7 +980,7 @@ impl World {
             contact_enabled: self.contact_enabled,
             current: self.current_ned,
             relative: &mut self.relative_scratch,
-            wind: self.wind,
+            wind: self.wind.as_ref(),
             windages: &self.windages,
         };
         self.rk.step(&mut dynamics, self.time_s, self.dt_s, &mut self.state);
@@ -1126,8 +1152,8 @@ impl World {
             let p = self.proximity(i).unwrap_or(Proximity { other: i, clearance_m: 0.0, closing_speed_m_s: 0.0 });
             out.extend_from_slice(&[p.clearance_m, p.closing_speed_m_s, self.contact_force_n(i)]);
         }
-        let (speed, from) = self.wind.unwrap_or((0.0, 0.0));
-        out.extend_from_slice(&[crate::units::m_s_to_kn(speed), from.to_degrees().rem_euclid(360.0)]);
+        let from = self.wind.as_ref().map_or(0.0, |w| w.from_rad);
+        out.extend_from_slice(&[crate::units::m_s_to_kn(self.wind_speed_m_s()), from.to_degrees().rem_euclid(360.0)]);
         for i in 0..self.vessels.len() {
             let w = self.wind_wrench(i);
             out.extend_from_slice(&[w[0], w[1], w[5]]);

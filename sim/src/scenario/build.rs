@@ -237,6 +237,7 @@ impl Scenario {
         }
         let mut world = World::with_towlines(self.dt_s, list, lines);
         world.set_current_ned(current);
+        world.set_gusts(self.environment.gusts);
         world.set_wind(self.environment.wind);
         for (i, v) in self.vessels.iter().enumerate() {
             world.set_contact_hull(i, v.contact.clone());

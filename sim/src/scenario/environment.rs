@@ -1,25 +1,38 @@
 //! The scenario's `[environment]` (calm by default): a uniform current, in the dynamics as the
-//! velocity relative to the water in every hydrodynamic term, and a steady wind, whose loads on
-//! each vessel's windage come from the relative wind over the ground (`world.rs`, `wind.rs`).
+//! velocity relative to the water in every hydrodynamic term, and a wind, steady or gusty, whose
+//! loads on each vessel's windage come from the relative wind over the ground (`world.rs`,
+//! `wind.rs`, `wind/gusts.rs`).
 //!
 //! ```toml
 //! [environment]
 //! current = { speed_kn = 1.5, towards_deg = 120.0 }   # the set: the direction it flows towards
 //! wind = { speed_kn = 30.0, from_deg = 45.0 }         # 10 m height, mean; the direction it comes from
+//! # or gusty: speed_kn the 1-hour mean at 10 m; gusts "none" (default), "npd" or "harris";
+//! # seed an integer ≥ 0 (default 1)
+//! wind = { speed_kn = 30.0, from_deg = 45.0, gusts = "npd", seed = 7 }
 //! ```
 //!
-//! Gusts and waves are not yet in the dynamics: a `gusts` or `waves` entry is refused with that
-//! said, rather than silently ignored.
+//! Waves are not yet in the dynamics: a `waves` entry is refused with that said, rather than
+//! silently ignored.
 
 use crate::config::{Check, Table};
+use crate::wind::{GustConditions, GustSpectrum};
+
+/// The seed of the gusts when none is given (as the waves').
+pub const DEFAULT_GUST_SEED: u64 = 1;
+/// The largest seed a file can give exactly (2⁵³ − 1: TOML numbers are read as f64).
+const MAX_SEED: f64 = 9_007_199_254_740_991.0;
 
 /// The environment of a run.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Environment {
     /// Uniform current: speed [m/s] and the direction it flows towards, NED [rad].
     pub current: Option<(f64, f64)>,
-    /// Steady wind: speed [m/s] and the direction it comes from, NED [rad].
+    /// Wind: mean speed at 10 m [m/s] (with gusts, the 1-hour mean) and the direction it comes
+    /// from, NED [rad].
     pub wind: Option<(f64, f64)>,
+    /// The gusts about the mean wind (`None`: steady).
+    pub gusts: Option<GustConditions>,
 }
 
 impl Environment {
@@ -44,16 +57,30 @@ pub fn read_environment(root: &Table<'_>) -> Environment {
         c.finish();
         Some((crate::units::kn_to_m_s(speed?), towards?.to_radians()))
     });
+    let mut gusts = None;
     let wind = env.opt_table("wind").and_then(|w| {
-        if w.contains("gusts") {
-            w.report("gusts", "gusts are not yet in the dynamics (the wind is steady); remove it");
-            w.allow(&["gusts", "seed"]);
-        }
         let speed = w.number("speed_kn", Check::Range(0.0, 150.0));
         let from = w.number("from_deg", Check::Range(-360.0, 360.0));
+        let spectrum = w.choice("gusts", &["none", "npd", "harris"], Some("none"));
+        let seed = w.opt_number("seed", Check::Range(0.0, MAX_SEED));
+        let seed = match seed {
+            Some(s) if s.fract() != 0.0 => {
+                w.report("seed", format!("expected a whole number ≥ 0 (the gusts' random phases), got {s}"));
+                None
+            }
+            Some(s) => Some(s as u64),
+            None => Some(DEFAULT_GUST_SEED),
+        };
+        if spectrum == Some("none") && w.contains("seed") {
+            w.report("seed", "a seed is for the gusts: give gusts = \"npd\" or \"harris\", or remove the seed");
+        }
+        gusts = match (spectrum.and_then(GustSpectrum::from_name), seed) {
+            (Some(spectrum), Some(seed)) => Some(GustConditions { spectrum, seed }),
+            _ => None,
+        };
         w.finish();
         Some((crate::units::kn_to_m_s(speed?), from?.to_radians()))
     });
     env.finish();
-    Environment { current, wind }
+    Environment { current, wind, gusts }
 }

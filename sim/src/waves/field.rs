@@ -154,11 +154,12 @@ pub struct WaveField {
 }
 
 /// A uniform number in [0, 1) from 53 random bits.
-fn unit(rng: &mut ChaCha8Rng) -> f64 {
+pub(crate) fn unit(rng: &mut ChaCha8Rng) -> f64 {
     (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64
 }
 
-fn stream(seed: u64, n: u64) -> ChaCha8Rng {
+/// Stream `n` of the ChaCha8 generator seeded with `seed` (the sea's 0–2, the gusts' 3–4).
+pub(crate) fn stream(seed: u64, n: u64) -> ChaCha8Rng {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     rng.set_stream(n);
     rng

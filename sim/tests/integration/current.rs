@@ -102,10 +102,18 @@ fn the_environment_table_is_checked_and_speeds_are_through_the_water() {
     };
     let bad = write(
         "bad.toml",
-        "[environment]\ncurrent = { speed_kn = 40.0, towards = 90.0 }\nwaves = { hs_m = 2.0, tp_s = 8.0 }\nwind = { speed_kn = 20.0, from_deg = 0.0, gusts = \"npd\" }\n",
+        "[environment]\ncurrent = { speed_kn = 40.0, towards = 90.0 }\nwaves = { hs_m = 2.0, tp_s = 8.0 }\nwind = { speed_kn = 20.0, from_deg = 0.0, gusts = \"davenport\", seed = 1.5 }\n",
     );
     let text = read_scenario(&bad).expect_err("a bad environment").to_string();
-    for said in ["speed_kn", "towards_deg", "towards", "waves is not yet in the dynamics", "gusts are not yet in the dynamics"] {
+    for said in [
+        "speed_kn",
+        "towards_deg",
+        "towards",
+        "waves is not yet in the dynamics",
+        "unknown value \"davenport\"; expected one of: none, npd, harris",
+        "wind.seed",
+        "expected a whole number",
+    ] {
         assert!(text.contains(said), "{said} not in: {text}");
     }
     let good = write("good.toml", "[environment]\ncurrent = { speed_kn = 2.0, towards_deg = 90.0 }\n");

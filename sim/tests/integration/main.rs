@@ -14,3 +14,4 @@ mod tanker;
 mod towline;
 mod tug;
 mod wind_dynamics;
+mod wind_gusts;
