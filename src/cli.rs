@@ -300,6 +300,10 @@ enum EscortAnalysis {
         /// No progress bar.
         #[arg(long)]
         quiet: bool,
+        /// A file (a scenario) whose [environment] the polar is computed in: its mean wind and
+        /// current, the ship heading north.
+        #[arg(long, value_name = "FILE")]
+        environment: Option<PathBuf>,
     },
     /// The escort capability for class: report.html (self-contained) and report.json, per speed.
     Report {
@@ -476,7 +480,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
                 towline_cli::solve_one(tugsim_sim::towline::catenary::CatenaryInput { span, height, length, weight, ea }, json)
             }
         },
-        Some(Command::Escort { analysis: EscortAnalysis::Polar { rig, speed_kn, azimuths, rpm, speeds, out, quiet } }) => {
+        Some(Command::Escort { analysis: EscortAnalysis::Polar { rig, speed_kn, azimuths, rpm, speeds, out, quiet, environment } }) => {
             let out = out.unwrap_or_else(|| escort_cli::default_out(&rig.tug, speed_kn));
             let (ship, line) = rig.ship_and_line();
             escort_cli::polar(escort_cli::PolarArgs {
@@ -490,6 +494,7 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
                 rpms: rpm,
                 out,
                 progress: !quiet,
+                environment,
             })
         }
         Some(Command::Escort { analysis: EscortAnalysis::Report { rig, speeds, out } }) => {

@@ -1,7 +1,8 @@
 //! `tugsim escort polar`: the escort mimic swept over azimuth and propeller speed (models.md
 //! §7.1): `polar.csv` (one row per equilibrium), `polar.png` (the envelope of steering against
 //! braking force, and the tug's relative positions in ship axes, like the seed paper's Fig. 6),
-//! `summary.json`; with `--speeds` the envelope against speed (`speeds.csv`).
+//! `summary.json`; with `--speeds` the envelope against speed (`speeds.csv`); with
+//! `--environment FILE` in the wind and current of that file's `[environment]`.
 
 use std::fmt::Write as _;
 use std::io::Write as _;
@@ -37,6 +38,32 @@ pub struct PolarArgs {
     pub out: PathBuf,
     /// Show a progress bar on stderr.
     pub progress: bool,
+    /// A file whose `[environment]` (wind, current) the polar is computed in.
+    pub environment: Option<PathBuf>,
+}
+
+/// The wind the tug meets in the `[environment]` of `file`, the ship heading north (its
+/// directions are relative to her head): `None` in calm air, where a current alone changes
+/// nothing (the mimic is written through the water). Gusts are left out: the polar is steady,
+/// in the mean wind.
+pub fn rig_air(file: &Path, tug: &Path) -> Result<(Option<tugsim_sim::escort::rig::RigAir>, serde_json::Value)> {
+    let env = tugsim_sim::scenario::read_environment_file(file).map_err(|p| anyhow::anyhow!("{p}"))?;
+    let kn = tugsim_sim::units::m_s_to_kn;
+    let described = json!({
+        "file": file.display().to_string(),
+        "wind_kn": env.wind.map(|(v, _)| kn(v)),
+        "wind_from_deg": env.wind.map(|(_, f)| f.to_degrees()),
+        "current_kn": env.current.map(|(v, _)| kn(v)),
+        "current_towards_deg": env.current.map(|(_, t)| t.to_degrees()),
+        "gusts_left_out": env.gusts.is_some(),
+        "ship_heading_deg": 0.0,
+    });
+    let Some(wind) = env.wind else { return Ok((None, described)) };
+    let (_, windage) = tugsim_sim::scenario::read_vessel_windage(tug).map_err(|p| anyhow::anyhow!("{p}"))?;
+    let Some(windage) = windage else {
+        bail!("{}: the tug file has no [windage]: the polar in a wind needs the tug's windage areas", tug.display());
+    };
+    Ok((Some(tugsim_sim::escort::rig::RigAir::new(windage, Some(wind), env.current_ned())), described))
 }
 
 /// The default sweep of a rig: azimuths 0–180° by 5° (37 values) and 8 rpm levels.
@@ -216,6 +243,13 @@ pub fn polar(args: PolarArgs) -> Result<std::process::ExitCode> {
     if let Some(r) = args.rpms.as_ref().and_then(|r| r.iter().find(|r| !(r.is_finite() && **r >= 0.0)).copied()) {
         bail!("--rpm {r}: propeller speeds must be ≥ 0 rpm (the azimuth turns the thrust astern)");
     }
+    let (air, environment) = match &args.environment {
+        Some(file) => {
+            let (air, described) = rig_air(file, &args.tug)?;
+            (air, Some(described))
+        }
+        None => (None, None),
+    };
     std::fs::create_dir_all(&args.out).with_context(|| format!("cannot create {}", args.out.display()))?;
     let mut table = String::from(
         "speed_kn,bollard_pull_t,max_steering_force_t,azimuth_at_max_steering_deg,max_braking_force_t,azimuth_at_max_braking_deg,capability_points,unstable_equilibria\n",
@@ -226,7 +260,8 @@ pub fn polar(args: PolarArgs) -> Result<std::process::ExitCode> {
             eprintln!("interrupted before {v} kn; the files written so far are complete");
             return Ok(std::process::ExitCode::from(130));
         }
-        let rig = rig_from_files(&args.ship, &args.tug, &args.line, v, args.line_length_m).map_err(|e| anyhow::anyhow!("{e}"))?;
+        let mut rig = rig_from_files(&args.ship, &args.tug, &args.line, v, args.line_length_m).map_err(|e| anyhow::anyhow!("{e}"))?;
+        rig.air = air;
         let spec = default_spec(&rig, args.azimuths_deg.clone(), args.rpms.clone())?;
         let mut bar = progress_bar(format!("escort polar {v} kn"));
         let mut quiet = |_: usize, _: usize| {};
@@ -253,6 +288,9 @@ pub fn polar(args: PolarArgs) -> Result<std::process::ExitCode> {
     }
     let Some((summary, v)) = main_summary else { bail!("no speed to compute") };
     let mut j = summary_json(&summary, v);
+    if let Some(e) = environment {
+        j["environment"] = e;
+    }
     if speeds.len() > 1 {
         crate::files::write_atomic(&args.out.join("speeds.csv"), table.as_bytes())?;
         j["speeds_table"] = json!(args.out.join("speeds.csv").display().to_string());

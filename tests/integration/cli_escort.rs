@@ -128,3 +128,81 @@ fn propulsion_failure_scenario_outputs() {
     let size = std::fs::metadata(&rrd).map(|m| m.len()).unwrap_or(0);
     assert!(size > 10_000, "recording of {size} bytes");
 }
+
+/// `escort polar --environment FILE` at one azimuth and two rpms: the rows of `polar.csv` as
+/// numbers by column name.
+fn polar_in(dir: &std::path::Path, name: &str, azimuth: &str, environment: Option<&str>) -> Vec<std::collections::HashMap<String, f64>> {
+    let out = dir.join(name);
+    let mut args = vec!["escort", "polar", "--tug", TUG, "--speed-kn", "10", "--azimuths", azimuth, "--rpm", "150,200", "--quiet"];
+    let out_s = out.to_str().unwrap().to_string();
+    args.extend(["--out", &out_s]);
+    let env_path = environment.map(|body| {
+        let p = dir.join(format!("{name}.toml"));
+        std::fs::write(&p, body).unwrap();
+        p.to_str().unwrap().to_string()
+    });
+    if let Some(p) = &env_path {
+        args.extend(["--environment", p]);
+    }
+    let o = run(&args);
+    assert!(o.status.success(), "{}", text(&o));
+    let csv = std::fs::read_to_string(out.join("polar.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<String> = lines.next().unwrap().split(',').map(str::to_owned).collect();
+    lines.map(|l| header.iter().cloned().zip(l.split(',').map(|v| v.parse().unwrap_or(f64::NAN))).collect()).collect()
+}
+
+/// The polar in a wind: a tug on the port quarter in a wind from 60° on the starboard bow is the
+/// mirror image of one on the starboard quarter in the same wind from 60° on the port bow (steering,
+/// lateral position, heading and heel change sign, braking does not); a 20 kn head wind over a
+/// 1.5 kn following current is a 21.5 kn head wind in still water (only the wind relative to the
+/// water counts, the mimic being written through the water), and a current alone changes nothing;
+/// and the wind does change the equilibria (40 kn on the bow).
+#[test]
+fn the_polar_in_a_wind_and_current_keeps_its_symmetries() {
+    let dir = scratch("escort-polar-environment");
+    let wind = |speed: f64, from: f64| format!("[environment]\nwind = {{ speed_kn = {speed}, from_deg = {from} }}\n");
+    let port = polar_in(&dir, "port", "60", Some(&wind(40.0, 60.0)));
+    let stbd = polar_in(&dir, "stbd", "-60", Some(&wind(40.0, -60.0)));
+    assert_eq!(port.len(), 2);
+    for (p, s) in port.iter().zip(&stbd) {
+        for (key, sign) in
+            [("steering_t", -1.0), ("y_rel_m", -1.0), ("heading_rel_deg", -1.0), ("heel_deg", -1.0), ("braking_t", 1.0), ("x_rel_m", 1.0)]
+        {
+            assert!((p[key] - sign * s[key]).abs() < 1e-6 * p[key].abs().max(1.0), "{key}: {} against {}", p[key], s[key]);
+        }
+    }
+    let calm = polar_in(&dir, "calm", "60", None);
+    let moved = (port[0]["steering_t"] - calm[0]["steering_t"]).abs() + (port[0]["heel_deg"] - calm[0]["heel_deg"]).abs();
+    assert!(moved > 0.1, "a 40 kn wind moves the equilibrium: {port:?} against {calm:?}");
+
+    let over_current = format!("{}current = {{ speed_kn = 1.5, towards_deg = 0.0 }}\n", wind(20.0, 0.0));
+    let a = polar_in(&dir, "over_current", "60", Some(&over_current));
+    let b = polar_in(&dir, "still_water", "60", Some(&wind(21.5, 0.0)));
+    for (p, q) in a.iter().zip(&b) {
+        for key in ["steering_t", "braking_t", "heel_deg", "x_rel_m", "y_rel_m"] {
+            assert!((p[key] - q[key]).abs() < 1e-9 * p[key].abs().max(1.0), "{key}: {} against {}", p[key], q[key]);
+        }
+    }
+    let current_only = polar_in(&dir, "current_only", "60", Some("[environment]\ncurrent = { speed_kn = 2.0, towards_deg = 90.0 }\n"));
+    for (p, q) in current_only.iter().zip(&calm) {
+        assert_eq!(p["steering_t"].to_bits(), q["steering_t"].to_bits(), "a current alone changes nothing");
+    }
+}
+
+/// A file without `[environment]`, or with a bad value in it, is refused with its place.
+#[test]
+fn the_polar_refuses_an_environment_file_without_one() {
+    let dir = scratch("escort-polar-bad-environment");
+    let p = dir.join("env.toml");
+    std::fs::write(&p, "[scenario]\nname = \"x\"\n").unwrap();
+    let o =
+        run(&["escort", "polar", "--tug", TUG, "--speed-kn", "10", "--azimuths", "60", "--quiet", "--environment", p.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o));
+    assert!(text(&o).contains("env.toml:1:1: environment: expected an [environment] table"), "{}", text(&o));
+    std::fs::write(&p, "[environment]\nwind = { speed_kn = -3.0, from_deg = 0.0 }\n").unwrap();
+    let o =
+        run(&["escort", "polar", "--tug", TUG, "--speed-kn", "10", "--azimuths", "60", "--quiet", "--environment", p.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o));
+    assert!(text(&o).contains("env.toml:2:") && text(&o).contains("speed_kn"), "{}", text(&o));
+}

@@ -99,5 +99,6 @@ pub fn rig_from_parts(
         bollard_pull_n: bp,
         ship_lpp_m,
         tug,
+        air: None,
     })
 }

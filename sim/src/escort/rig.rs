@@ -5,6 +5,12 @@
 //! Frame: the ship's CO at the NED origin at t = 0, heading north, upright; in steady state the
 //! tug moves with the ship at (U, 0, 0) in NED with no rotation, so its steady state is fixed in
 //! the frame moving with the ship. Relative position x_rel, y_rel are the tug's CO in ship axes.
+//!
+//! In an environment ([`RigAir`]): a uniform current moves ship and tug alike, so the mimic,
+//! written through the water, does not change (Galilean invariance) — except through the wind,
+//! whose load on the tug's windage (Blendermann, `wind.rs`) comes from the wind relative to the
+//! water less the tug's velocity through it. The ship is restrained: its own wind load is not
+//! part of what the tug can give.
 
 use glam::DVec3;
 
@@ -39,6 +45,32 @@ pub struct EscortRig {
     pub line_weight_n_m: f64,
     /// Model bollard pull of the tug (from its bollard trial) [N].
     pub bollard_pull_n: f64,
+    /// The wind on the tug, if the analysis is made in one (`None`: calm air).
+    pub air: Option<RigAir>,
+}
+
+/// The wind an escort analysis is made in, as the tug meets it: its windage and the wind
+/// **relative to the water** — the true wind less the current, `V_air − V_c` — which, less the
+/// tug's velocity through the water, is the relative wind over its deck (`V_air − V_c − V_r`
+/// equals `V_air − V_ground`). The ship heads north, so the directions are relative to her head.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RigAir {
+    /// The tug's windage.
+    pub windage: crate::wind::Windage,
+    /// Speed of the wind relative to the water [m/s].
+    pub speed_m_s: f64,
+    /// The direction it comes from, relative to the ship's head [rad] (+ from starboard).
+    pub from_rad: f64,
+}
+
+impl RigAir {
+    /// The air of a true wind (`speed_m_s` from `from_rad`) over a current (`current_ned`,
+    /// the velocity it sets with), for a tug of `windage`, the ship heading north.
+    pub fn new(windage: crate::wind::Windage, wind: Option<(f64, f64)>, current_ned: DVec3) -> Self {
+        let (v, from) = wind.unwrap_or((0.0, 0.0));
+        let air = DVec3::new(-v * from.cos(), -v * from.sin(), 0.0) - current_ned;
+        Self { windage, speed_m_s: air.x.hypot(air.y), from_rad: (-air.y).atan2(-air.x) }
+    }
 }
 
 /// The commands of one mimic point: both units at the same azimuth and propeller speed.
@@ -209,13 +241,25 @@ impl EscortRig {
         x
     }
 
+    /// The wrench on the tug at state `x` (body axes) from the line and, in wind, the air.
+    pub fn external_wrench(&self, x: &[f64], line: &LineSolution) -> [f64; 6] {
+        let mut tau = body_wrench(x, self.tug_towing_point, line.force_on_tug_ned);
+        if let Some(a) = &self.air {
+            let (wind, _) = crate::wind::wind_wrench(&a.windage, a.speed_m_s, a.from_rad, x);
+            for (t, w) in tau.iter_mut().zip(wind) {
+                *t += w;
+            }
+        }
+        tau
+    }
+
     /// Generalised force imbalance M·ν̇ of the tug at pose η moving with the ship (N, N·m),
     /// together with the line solution used.
     pub fn residual(&self, tug: &Tug, eta: &[f64; 6], warm: Option<&CatenarySolution>) -> Option<([f64; 6], LineSolution)> {
         let nu = self.steady_velocity(eta);
         let x = self.tug_state(tug, eta, &nu);
         let line = self.line(eta, warm)?;
-        let tau = body_wrench(&x, self.tug_towing_point, line.force_on_tug_ned);
+        let tau = self.external_wrench(&x, &line);
         let mut buffer = [0.0; 12 + crate::tug::asd::UNIT_STATES * crate::tug::MAX_UNITS];
         let dx = &mut buffer[..x.len()];
         tug.derivative(&x, &tau, dx);

@@ -9,7 +9,6 @@ use nalgebra::{DMatrix, Matrix6, Schur};
 
 use super::rig::{EscortRig, MimicCommand};
 use crate::kinematics::eta_dot;
-use crate::towline::coupling::body_wrench;
 use crate::tug::Tug;
 
 /// Stability of one equilibrium.
@@ -38,7 +37,7 @@ fn rigid_rate(rig: &EscortRig, tug: &Tug, z: &[f64; 12]) -> Option<[f64; 12]> {
     let nu = [z[6], z[7], z[8], z[9], z[10], z[11]];
     let x = rig.tug_state(tug, &eta, &nu);
     let line = rig.line(&eta, None)?;
-    let tau = body_wrench(&x, rig.tug_towing_point, line.force_on_tug_ned);
+    let tau = rig.external_wrench(&x, &line);
     let mut dx = vec![0.0; x.len()];
     tug.derivative(&x, &tau, &mut dx);
     let ed = eta_dot(&eta, &nu);

@@ -161,6 +161,21 @@ pub fn read_scenario(path: &Path) -> Result<Scenario, Problems> {
     scenario.ok_or_else(|| Problems::single(doc.label(), "", "the scenario could not be read"))
 }
 
+/// Reads the `[environment]` of a file for the analyses (`escort polar --environment`): a
+/// scenario, or a file holding only that table (every other table of it is left unread). Its
+/// problems are reported as the scenario's are (file:line:column, field, what was expected).
+pub fn read_environment_file(path: &Path) -> Result<environment::Environment, Problems> {
+    let doc = Document::read(path)?;
+    let tree = doc.parse()?;
+    let diag = Diagnostics::new();
+    let root = Table::root(&doc, &diag, &tree);
+    if !root.contains("environment") {
+        root.report("environment", "expected an [environment] table (wind, current) in this file");
+    }
+    let env = environment::read_environment(&root);
+    diag.finish(env)
+}
+
 fn read(root: &Table<'_>) -> Option<Scenario> {
     let s = root.table("scenario");
     let (name, duration, dt, out_dt) = match &s {
