@@ -189,14 +189,20 @@ pub fn read_windage(root: &Table<'_>) -> Option<Windage> {
 /// `from_rad`, NED) less the vessel's velocity over the ground, taken in the body's horizontal
 /// plane; its angle off the bow is where it comes from (0 = head wind, + from starboard).
 pub fn wind_wrench(windage: &Windage, speed_m_s: f64, from_rad: f64, x: &[f64]) -> ([f64; 6], WindLoads) {
+    let (apparent, angle) = relative_wind(speed_m_s, from_rad, x);
+    let l = windage.loads(apparent, angle);
+    ([l.x_n, l.y_n, 0.0, l.k_nm, 0.0, l.n_nm], l)
+}
+
+/// The relative (apparent) wind over a vessel at state `x` (η, ν over the ground) in a true wind
+/// of `speed_m_s` from `from_rad` (NED): its speed [m/s] and the angle it comes from off the bow
+/// [rad] (0 = head wind, + from starboard), in the body's horizontal plane.
+pub fn relative_wind(speed_m_s: f64, from_rad: f64, x: &[f64]) -> (f64, f64) {
     let air = glam::DVec3::new(-speed_m_s * from_rad.cos(), -speed_m_s * from_rad.sin(), 0.0);
     let r = crate::kinematics::world_from_body(x[3], x[4], x[5]);
     let over_ground = r * glam::DVec3::new(x[6], x[7], x[8]);
     let rel = r.transpose() * (air - over_ground);
-    let apparent = rel.x.hypot(rel.y);
-    let angle = (-rel.y).atan2(-rel.x);
-    let l = windage.loads(apparent, angle);
-    ([l.x_n, l.y_n, 0.0, l.k_nm, 0.0, l.n_nm], l)
+    (rel.x.hypot(rel.y), (-rel.y).atan2(-rel.x))
 }
 
 #[cfg(test)]

@@ -289,6 +289,23 @@ pub struct Snapshot {
     pub orders: Vec<tugsim_ui::view::OrderView>,
     /// The trainee's tug's escort envelope at the ship's present speed, with its operating point.
     pub capability: Option<tugsim_ui::view::CapabilityView>,
+    /// Wind and current.
+    pub environment: EnvironmentSnap,
+}
+
+/// Wind and current, and the wind and water as the trainee's tug meets them.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EnvironmentSnap {
+    /// Mean wind: speed [m/s], the direction it comes from [rad] (`None`: calm air).
+    pub wind: Option<(f64, f64)>,
+    /// Wind speed now, gusts included [m/s].
+    pub wind_now_m_s: f64,
+    /// Uniform current, NED [m/s].
+    pub current_ned: [f64; 3],
+    /// Apparent wind over the trainee's tug: speed [m/s], angle it comes from off the bow [rad].
+    pub apparent_wind: Option<(f64, f64)>,
+    /// The trainee's tug's speed through the water [m/s].
+    pub tug_through_water_m_s: f64,
 }
 
 fn rpm(rad_s: f64) -> f64 {
@@ -366,6 +383,28 @@ impl Snapshot {
         let line = self.tug.as_ref().and_then(|t| t.line).unwrap_or(0);
         self.line = self.lines.get(line).cloned();
         self.fill_orders(world);
+        self.fill_environment(world, trainee);
+    }
+
+    /// Wind and current, with the apparent wind and the speed through the water of tug `tug`.
+    fn fill_environment(&mut self, world: &World, tug: Option<usize>) {
+        let wind = world.wind();
+        let now = world.wind_speed_m_s();
+        let apparent = match (wind, tug) {
+            (Some((_, from)), Some(i)) => Some(tugsim_sim::wind::relative_wind(now, from, world.vessel_state(i))),
+            _ => None,
+        };
+        let through = tug.map_or(0.0, |i| {
+            let (_, w) = world.velocities_ned(i);
+            w.x.hypot(w.y)
+        });
+        self.environment = EnvironmentSnap {
+            wind,
+            wind_now_m_s: now,
+            current_ned: world.current_ned().to_array(),
+            apparent_wind: apparent,
+            tug_through_water_m_s: through,
+        };
     }
 
     /// The envelope of `table` (the trainee's tug's capability) at the ship's speed through the

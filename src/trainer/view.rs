@@ -12,8 +12,8 @@ use tugsim_sim::towline::winch::WinchMode;
 use tugsim_sim::units::{m_s_to_kn, n_to_tonnes};
 use tugsim_ui::input::wrap_deg;
 use tugsim_ui::view::{
-    DriveView, MapTug, MapView, PadStatus, ShipForcesView, ShipView, TREND_WINDOW_S, TowlineView, TrendSample, Trends, TugAttitudeView,
-    TugPanelView, WinchView,
+    DriveView, EnvironmentView, MapTug, MapView, PadStatus, ShipForcesView, ShipView, TREND_WINDOW_S, TowlineView, TrendSample, Trends,
+    TugAttitudeView, TugPanelView, WinchView,
 };
 use tugsim_ui::{Alert, AlertLevel, ConsoleView, LeadView, LogLine, PendingView, derive_alerts};
 
@@ -303,9 +303,23 @@ pub fn console_view(s: &Snapshot, history: &History, pad: PadStatus, extra_event
         orders: s.orders.clone(),
         capability: s.capability.clone(),
         other_tugs: others(s).map(|(t, v)| tug_panel(s, t, v)).collect(),
+        environment: environment_view(&s.environment),
     };
     view.alerts = alerts(&view, s);
     view
+}
+
+/// Wind and current in knots and degrees (a current below 0.05 kn is none).
+fn environment_view(e: &super::snapshot::EnvironmentSnap) -> EnvironmentView {
+    let c = e.current_ned;
+    let drift = m_s_to_kn(c[0].hypot(c[1]));
+    EnvironmentView {
+        true_wind: e.wind.map(|(v, from)| (m_s_to_kn(v), heading_deg(from))),
+        wind_now_kn: m_s_to_kn(e.wind_now_m_s),
+        apparent_wind: e.apparent_wind.map(|(v, a)| (m_s_to_kn(v), a.to_degrees())),
+        current: (drift >= 0.05).then(|| (drift, heading_deg(c[1].atan2(c[0])))),
+        tug_speed_through_water_kn: m_s_to_kn(e.tug_through_water_m_s),
+    }
 }
 
 /// The tugs other than the trainee's, with their vessel entries.

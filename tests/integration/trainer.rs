@@ -661,3 +661,31 @@ fn the_trainee_takes_the_other_tug_and_the_run_replays() {
         assert!(a == b, "{file} differs between the trainer run and its replay");
     }
 }
+
+/// The console's wind and current: a 20 kn wind from the east over a 1 kn current setting north
+/// meets the tug making 10 kn through the water (11 kn over the ground, north) as an apparent
+/// wind of √(11² + 20²) = 22.8 kn from atan(20/11) = 61.2° on the starboard bow; the current reads
+/// set 000°, drift 1.0 kn, and the tug's log 10 kn.
+#[test]
+fn the_console_reads_true_and_apparent_wind_and_the_current() {
+    let dir = support::scratch("trainer-environment");
+    let text = std::fs::read_to_string(standby(&dir, 10.0)).unwrap();
+    let text = format!(
+        "{text}\n[environment]\nwind = {{ speed_kn = 20.0, from_deg = 90.0 }}\ncurrent = {{ speed_kn = 1.0, towards_deg = 0.0 }}\n"
+    );
+    let scenario = support::write_scenario(&dir, "windy.toml", &text);
+    let mut p = manual(&scenario, &dir.join("run"));
+    p.advance(1);
+    assert!(p.sync(SYNC));
+    let s = p.latest().clone();
+    let view = tugsim::trainer::view::console_view(&s, &tugsim::trainer::view::History::default(), Default::default(), &[]);
+    let e = &view.environment;
+    assert_eq!(e.true_wind, Some((20.0, 90.0)));
+    let (speed, angle) = e.apparent_wind.expect("apparent wind");
+    assert!((speed - 11f64.hypot(20.0)).abs() < 0.2, "apparent {speed:.2} kn");
+    assert!((angle - 20f64.atan2(11.0).to_degrees()).abs() < 0.5, "from {angle:.2}° off the bow");
+    let (drift, set) = e.current.expect("current");
+    assert!((drift - 1.0).abs() < 1e-9 && set.abs() < 1e-9, "set {set}, drift {drift}");
+    assert!((e.tug_speed_through_water_kn - 10.0).abs() < 0.1, "log {:.2} kn", e.tug_speed_through_water_kn);
+    p.shutdown().unwrap();
+}

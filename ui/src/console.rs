@@ -197,6 +197,15 @@ pub fn console_ui(ui: &mut Ui, view: &ConsoleView, state: &mut UiState) -> Conso
             });
         });
     }
+    if instruments::has_environment(&view.environment) {
+        // Wind and current, under the camera label at the 3D view's top-left corner.
+        let pos = out.scene_rect.left_top() + vec2(8.0, 34.0);
+        egui::Area::new(egui::Id::unique("tugsim_environment")).fixed_pos(pos).order(egui::Order::Foreground).show(ui.ctx(), |ui| {
+            card(ui, &pal, instruments::ENVIRONMENT_SIZE, |ui| {
+                instruments::environment_ui(ui, &view.environment, &pal);
+            });
+        });
+    }
     if !view.other_tugs.is_empty() {
         // The AI tugs, one panel each, down the 3D view's top-right corner.
         let size = instruments::TUG_PANEL_SIZE;

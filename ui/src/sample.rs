@@ -152,6 +152,7 @@ impl ConsoleView {
             orders: Vec::new(),
             capability: None,
             other_tugs: Vec::new(),
+            environment: Default::default(),
         };
         view.alerts = derive_alerts(&view);
         view

@@ -413,6 +413,25 @@ pub struct ConsoleView {
     pub capability: Option<CapabilityView>,
     /// The other tugs' panels (AI tugs), in scenario order.
     pub other_tugs: Vec<TugPanelView>,
+    /// Wind and current (calm: both `None`).
+    pub environment: EnvironmentView,
+}
+
+/// The wind and the current as a tug master reads them.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct EnvironmentView {
+    /// True wind at 10 m: (mean speed [kn], the direction it comes from [°, 0…360]).
+    pub true_wind: Option<(f64, f64)>,
+    /// The wind speed now, gusts included [kn].
+    pub wind_now_kn: f64,
+    /// Apparent wind over the trainee's tug: (speed [kn], angle it comes from off the bow [°],
+    /// + from starboard).
+    pub apparent_wind: Option<(f64, f64)>,
+    /// Current: (drift, its speed [kn]; set, the direction it flows towards [°, 0…360]).
+    pub current: Option<(f64, f64)>,
+    /// The trainee's tug's speed through the water [kn] (its log) beside its speed over the
+    /// ground (the attitude card's).
+    pub tug_speed_through_water_kn: f64,
 }
 
 /// The escort envelope at the ship's present speed: every equilibrium of the tug's capability

@@ -122,6 +122,13 @@ pub fn tension_ui(ui: &mut Ui, data: &TowlineView, trend: &[[f64; 2]], pal: &Pal
     let y_max = (trend.iter().map(|p| p[1]).fold(data.swl_t, f64::max) * 1.35).min(mbl);
     common::sparkline(&painter, trend_rect, trend, now, TREND_WINDOW_S, y_max, color, &[(swl, pal.caution), (warn, pal.warning)], pal);
     painter.text(trend_rect.left_bottom() + vec2(3.0, -1.0), Align2::LEFT_BOTTOM, "t, 3 min", label_font(LABEL - 2.0), pal.dim);
+    // The peak of the trend's window: in a seaway the line's tension swings with the tug's wave
+    // motion, and the peaks are what load the line.
+    let peak = trend.iter().filter(|p| p[0] >= now - TREND_WINDOW_S).map(|p| p[1]).fold(f64::NEG_INFINITY, f64::max);
+    if peak.is_finite() {
+        let text = format!("peak {peak:.0} t");
+        painter.text(trend_rect.right_bottom() + vec2(-3.0, -1.0), Align2::RIGHT_BOTTOM, text, label_font(LABEL - 2.0), pal.regular);
+    }
 
     let state = match level {
         None => "normal",
@@ -134,7 +141,8 @@ pub fn tension_ui(ui: &mut Ui, data: &TowlineView, trend: &[[f64; 2]], pal: &Pal
         if data.broken {
             "towline parted".to_string()
         } else {
-            format!("towline tension {:.0} t, {:.0} % MBL, {state}", data.tension_t, data.pct_mbl)
+            let peak = if peak.is_finite() { format!(", peak {peak:.0} t in 3 min") } else { String::new() };
+            format!("towline tension {:.0} t, {:.0} % MBL, {state}{peak}", data.tension_t, data.pct_mbl)
         },
     );
     response

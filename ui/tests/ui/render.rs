@@ -528,3 +528,32 @@ fn the_plan_draws_other_tugs_and_the_ghost() {
     let (a, b) = (count(with_ghost, pal.water), count(plain.map, pal.water));
     assert!(a + 10 < b, "the ghost is drawn: {a} against {b} water pixels");
 }
+
+/// The wind and current card reads true and apparent wind and the current's set and drift; the
+/// tension gauge says its peak over the trend's window.
+#[test]
+fn the_environment_card_and_the_tension_peak_read_out() {
+    let e = tugsim_ui::view::EnvironmentView {
+        true_wind: Some((30.0, 45.0)),
+        wind_now_kn: 34.2,
+        apparent_wind: Some((38.0, 25.0)),
+        current: Some((1.5, 120.0)),
+        tug_speed_through_water_kn: 9.8,
+    };
+    assert!(instruments::has_environment(&e));
+    assert!(!instruments::has_environment(&tugsim_ui::view::EnvironmentView::default()));
+    instrument(
+        "environment",
+        Vec2::new(320.0, 120.0),
+        "true wind 30 kn from 045°, now 34; apparent wind 38 kn from S 25° off the bow; current set 120° drift 1.5 kn, tug 9.8 kn through the water",
+        |ui, pal| {
+            instruments::environment_ui(ui, &e, pal);
+        },
+    );
+    let v = ConsoleView::sample();
+    let peak = v.trends.tension_t.iter().map(|p| p[1]).fold(f64::NEG_INFINITY, f64::max);
+    let label = format!("peak {peak:.0} t in 3 min");
+    instrument_in("tension peak", Vec2::new(320.0, 240.0), &label, Palette::night().caution, |ui, pal| {
+        instruments::tension_ui(ui, &v.towline, &v.trends.tension_t, pal);
+    });
+}
