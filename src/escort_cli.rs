@@ -48,6 +48,13 @@ pub struct PolarArgs {
 /// in the mean wind.
 pub fn rig_air(file: &Path, tug: &Path) -> Result<(Option<tugsim_sim::escort::rig::RigAir>, serde_json::Value)> {
     let env = tugsim_sim::scenario::read_environment_file(file).map_err(|p| anyhow::anyhow!("{p}"))?;
+    if let Some(f) = &env.current_field {
+        bail!(
+            "{}: the current is a field ({}); the polar is computed in a uniform current: give [environment] current = {{ speed_kn, towards_deg }}",
+            file.display(),
+            f.label()
+        );
+    }
     let kn = tugsim_sim::units::m_s_to_kn;
     let described = json!({
         "file": file.display().to_string(),

@@ -162,7 +162,8 @@ pub enum Command {
         /// Direction it comes from [deg, from north, clockwise].
         from_deg: f64,
     },
-    /// Sets the uniform current (the instructor, or a script, changing the tide).
+    /// Sets a uniform current (the instructor, or a script, changing the tide); it replaces a
+    /// current field for the rest of the run.
     SetCurrent {
         /// Speed [kn].
         speed_kn: f64,

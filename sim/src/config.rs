@@ -105,6 +105,11 @@ impl Document {
         &self.label
     }
 
+    /// The text of the document.
+    pub fn text(&self) -> &str {
+        &self.text
+    }
+
     /// The path the document was read from.
     pub fn path(&self) -> &Path {
         &self.path

@@ -15,6 +15,7 @@ pub mod body;
 pub mod command;
 pub mod config;
 pub mod contact;
+pub mod current_field;
 pub mod escort;
 pub mod hydrostatics;
 pub mod integrator;

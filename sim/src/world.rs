@@ -108,8 +108,8 @@ pub struct World {
     /// The tug a person drives (the trainer's console; the first tug until the instructor
     /// gives the trainee another one).
     trainee: Option<usize>,
-    /// Uniform current, NED [m/s].
-    current_ned: glam::DVec3,
+    /// The current: uniform, or a field in space and time (`current_field.rs`).
+    current: crate::current_field::Current,
     relative_scratch: Vec<f64>,
     /// The wind: mean speed, the direction it comes from, its gusts (`None`: calm air).
     wind: Option<crate::wind::Wind>,
@@ -195,8 +195,8 @@ struct Dynamics<'a> {
     hulls: &'a [Option<ContactHull>],
     contact_cache: &'a [CachedContact],
     contact_enabled: bool,
-    /// Uniform current, NED [m/s].
-    current: glam::DVec3,
+    /// The current, sampled at each vessel's CO at each stage's position and time.
+    current: &'a crate::current_field::Current,
     /// One vessel's state with its velocity through the water (scratch).
     relative: &'a mut Vec<f64>,
     /// The wind (its speed a function of time with gusts).
@@ -282,15 +282,23 @@ impl OdeSystem for Dynamics<'_> {
         }
         for (i, v) in self.vessels.iter().enumerate() {
             let (a, b) = (self.offsets[i], self.offsets[i + 1]);
-            if self.current == glam::DVec3::ZERO {
+            if self.current.is_still() {
                 v.derivative(&x[a..b], &self.ext[i], &mut dx[a..b]);
             } else {
                 // In a current every hydrodynamic term sees the velocity through the water
-                // ν_r = ν − Rᵀv_c: the vessel's own dynamics are evaluated at ν_r (they give
-                // ν̇_r and η̇ = J·ν_r), then η̇ = J·ν = J·ν_r + v_c, and, with v_c uniform and
-                // steady, ν̇ = ν̇_r + d(Rᵀv_c)/dt = ν̇_r − ω × Rᵀv_c (Fossen 2011, §10.3).
+                // ν_r = ν − Rᵀv_c, v_c the current at the vessel's CO at this stage's position
+                // and time: the vessel's own dynamics are evaluated at ν_r (they give ν̇_r, the
+                // acceleration relative to the water, and η̇ = J·ν_r), then η̇ = J·ν = J·ν_r + v_c
+                // and ν̇ = ν̇_r − ω × Rᵀv_c + Rᵀa_c: the rate of Rᵀv_c for v_c fixed in NED
+                // (Fossen 2011, §10.3, uniform and steady: a_c = 0), and the water's own
+                // acceleration a_c = Dv_c/Dt of a field, which carries a vessel at rest in the
+                // water along with it ([A], `current_field.rs`). [A] One point, the CO: the MMG
+                // hull forces take one ν_r, so a current varying along a hull (the shear's yaw
+                // moment on a 320 m tanker) is not resolved.
                 let xi = &x[a..b];
-                let vc = world_from_body(xi[3], xi[4], xi[5]).transpose() * self.current;
+                let c = self.current.sample(xi[0], xi[1], t);
+                let body_from_world = world_from_body(xi[3], xi[4], xi[5]).transpose();
+                let vc = body_from_world * c.velocity_ned;
                 self.relative.clear();
                 self.relative.extend_from_slice(xi);
                 self.relative[6] -= vc.x;
@@ -299,8 +307,14 @@ impl OdeSystem for Dynamics<'_> {
                 v.derivative(self.relative, &self.ext[i], &mut dx[a..b]);
                 let turn = glam::DVec3::new(xi[9], xi[10], xi[11]).cross(vc);
                 for k in 0..3 {
-                    dx[a + k] += self.current[k];
+                    dx[a + k] += c.velocity_ned[k];
                     dx[a + 6 + k] -= turn[k];
+                }
+                if c.acceleration_ned != glam::DVec3::ZERO {
+                    let carried = body_from_world * c.acceleration_ned;
+                    for k in 0..3 {
+                        dx[a + 6 + k] += carried[k];
+                    }
                 }
             }
             if self.motions[i] == Motion::Prescribed {
@@ -344,7 +358,7 @@ impl World {
             controllers: Vec::new(),
             orders: vec![None; ext.len()],
             trainee: None,
-            current_ned: glam::DVec3::ZERO,
+            current: crate::current_field::Current::default(),
             relative_scratch: Vec::new(),
             wind: None,
             gust_conditions: None,
@@ -521,37 +535,67 @@ impl World {
         }
     }
 
-    /// Sets the uniform current, NED [m/s] (the horizontal part is used).
+    /// Sets a uniform current, NED [m/s] (the horizontal part is used); it replaces a field.
     pub fn set_current_ned(&mut self, current: glam::DVec3) {
-        self.current_ned = glam::DVec3::new(current.x, current.y, 0.0);
+        self.set_current(crate::current_field::Current::Uniform(glam::DVec3::new(current.x, current.y, 0.0)));
+    }
+
+    /// Sets the current, uniform or a field: each vessel sees it at its CO, the lumped line's
+    /// drag at each node.
+    pub fn set_current(&mut self, current: crate::current_field::Current) {
+        self.current = current;
         for line in &mut self.towlines {
             if let crate::towline::coupling::LineModel::Lumped(l) = &mut line.model {
-                l.set_current(self.current_ned);
+                l.set_current_model(self.current.clone(), self.time_s);
             }
         }
     }
 
-    /// The uniform current, NED [m/s].
-    pub fn current_ned(&self) -> glam::DVec3 {
-        self.current_ned
+    /// The current (uniform or a field).
+    pub fn current(&self) -> &crate::current_field::Current {
+        &self.current
     }
 
-    /// Vessel `i`'s state with its velocity through the water (ν − Rᵀv_c) in place of the one
-    /// over the ground: what its hydrodynamic loads are evaluated at.
+    /// The current at the earth frame's origin now, NED [m/s]: the uniform current (with a
+    /// field, [`World::current_at_vessel`] gives what a vessel meets).
+    pub fn current_ned(&self) -> glam::DVec3 {
+        self.current.velocity_ned(0.0, 0.0, self.time_s)
+    }
+
+    /// The current at vessel `i`'s CO now, NED [m/s].
+    pub fn current_at_vessel(&self, i: usize) -> glam::DVec3 {
+        let x = self.vessel_state(i);
+        self.current.velocity_ned(x[0], x[1], self.time_s)
+    }
+
+    /// Takes a time-varying field at the step's start for the lumped lines' drag.
+    fn time_line_currents(&mut self) {
+        if self.current.field().is_some_and(|f| !f.is_steady()) {
+            for line in &mut self.towlines {
+                if let crate::towline::coupling::LineModel::Lumped(l) = &mut line.model {
+                    l.set_current_time(self.time_s);
+                }
+            }
+        }
+    }
+
+    /// Vessel `i`'s state with its velocity through the water (ν − Rᵀv_c, the current at its CO)
+    /// in place of the one over the ground: what its hydrodynamic loads are evaluated at.
     pub fn relative_state(&self, i: usize) -> Vec<f64> {
         let mut x = self.vessel_state(i).to_vec();
-        let vc = world_from_body(x[3], x[4], x[5]).transpose() * self.current_ned;
+        let vc = world_from_body(x[3], x[4], x[5]).transpose() * self.current_at_vessel(i);
         for k in 0..3 {
             x[6 + k] -= vc[k];
         }
         x
     }
 
-    /// Vessel `i`'s velocity over the ground (NED) and through the water (NED) [m/s].
+    /// Vessel `i`'s velocity over the ground (NED) and through the water (NED, the current at
+    /// its CO) [m/s].
     pub fn velocities_ned(&self, i: usize) -> (glam::DVec3, glam::DVec3) {
         let x = self.vessel_state(i);
         let over = world_from_body(x[3], x[4], x[5]) * glam::DVec3::new(x[6], x[7], x[8]);
-        (over, over - self.current_ned)
+        (over, over - self.current_at_vessel(i))
     }
 
     /// The tug the trainee drives: the first tug until a [`Command::SetTraineeTug`] gives the
@@ -611,7 +655,8 @@ impl World {
             };
             let ship_axes = crate::kinematics::world_from_body(ship[3], ship[4], ship[5]);
             // Through the water: the capability is for the water-relative speed.
-            let ship_ned = ship_axes * glam::DVec3::new(ship[6], ship[7], ship[8]) - self.current_ned;
+            let water = self.current.velocity_ned(ship[0], ship[1], self.time_s);
+            let ship_ned = ship_axes * glam::DVec3::new(ship[6], ship[7], ship[8]) - water;
             let on_ship = ship_axes.transpose() * line.force_a_ned;
             let inputs = crate::escort::controller::EscortInputs {
                 ship_speed_m_s: ship_ned.x.hypot(ship_ned.y),
@@ -869,6 +914,11 @@ impl World {
             Command::SetCurrent { speed_kn, towards_deg } => {
                 let v = crate::units::kn_to_m_s(*speed_kn);
                 let a = towards_deg.to_radians();
+                // A uniform current from now on: it replaces a field.
+                if let Some(f) = self.current.field() {
+                    let message = format!("the current field of {} is replaced by a uniform current", f.label());
+                    self.events.push(WorldEvent { time_s: self.time_s, message });
+                }
                 self.set_current_ned(glam::DVec3::new(v * a.cos(), v * a.sin(), 0.0));
                 return Ok(());
             }
@@ -959,6 +1009,7 @@ impl World {
         }
         self.run_controllers();
         self.previous.copy_from_slice(&self.state);
+        self.time_line_currents();
         for line in self.towlines.iter_mut() {
             let ends = line.ends(&self.state, &self.offsets);
             if let Err(e) = line.advance_dynamic_line(self.dt_s, &ends) {
@@ -978,7 +1029,7 @@ impl World {
             hulls: &self.hulls,
             contact_cache: &self.contact_cache,
             contact_enabled: self.contact_enabled,
-            current: self.current_ned,
+            current: &self.current,
             relative: &mut self.relative_scratch,
             wind: self.wind.as_ref(),
             windages: &self.windages,
@@ -1116,7 +1167,7 @@ impl World {
         for (i, v) in self.vessels.iter().enumerate() {
             let tau = self.external_forces(i);
             let x = self.vessel_state(i);
-            let current_body = world_from_body(x[3], x[4], x[5]).transpose() * self.current_ned;
+            let current_body = world_from_body(x[3], x[4], x[5]).transpose() * self.current_at_vessel(i);
             v.channel_values(x, &tau, current_body, out);
         }
         for (k, l) in self.towlines.iter().enumerate() {

@@ -300,7 +300,8 @@ pub struct EnvironmentSnap {
     pub wind: Option<(f64, f64)>,
     /// Wind speed now, gusts included [m/s].
     pub wind_now_m_s: f64,
-    /// Uniform current, NED [m/s].
+    /// The current at the trainee's tug (the uniform current, or a field where the tug is;
+    /// without a tug, at the earth frame's origin), NED [m/s].
     pub current_ned: [f64; 3],
     /// Apparent wind over the trainee's tug: speed [m/s], angle it comes from off the bow [rad].
     pub apparent_wind: Option<(f64, f64)>,
@@ -401,7 +402,7 @@ impl Snapshot {
         self.environment = EnvironmentSnap {
             wind,
             wind_now_m_s: now,
-            current_ned: world.current_ned().to_array(),
+            current_ned: tug.map_or_else(|| world.current_ned(), |i| world.current_at_vessel(i)).to_array(),
             apparent_wind: apparent,
             tug_through_water_m_s: through,
         };

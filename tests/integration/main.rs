@@ -4,6 +4,7 @@
 #![allow(clippy::expect_used, clippy::unwrap_used)] // a failed expectation is the test failing
 
 mod cli_core;
+mod cli_current;
 mod cli_escort;
 mod cli_gz;
 mod cli_tug_towline;

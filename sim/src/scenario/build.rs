@@ -227,16 +227,17 @@ impl Scenario {
             }
             list.push((vessel, x));
         }
-        // The initial speeds are through the water: over the ground the current is added.
-        let current = self.environment.current_ned();
+        // The initial speeds are through the water: over the ground the current at each vessel's
+        // position is added.
+        let current = self.environment.current_model();
         for (_, x) in &mut list {
-            let over = world_from_body(x[3], x[4], x[5]).transpose() * current;
+            let over = world_from_body(x[3], x[4], x[5]).transpose() * current.velocity_ned(x[0], x[1], 0.0);
             x[6] += over.x;
             x[7] += over.y;
             x[8] += over.z;
         }
         let mut world = World::with_towlines(self.dt_s, list, lines);
-        world.set_current_ned(current);
+        world.set_current(current);
         world.set_gusts(self.environment.gusts);
         world.set_wind(self.environment.wind);
         for (i, v) in self.vessels.iter().enumerate() {

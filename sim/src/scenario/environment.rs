@@ -1,11 +1,15 @@
-//! The scenario's `[environment]` (calm by default): a uniform current, in the dynamics as the
-//! velocity relative to the water in every hydrodynamic term, and a wind, steady or gusty, whose
+//! The scenario's `[environment]` (calm by default): a current, uniform or a field on a grid read
+//! from a CSV file (`current_field.rs`), in the dynamics as the velocity relative to the water in
+//! every hydrodynamic term, and a wind, steady or gusty, whose
 //! loads on each vessel's windage come from the relative wind over the ground (`world.rs`,
 //! `wind.rs`, `wind/gusts.rs`).
 //!
 //! ```toml
 //! [environment]
 //! current = { speed_kn = 1.5, towards_deg = 120.0 }   # the set: the direction it flows towards
+//! # or a field on a grid, in space and optionally time (the path relative to this file; the
+//! # format in current_field.rs); either the field or speed_kn and towards_deg, not both
+//! current = { field = "../environment/harbour_current.csv" }
 //! wind = { speed_kn = 30.0, from_deg = 45.0 }         # 10 m height, mean; the direction it comes from
 //! # or gusty: speed_kn the 1-hour mean at 10 m; gusts "none" (default), "npd" or "harris";
 //! # seed an integer ≥ 0 (default 1)
@@ -24,10 +28,12 @@ pub const DEFAULT_GUST_SEED: u64 = 1;
 const MAX_SEED: f64 = 9_007_199_254_740_991.0;
 
 /// The environment of a run.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Environment {
     /// Uniform current: speed [m/s] and the direction it flows towards, NED [rad].
     pub current: Option<(f64, f64)>,
+    /// A current field (`current = { field = "…" }`; then `current` is `None`).
+    pub current_field: Option<std::sync::Arc<crate::current_field::CurrentField>>,
     /// Wind: mean speed at 10 m [m/s] (with gusts, the 1-hour mean) and the direction it comes
     /// from, NED [rad].
     pub wind: Option<(f64, f64)>,
@@ -36,9 +42,43 @@ pub struct Environment {
 }
 
 impl Environment {
-    /// The current's velocity in NED [m/s] (zero in calm water).
+    /// The uniform current's velocity in NED [m/s] (zero in calm water, and with a field: see
+    /// [`Environment::current_model`]).
     pub fn current_ned(&self) -> glam::DVec3 {
         self.current.map_or(glam::DVec3::ZERO, |(v, towards)| glam::DVec3::new(v * towards.cos(), v * towards.sin(), 0.0))
+    }
+
+    /// The current for the world: the field if there is one, else the uniform current.
+    pub fn current_model(&self) -> crate::current_field::Current {
+        match &self.current_field {
+            Some(f) => crate::current_field::Current::Field(f.clone()),
+            None => crate::current_field::Current::Uniform(self.current_ned()),
+        }
+    }
+}
+
+/// The `field` of `current = { field = "…" }`: the CSV file named relative to the scenario,
+/// read and checked (its problems reported with its own lines and columns, and a pointer here).
+fn read_current_field(c: &Table<'_>) -> Option<std::sync::Arc<crate::current_field::CurrentField>> {
+    let rel = c.string("field")?;
+    let path = c.document().resolve(rel);
+    if let Err(e) = std::fs::metadata(&path) {
+        c.report(
+            "field",
+            format!(
+                "cannot read the current field {rel} (looked for {}: {e}): expected a CSV file north_m,east_m,speed_kn,towards_deg[,t_s], its path relative to this file",
+                path.display()
+            ),
+        );
+        return None;
+    }
+    match crate::current_field::CurrentField::read(&path) {
+        Ok(f) => Some(std::sync::Arc::new(f)),
+        Err(p) => {
+            c.report("field", format!("the current field {rel} has {} problem(s), listed with their lines", p.0.len()));
+            c.diagnostics().extend(p);
+            None
+        }
     }
 }
 
@@ -51,7 +91,19 @@ pub fn read_environment(root: &Table<'_>) -> Environment {
             env.allow(&[key]);
         }
     }
+    let mut current_field = None;
     let current = env.opt_table("current").and_then(|c| {
+        if c.contains("field") {
+            for key in ["speed_kn", "towards_deg"] {
+                if c.contains(key) {
+                    c.report(key, format!("give either field or speed_kn and towards_deg, not both ({key} is for a uniform current)"));
+                    c.allow(&[key]);
+                }
+            }
+            current_field = read_current_field(&c);
+            c.finish();
+            return None;
+        }
         let speed = c.number("speed_kn", Check::Range(0.0, 10.0));
         let towards = c.number("towards_deg", Check::Range(-360.0, 360.0));
         c.finish();
@@ -82,5 +134,5 @@ pub fn read_environment(root: &Table<'_>) -> Environment {
         Some((crate::units::kn_to_m_s(speed?), from?.to_radians()))
     });
     env.finish();
-    Environment { current, wind, gusts }
+    Environment { current, current_field, wind, gusts }
 }

@@ -390,8 +390,11 @@ impl Towline {
         }
         if let LineModel::Lumped(line) = &mut self.model {
             // The chain is laid anew between the present ends (its nodes stayed where it parted).
-            let fresh =
+            let mut fresh =
                 LumpedLine::new(*line.params(), new_length, ends.a, ends.b).map_err(|e| format!("cannot reconnect {}: {e}", self.name))?;
+            // It lies in the same water.
+            let (current, t_s) = line.current_model();
+            fresh.set_current_model(current.clone(), t_s);
             **line = fresh;
         }
         self.fixed_length_m = if self.winch.is_some() { self.fixed_length_m } else { new_length };

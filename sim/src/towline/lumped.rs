@@ -255,8 +255,12 @@ pub struct LumpedLine {
     acc2: Vec<DVec3>,
     seg_q: Vec<DVec3>,
     seg_f: Vec<f64>,
-    /// Uniform current, NED [m/s]: the water's velocity in the drag of submerged nodes.
-    current: DVec3,
+    /// The current, NED: the water's velocity in the drag of submerged nodes, taken at each
+    /// node's horizontal position.
+    current: crate::current_field::Current,
+    /// The time the current is taken at [s] ([A] the start of the world's step: the line's
+    /// sub-steps span one step, far shorter than a tidal field's time levels).
+    current_time_s: f64,
 }
 
 fn check_vec(field: &'static str, v: DVec3) -> Result<(), LumpedError> {
@@ -291,15 +295,33 @@ impl LumpedLine {
             acc2: zeros,
             seg_q: vec![DVec3::ZERO; n],
             seg_f: vec![0.0; n],
-            current: DVec3::ZERO,
+            current: crate::current_field::Current::default(),
+            current_time_s: 0.0,
         };
         line.settle_static(a, b)?;
         Ok(line)
     }
 
-    /// Sets the uniform current the submerged nodes' drag sees, NED [m/s].
+    /// Sets a uniform current the submerged nodes' drag sees, NED [m/s].
     pub fn set_current(&mut self, current: DVec3) {
+        self.current = crate::current_field::Current::Uniform(current);
+    }
+
+    /// Sets the current the submerged nodes' drag sees (uniform or a field, sampled at each
+    /// node) and the time it is taken at [s].
+    pub fn set_current_model(&mut self, current: crate::current_field::Current, t_s: f64) {
         self.current = current;
+        self.current_time_s = t_s;
+    }
+
+    /// Sets the time a time-varying current field is taken at [s].
+    pub fn set_current_time(&mut self, t_s: f64) {
+        self.current_time_s = t_s;
+    }
+
+    /// The current the submerged nodes' drag sees, and the time it is taken at [s].
+    pub fn current_model(&self) -> (&crate::current_field::Current, f64) {
+        (&self.current, self.current_time_s)
     }
 
     /// The line's parameters.
@@ -376,8 +398,8 @@ impl LumpedLine {
         };
         let (f0, q0) = seg(0);
         let (fl, ql) = seg(n - 1);
-        let (ext_a, _, _) = self.external(self.pos[0].z, self.vel[0], q0, 0.5 * li);
-        let (ext_b, _, _) = self.external(self.pos[n].z, self.vel[n], ql, 0.5 * li);
+        let (ext_a, _, _) = self.external(self.pos[0], self.vel[0], q0, 0.5 * li);
+        let (ext_b, _, _) = self.external(self.pos[n], self.vel[n], ql, 0.5 * li);
         EndForces { on_a: f0 * q0 + ext_a, on_b: -fl * ql + ext_b }
     }
 
@@ -417,9 +439,10 @@ impl LumpedLine {
         (elastic + ba * ls_dot / li).max(0.0)
     }
 
-    /// Weight and drag on a node at depth `z` with velocity `v`, axis `q` and tributary length
-    /// `lbar`, with its normal and axial effective masses: (force N, kg, kg).
-    fn external(&self, z: f64, v: DVec3, q: DVec3, lbar: f64) -> (DVec3, f64, f64) {
+    /// Weight and drag on a node at `at` (NED, its depth `at.z`) with velocity `v`, axis `q` and
+    /// tributary length `lbar`, with its normal and axial effective masses: (force N, kg, kg).
+    fn external(&self, at: DVec3, v: DVec3, q: DVec3, lbar: f64) -> (DVec3, f64, f64) {
+        let z = at.z;
         let p = &self.params;
         let f = self.fluid(z);
         let area = std::f64::consts::FRAC_PI_4 * p.diameter * p.diameter;
@@ -427,7 +450,7 @@ impl LumpedLine {
         let vol = area * lbar;
         let weight = DVec3::new(0.0, 0.0, (m - f.density * vol) * p.gravity);
         // The fluid's velocity relative to the node: the current under water, still air above.
-        let v_rel = if z > 0.0 { self.current - v } else { -v };
+        let v_rel = if z > 0.0 { self.current.velocity_ned(at.x, at.y, self.current_time_s) - v } else { -v };
         let v_q = v_rel.dot(q) * q;
         let v_p = v_rel - v_q;
         let drag = 0.5 * f.density * f.cd * p.diameter * lbar * v_p.length() * v_p
@@ -449,13 +472,13 @@ impl LumpedLine {
         }
         for i in 1..n {
             let qn = (seg_q[i - 1] + seg_q[i]).normalize_or(seg_q[i]);
-            let (ext, m_normal, m_axial) = self.external(pos[i].z, vel[i], qn, li);
+            let (ext, m_normal, m_axial) = self.external(pos[i], vel[i], qn, li);
             let f = seg_f[i] * seg_q[i] - seg_f[i - 1] * seg_q[i - 1] + ext;
             let f_axial = f.dot(qn) * qn;
             acc[i] = (f - f_axial) / m_normal + f_axial / m_axial;
         }
-        let (ext_a, _, _) = self.external(pos[0].z, vel[0], seg_q[0], 0.5 * li);
-        let (ext_b, _, _) = self.external(pos[n].z, vel[n], seg_q[n - 1], 0.5 * li);
+        let (ext_a, _, _) = self.external(pos[0], vel[0], seg_q[0], 0.5 * li);
+        let (ext_b, _, _) = self.external(pos[n], vel[n], seg_q[n - 1], 0.5 * li);
         EndForces { on_a: seg_f[0] * seg_q[0] + ext_a, on_b: -seg_f[n - 1] * seg_q[n - 1] + ext_b }
     }
 

@@ -7,6 +7,7 @@ mod body;
 mod common;
 mod contact;
 mod current;
+mod current_field;
 mod escort;
 mod escort_control;
 mod gz;
