@@ -47,6 +47,37 @@ fn run_rtf_with(path: &Path, seconds: Option<f64>, contact: bool) -> Result<(f64
     Ok((scenario.duration_s / wall, wall / run.world.step_index() as f64))
 }
 
+/// The default coupled scenario in an environment: a 30 kn NPD-gusty wind from 045°, a 1.5 kn
+/// current setting 120° and a JONSWAP sea of Hs 2 m, Tp 8 s from ahead in 100 components
+/// (the scenario's text with an `[environment]`, read as a file).
+fn environment_scenario(coupled: &Path) -> Result<tugsim_sim::scenario::Scenario> {
+    let text = std::fs::read_to_string(coupled).with_context(|| format!("cannot read {}", coupled.display()))?;
+    let dir = coupled.parent().and_then(Path::parent).unwrap_or(Path::new("."));
+    let dir = dir.canonicalize().with_context(|| format!("cannot resolve {}", dir.display()))?;
+    let text = text
+        .replace("../vessels/", &format!("{}/vessels/", dir.display()))
+        .replace("../towlines/", &format!("{}/towlines/", dir.display()));
+    let text = format!(
+        "{text}\n[environment]\nwind = {{ speed_kn = 30.0, from_deg = 45.0, gusts = \"npd\", seed = 7 }}\ncurrent = {{ speed_kn = 1.5, towards_deg = 120.0 }}\nwaves = {{ hs_m = 2.0, tp_s = 8.0, from_deg = 0.0, components = 100, seed = 3 }}\n"
+    );
+    let path = std::env::temp_dir().join(format!("tugsim-bench-environment-{}.toml", std::process::id()));
+    std::fs::write(&path, text).with_context(|| format!("cannot write {}", path.display()))?;
+    let scenario = read_scenario(&path).map_err(|p| anyhow::anyhow!("{p}"));
+    let _ = std::fs::remove_file(&path);
+    scenario
+}
+
+/// Real-time factor of a scenario run for `seconds`.
+fn scenario_rtf(mut scenario: tugsim_sim::scenario::Scenario, seconds: f64) -> Result<f64> {
+    scenario.duration_s = seconds;
+    let mut run = Run::new(&scenario).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let t0 = Instant::now();
+    while !run.done() {
+        run.step().map_err(|e| anyhow::anyhow!("{e}"))?;
+    }
+    Ok(seconds / t0.elapsed().as_secs_f64())
+}
+
 /// Wall time of a 1-hour headless run of the tanker (outputs written) with and without 10⁵
 /// scripted rudder orders: the cost of the journal (appended, never rewritten) must stay linear.
 fn journal_times(assets: &Path) -> Result<(f64, f64)> {
@@ -211,7 +242,10 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
     // are differences of a few microseconds per step and must not carry the machine's noise.
     let (mut rtf, mut step_coupled, mut rtf_no_contact) = (0.0f64, f64::INFINITY, 0.0f64);
     let (mut rtf_push, mut step_push, mut rtf_push_off, mut step_push_off) = (0.0f64, f64::INFINITY, 0.0f64, f64::INFINITY);
+    let environment = environment_scenario(&coupled).context("coupled scenario in wind, current and waves")?;
+    let mut rtf_environment = 0.0f64;
     for _ in 0..3 {
+        rtf_environment = rtf_environment.max(scenario_rtf(environment.clone(), 600.0).context("coupled scenario in an environment")?);
         let (r, s) = run_rtf(&coupled, Some(600.0)).context("coupled scenario")?;
         (rtf, step_coupled) = (rtf.max(r), step_coupled.min(s));
         rtf_no_contact = rtf_no_contact.max(run_rtf_with(&coupled, Some(600.0), false).context("coupled scenario without contact")?.0);
@@ -265,6 +299,7 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
         "debrief_seek_ms_max": deb.seek_max_s * 1e3,
         "debrief_seek_ms_p50": deb.seek_p50_s * 1e3,
         "realtime_factor": rtf,
+        "environment_realtime_factor": rtf_environment,
         "two_tugs_realtime_factor": ctl.two_tugs_realtime_factor,
         "capability_build_s": ctl.capability_build_s,
         "capability_choice_us": ctl.choice_s * 1e6,
@@ -348,6 +383,9 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
         println!(
             "escort polar 36 x 8 at 10 kn: direct {direct_s:.2} s, marching {marching_s:.1} s: direct solver {:.0}x faster",
             marching_s / direct_s
+        );
+        println!(
+            "default coupled scenario in a 30 kn gusty wind, a 1.5 kn current and Hs 2 m waves (100 components): {rtf_environment:.0}x real time (calm {rtf:.0}x)"
         );
         println!(
             "two tugs on the quarters (KVLCC2 + 2 RAstar 3200-W, model-based controllers): {:.0}x real time; one tug's capability (6 speeds x 296 points) {:.2} s on one thread, off the physics thread",

@@ -162,6 +162,25 @@ pub enum Command {
         /// Direction it comes from [deg, from north, clockwise].
         from_deg: f64,
     },
+    /// Sets the sea (the instructor, or a script, changing the sea state): a long-crested sea of
+    /// the spectrum with 100 components; `hs_m` 0 is calm water.
+    SetWaves {
+        /// Significant wave height [m] (0: calm).
+        hs_m: f64,
+        /// Peak period [s].
+        tp_s: f64,
+        /// Direction the waves come from [deg, from north, clockwise].
+        from_deg: f64,
+        /// `jonswap`, `pm` or `ittc`.
+        #[serde(default = "default_spectrum")]
+        spectrum: String,
+        /// JONSWAP peak enhancement γ (`None`: the DNV value for Hs and Tp).
+        #[serde(default)]
+        gamma: Option<f64>,
+        /// Seed of the random phases.
+        #[serde(default = "default_seed")]
+        seed: u64,
+    },
     /// Sets a uniform current (the instructor, or a script, changing the tide); it replaces a
     /// current field for the rest of the run.
     SetCurrent {
@@ -206,6 +225,14 @@ pub enum Command {
 /// Range check of one command value: finite and within [lo, hi].
 fn yes() -> bool {
     true
+}
+
+fn default_spectrum() -> String {
+    "jonswap".into()
+}
+
+fn default_seed() -> u64 {
+    1
 }
 
 fn default_side() -> String {
@@ -267,6 +294,15 @@ impl Command {
             Command::SetWind { speed_kn, from_deg } => {
                 in_range("wind speed [kn]", *speed_kn, 0.0, 150.0).and(in_range("wind direction [deg]", *from_deg, -360.0, 360.0))
             }
+            Command::SetWaves { hs_m, tp_s, from_deg, spectrum, gamma, .. } => {
+                if crate::waves::SpectrumKind::from_name(spectrum).is_none() {
+                    return Err(format!("wave spectrum \"{spectrum}\" is not one of {}", crate::waves::SpectrumKind::NAMES.join(", ")));
+                }
+                in_range("significant wave height [m]", *hs_m, 0.0, 20.0)
+                    .and(in_range("peak period [s]", *tp_s, 1.0, 30.0))
+                    .and(in_range("wave direction [deg]", *from_deg, -360.0, 360.0))
+                    .and(gamma.map_or(Ok(()), |g| in_range("JONSWAP γ", g, 1.0, 10.0)))
+            }
             Command::SetCurrent { speed_kn, towards_deg } => {
                 in_range("current speed [kn]", *speed_kn, 0.0, 10.0).and(in_range("current direction [deg]", *towards_deg, -360.0, 360.0))
             }
@@ -306,6 +342,10 @@ impl Command {
             }
             Command::SetTraineeTug { vessel } => format!("{vessel}: the trainee takes the con"),
             Command::SetWind { speed_kn, from_deg } => format!("wind {speed_kn:.0} kn from {:03.0}°", from_deg.rem_euclid(360.0)),
+            Command::SetWaves { hs_m, tp_s, from_deg, spectrum, .. } if *hs_m > 0.0 => {
+                format!("waves Hs {hs_m:.1} m, Tp {tp_s:.1} s from {:03.0}° ({spectrum})", from_deg.rem_euclid(360.0))
+            }
+            Command::SetWaves { .. } => "waves: calm water".to_string(),
             Command::SetCurrent { speed_kn, towards_deg } => {
                 format!("current {speed_kn:.1} kn towards {:03.0}°", towards_deg.rem_euclid(360.0))
             }

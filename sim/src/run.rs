@@ -118,6 +118,10 @@ impl Run {
             ("completed".into(), SummaryValue::Bool(self.done())),
             ("max_tension_t".into(), t(stats.max_tension_n).into()),
             ("max_tension_pct_mbl".into(), (100.0 * stats.max_tension_frac_mbl).into()),
+            // In a seaway the tension swings at the encounter frequency: its mean and the mean of
+            // its highest third of peaks (the significant tension) beside the largest.
+            ("tension_mean_t".into(), w.tension_record().mean_n().map_or(SummaryValue::Null, |v| t(v).into())),
+            ("tension_significant_t".into(), w.tension_record().significant_n().map_or(SummaryValue::Null, |v| t(v).into())),
             ("max_tug_heel_deg".into(), stats.max_tug_heel_rad.to_degrees().into()),
             ("line_broken".into(), SummaryValue::Bool(stats.line_broken)),
             ("contacts".into(), SummaryValue::Integer(contact.contacts)),

@@ -134,6 +134,26 @@ impl Vessel {
         }
     }
 
+    /// The hull as the wave-frequency model sees it: waterline length, beam, draught and the
+    /// natural roll period of its body.
+    pub fn wave_hull(&self) -> crate::waves::motion::WaveHull {
+        let (body, b, t) = match &self.model {
+            VesselModel::Tanker(k) => (&k.body, k.particulars.beam_m, k.particulars.draught_m),
+            VesselModel::Tug(k) => (&k.body, k.particulars.beam_m, k.particulars.draught_m),
+        };
+        crate::waves::motion::WaveHull::of(body, self.length_m(), b, t)
+    }
+
+    /// How its wave-frequency motion enters the world: superposed for the ship, as a force on
+    /// its own equations for a tug (see [`crate::waves::motion::WaveCoupling`]).
+    pub fn wave_coupling(&self) -> crate::waves::motion::WaveCoupling {
+        use crate::waves::motion::{ForcingModel, WaveCoupling};
+        match &self.model {
+            VesselModel::Tanker(_) => WaveCoupling::Kinematic,
+            VesselModel::Tug(k) => WaveCoupling::Forced(Box::new(ForcingModel::of(&k.body))),
+        }
+    }
+
     /// Length between perpendiculars (or waterline length) [m].
     pub fn length_m(&self) -> f64 {
         match &self.model {

@@ -13,9 +13,10 @@ use crate::command::{Command, Fault, WinchAction};
 use crate::contact::{ContactHull, PairContact, monitor::ContactMonitor};
 use crate::integrator::{OdeSystem, Rk4};
 use crate::linalg::Vec6;
-use crate::towline::coupling::{LineState, Towline};
+use crate::towline::coupling::{EndKinematics, LineState, Towline};
 use crate::towline::winch::WinchCommand;
 use crate::vessel::{CommandError, Vessel};
+use crate::waves::motion::WfMotion;
 
 /// A command together with the step index at which it was (or will be) applied.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -117,6 +118,13 @@ pub struct World {
     gust_conditions: Option<crate::wind::GustConditions>,
     /// Each vessel's windage (none: no wind loads on it).
     windages: Vec<Option<crate::wind::Windage>>,
+    /// The sea (calm: no components), and each vessel's wave-frequency model.
+    sea: crate::waves::WaveField,
+    vessel_waves: Vec<crate::waves::motion::VesselWaves>,
+    /// The vessels' wave-frequency motions at this step's Runge–Kutta stage times (t, t + dt/2,
+    /// t + dt), and at the present time.
+    wf_stages: [Vec<WfMotion>; 3],
+    wf_now: Vec<WfMotion>,
     ext: Vec<Vec6>,
     state: Vec<f64>,
     previous: Vec<f64>,
@@ -133,6 +141,7 @@ pub struct World {
     /// starts from: that stage takes them instead of evaluating the same state again.
     contact_cache: Vec<CachedContact>,
     stats: RunStats,
+    tension_record: TensionRecord,
 }
 
 /// One pair's contact at a given state (both vessels' positions, attitudes and velocities).
@@ -160,6 +169,47 @@ fn kinematic_state(x: &[f64]) -> [f64; 12] {
     let mut k = [0.0; 12];
     k.copy_from_slice(&x[..12]);
     k
+}
+
+/// The record of the largest line tension at every step, for its statistics in a seaway: the
+/// mean, and the peaks (local maxima) whose highest third gives the significant tension (as the
+/// significant wave height is the mean of the highest third of the wave heights).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct TensionRecord {
+    sum_n: f64,
+    samples: u64,
+    last: [f64; 2],
+    peaks: Vec<f64>,
+}
+
+impl TensionRecord {
+    fn observe(&mut self, t: f64) {
+        self.sum_n += t;
+        self.samples += 1;
+        let [before, middle] = self.last;
+        if self.samples >= 3 && middle > before && middle >= t && middle > 0.0 {
+            self.peaks.push(middle);
+        }
+        self.last = [middle, t];
+    }
+
+    /// Mean tension over the run [N] (`None` before a step).
+    pub fn mean_n(&self) -> Option<f64> {
+        (self.samples > 0).then(|| self.sum_n / self.samples as f64)
+    }
+
+    /// Mean of the highest third of the tension peaks [N] (`None` without peaks).
+    pub fn significant_n(&self) -> Option<f64> {
+        let mut p = self.peaks.clone();
+        p.sort_by(|a, b| b.total_cmp(a));
+        let n = p.len().div_ceil(3);
+        (n > 0).then(|| p[..n].iter().sum::<f64>() / n as f64)
+    }
+
+    /// The number of tension peaks.
+    pub fn peaks(&self) -> usize {
+        self.peaks.len()
+    }
 }
 
 /// Manoeuvre-independent extremes of a run, updated after every step (summary keys).
@@ -201,8 +251,28 @@ struct Dynamics<'a> {
     relative: &'a mut Vec<f64>,
     /// The wind (its speed a function of time with gusts).
     wind: Option<&'a crate::wind::Wind>,
+    /// The wind speed at the step's stage times t, t + dt/2, t + dt [m/s].
+    wind_stages: [f64; 3],
     /// Each vessel's windage.
     windages: &'a [Option<crate::wind::Windage>],
+    /// The wave-frequency motions of the step's stages (`None` in calm water).
+    waves: Option<&'a [Vec<WfMotion>; 3]>,
+    /// The step's start and size [s].
+    t0: f64,
+    dt: f64,
+}
+
+/// Moves the ends of `line` by the wave-frequency motion of the vessels they are made fast to.
+fn shift_ends(ends: &mut EndKinematics, line: &Towline, x_all: &[f64], offsets: &[usize], wf: &[WfMotion]) {
+    for (end, (p, v)) in [(&line.a, (&mut ends.a, &mut ends.a_vel)), (&line.b, (&mut ends.b, &mut ends.b_vel))] {
+        if let crate::towline::coupling::LineEnd::Vessel { index, point_in_body } = end
+            && let Some(m) = wf.get(*index).filter(|m| m.kinematic)
+        {
+            let (dp, dv) = m.of_point(&x_all[offsets[*index]..offsets[*index + 1]], *point_in_body);
+            *p += dp;
+            *v += dv;
+        }
+    }
 }
 
 /// Broad-phase margin: pairs whose bounding circles are farther apart than this are skipped [m].
@@ -254,8 +324,21 @@ impl OdeSystem for Dynamics<'_> {
         for e in self.ext.iter_mut() {
             *e = [0.0; 6];
         }
+        // The stage this time is (t, t + dt/2 or t + dt of the step).
+        let stage = (((t - self.t0) / (0.5 * self.dt)).round().clamp(0.0, 2.0)) as usize;
+        let wf = self.waves.map(|stages| &stages[stage]);
+        if let Some(wf) = wf {
+            for (e, m) in self.ext.iter_mut().zip(wf) {
+                for (e, f) in e.iter_mut().zip(m.force) {
+                    *e += f;
+                }
+            }
+        }
         for line in self.towlines.iter_mut() {
-            let ends = line.ends(x, self.offsets);
+            let mut ends = line.ends(x, self.offsets);
+            if let Some(wf) = wf {
+                shift_ends(&mut ends, line, x, self.offsets, wf);
+            }
             let state = line.evaluate(&ends, true);
             line.add_wrenches(&state, x, self.offsets, self.ext);
         }
@@ -270,7 +353,7 @@ impl OdeSystem for Dynamics<'_> {
         }
         if let Some(wind) = self.wind {
             // The gusts are a function of time only: the speed at this stage's time.
-            let (speed, from) = (wind.speed_m_s(t), wind.from_rad);
+            let (speed, from) = (self.wind_stages[stage], wind.from_rad);
             for (i, w) in self.windages.iter().enumerate() {
                 if let Some(w) = w {
                     let (wrench, _) = crate::wind::wind_wrench(w, speed, from, &x[self.offsets[i]..self.offsets[i + 1]]);
@@ -363,6 +446,10 @@ impl World {
             wind: None,
             gust_conditions: None,
             windages: vec![None; ext.len()],
+            sea: crate::waves::WaveField::calm(),
+            vessel_waves: Vec::new(),
+            wf_stages: Default::default(),
+            wf_now: Vec::new(),
             ext,
             state,
             previous,
@@ -375,6 +462,7 @@ impl World {
             contact_monitor: ContactMonitor::default(),
             contact_cache: Vec::new(),
             stats: RunStats::default(),
+            tension_record: TensionRecord::default(),
         };
         w.refresh_line_states();
         w
@@ -404,6 +492,11 @@ impl World {
     /// Manoeuvre-independent extremes so far.
     pub fn run_stats(&self) -> RunStats {
         self.stats
+    }
+
+    /// The largest line tension's record over the run (mean, peaks).
+    pub fn tension_record(&self) -> &TensionRecord {
+        &self.tension_record
     }
 
     /// Sum of the contact normal forces on vessel `i` at the current state [N].
@@ -461,6 +554,10 @@ impl World {
                 }
             }
         }
+        if !self.towlines.is_empty() {
+            let largest = self.line_states.iter().map(LineState::max_tension_n).fold(0.0, f64::max);
+            self.tension_record.observe(largest);
+        }
         for (k, line) in self.towlines.iter().enumerate() {
             let t = self.line_states[k].max_tension_n();
             self.stats.max_tension_n = self.stats.max_tension_n.max(t);
@@ -478,8 +575,53 @@ impl World {
     /// Re-evaluates every towline at the current state (and keeps the warm starts).
     fn refresh_line_states(&mut self) {
         for (k, line) in self.towlines.iter_mut().enumerate() {
-            let ends = line.ends(&self.state, &self.offsets);
+            let mut ends = line.ends(&self.state, &self.offsets);
+            shift_ends(&mut ends, line, &self.state, &self.offsets, &self.wf_now);
             self.line_states[k] = line.evaluate(&ends, true);
+        }
+    }
+
+    /// Sets the sea (calm: [`crate::waves::WaveField::calm`]): every vessel moves with its
+    /// wave-frequency motion from the next step.
+    pub fn set_sea(&mut self, sea: crate::waves::WaveField) {
+        self.sea = sea;
+        if self.vessel_waves.len() != self.vessels.len() {
+            self.vessel_waves =
+                self.vessels.iter().map(|v| crate::waves::motion::VesselWaves::new(v.wave_hull(), v.wave_coupling())).collect();
+        }
+        for w in &mut self.vessel_waves {
+            w.reset();
+        }
+        if self.sea.is_calm() {
+            self.wf_now.clear();
+            for s in &mut self.wf_stages {
+                s.clear();
+            }
+        }
+    }
+
+    /// The sea.
+    pub fn sea(&self) -> &crate::waves::WaveField {
+        &self.sea
+    }
+
+    /// Vessel `i`'s wave-frequency motion now (zero in calm water).
+    pub fn wave_motion(&self, i: usize) -> WfMotion {
+        self.wf_now.get(i).copied().unwrap_or_default()
+    }
+
+    /// The vessels' wave-frequency motions at the step's stage times, from the state now.
+    fn wave_stages(&mut self) {
+        let (t0, dt) = (self.time_s, self.dt_s);
+        for s in &mut self.wf_stages {
+            s.clear();
+        }
+        for (i, w) in self.vessel_waves.iter_mut().enumerate() {
+            let x = &self.state[self.offsets[i]..self.offsets[i + 1]];
+            let m = w.stage_motions(&self.sea, x, t0, dt);
+            for (s, m) in self.wf_stages.iter_mut().zip(m) {
+                s.push(m);
+            }
         }
     }
 
@@ -711,7 +853,9 @@ impl World {
     /// Shape of towline `k` in NED at the current state (`n` points; empty when parted).
     pub fn line_shape_ned(&self, k: usize, n: usize) -> Vec<glam::DVec3> {
         let line = &self.towlines[k];
-        line.shape_ned(&line.ends(&self.state, &self.offsets), n)
+        let mut ends = line.ends(&self.state, &self.offsets);
+        shift_ends(&mut ends, line, &self.state, &self.offsets, &self.wf_now);
+        line.shape_ned(&ends, n)
     }
 
     /// Where each propulsor of vessel `i` is and the force it puts on the hull, both in NED
@@ -911,6 +1055,23 @@ impl World {
                 self.set_wind(Some((crate::units::kn_to_m_s(*speed_kn), from_deg.to_radians())));
                 return Ok(());
             }
+            Command::SetWaves { hs_m, tp_s, from_deg, spectrum, gamma, seed } => {
+                if *hs_m <= 0.0 {
+                    self.set_sea(crate::waves::WaveField::calm());
+                    return Ok(());
+                }
+                let kind = crate::waves::SpectrumKind::from_name(spectrum)
+                    .ok_or_else(|| CommandError::BadValue(format!("wave spectrum \"{spectrum}\" is not known")))?;
+                let conditions = crate::waves::WaveConditions {
+                    gamma: *gamma,
+                    from_deg: *from_deg,
+                    seed: *seed,
+                    ..crate::waves::WaveConditions::new(kind, *hs_m, *tp_s)
+                };
+                let sea = crate::waves::WaveField::new(&conditions).map_err(|e| CommandError::BadValue(e.to_string()))?;
+                self.set_sea(sea);
+                return Ok(());
+            }
             Command::SetCurrent { speed_kn, towards_deg } => {
                 let v = crate::units::kn_to_m_s(*speed_kn);
                 let a = towards_deg.to_radians();
@@ -1010,8 +1171,15 @@ impl World {
         self.run_controllers();
         self.previous.copy_from_slice(&self.state);
         self.time_line_currents();
+        let waves = !self.sea.is_calm();
+        if waves {
+            self.wave_stages();
+        }
         for line in self.towlines.iter_mut() {
-            let ends = line.ends(&self.state, &self.offsets);
+            let mut ends = line.ends(&self.state, &self.offsets);
+            if waves {
+                shift_ends(&mut ends, line, &self.state, &self.offsets, &self.wf_stages[0]);
+            }
             if let Err(e) = line.advance_dynamic_line(self.dt_s, &ends) {
                 self.events.push(WorldEvent {
                     time_s: self.time_s,
@@ -1033,8 +1201,15 @@ impl World {
             relative: &mut self.relative_scratch,
             wind: self.wind.as_ref(),
             windages: &self.windages,
+            waves: waves.then_some(&self.wf_stages),
+            wind_stages: self.wind.as_ref().map_or([0.0; 3], |w| w.stage_speeds_m_s(self.time_s, self.dt_s)),
+            t0: self.time_s,
+            dt: self.dt_s,
         };
         self.rk.step(&mut dynamics, self.time_s, self.dt_s, &mut self.state);
+        if waves {
+            self.wf_now.clone_from(&self.wf_stages[2]);
+        }
         for (i, v) in self.vessels.iter_mut().enumerate() {
             let (a, b) = (self.offsets[i], self.offsets[i + 1]);
             for m in v.after_step(&mut self.state[a..b]) {
@@ -1133,6 +1308,11 @@ impl World {
                 names.push(format!("{}_{c}", v.name));
             }
         }
+        for v in &self.vessels {
+            for c in WAVE_CHANNELS {
+                names.push(format!("{}_{c}", v.name));
+            }
+        }
         names
     }
 
@@ -1209,8 +1389,17 @@ impl World {
             let w = self.wind_wrench(i);
             out.extend_from_slice(&[w[0], w[1], w[5]]);
         }
+        for i in 0..self.vessels.len() {
+            let m = self.wave_motion(i);
+            let d = &m.disp;
+            out.extend_from_slice(&[m.elevation_m, d[0], d[1], -d[2], d[3].to_degrees(), d[4].to_degrees()]);
+        }
     }
 }
+
+/// Wave channels of every vessel (after its name), at the end of the row: the elevation of the
+/// sea at its CO (up) and its wave-frequency surge, sway, heave (up), roll and pitch.
+const WAVE_CHANNELS: [&str; 6] = ["wave_elevation_m", "surge_wf_m", "sway_wf_m", "heave_wf_m", "roll_wf_deg", "pitch_wf_deg"];
 
 /// Wind-load channels of every vessel (after its name), at the end of the row.
 const WIND_CHANNELS: [&str; 3] = ["X_wind_N", "Y_wind_N", "N_wind_Nm"];

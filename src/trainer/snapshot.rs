@@ -307,6 +307,8 @@ pub struct EnvironmentSnap {
     pub apparent_wind: Option<(f64, f64)>,
     /// The trainee's tug's speed through the water [m/s].
     pub tug_through_water_m_s: f64,
+    /// The sea: Hs [m], Tp [s], the direction it comes from [deg] (`None`: calm).
+    pub waves: Option<(f64, f64, f64)>,
 }
 
 fn rpm(rad_s: f64) -> f64 {
@@ -405,6 +407,7 @@ impl Snapshot {
             current_ned: tug.map_or_else(|| world.current_ned(), |i| world.current_at_vessel(i)).to_array(),
             apparent_wind: apparent,
             tug_through_water_m_s: through,
+            waves: world.sea().conditions().map(|c| (c.hs_m, c.tp_s, c.from_deg)),
         };
     }
 

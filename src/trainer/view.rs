@@ -319,6 +319,7 @@ fn environment_view(e: &super::snapshot::EnvironmentSnap) -> EnvironmentView {
         apparent_wind: e.apparent_wind.map(|(v, a)| (m_s_to_kn(v), a.to_degrees())),
         current: (drift >= 0.05).then(|| (drift, heading_deg(c[1].atan2(c[0])))),
         tug_speed_through_water_kn: m_s_to_kn(e.tug_through_water_m_s),
+        waves: e.waves.map(|(hs, tp, from)| (hs, tp, from.rem_euclid(360.0))),
     }
 }
 

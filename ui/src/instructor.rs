@@ -239,8 +239,9 @@ fn pilot_orders_ui(
     });
 }
 
-/// The environment: a steady wind (speed, where it comes from) and a uniform current (speed,
-/// where it sets to), as `set_wind` and `set_current` commands at the time chosen above.
+/// The environment: a steady wind (speed, where it comes from), a uniform current (speed,
+/// where it sets to) and a sea (Hs, Tp, where it comes from; JONSWAP, long-crested), as
+/// `set_wind`, `set_current` and `set_waves` commands at the time chosen above.
 fn environment_rows(ui: &mut Ui, state: &mut InstructorState, when: Option<f64>, commands: &mut Vec<(Option<f64>, Command)>) {
     ui.horizontal(|ui| {
         let label = ui.label("Wind");
@@ -258,6 +259,19 @@ fn environment_rows(ui: &mut Ui, state: &mut InstructorState, when: Option<f64>,
         ui.add(egui::DragValue::new(&mut state.current_towards_deg).range(0.0..=359.0).speed(1.0).suffix("°")).labelled_by(label.id);
         if ui.button("Set current").clicked() {
             commands.push((when, Command::SetCurrent { speed_kn: state.current_kn, towards_deg: state.current_towards_deg }));
+        }
+    });
+    ui.horizontal(|ui| {
+        let (hs, tp, from) = &mut state.waves;
+        let label = ui.label("Sea Hs");
+        ui.add(egui::DragValue::new(hs).range(0.0..=8.0).speed(0.1).suffix(" m")).labelled_by(label.id);
+        let label = ui.label("Tp");
+        ui.add(egui::DragValue::new(tp).range(3.0..=20.0).speed(0.5).suffix(" s")).labelled_by(label.id);
+        let label = ui.label("from");
+        ui.add(egui::DragValue::new(from).range(0.0..=359.0).speed(1.0).suffix("°")).labelled_by(label.id);
+        if ui.button("Set waves").clicked() {
+            let (hs_m, tp_s, from_deg) = state.waves;
+            commands.push((when, Command::SetWaves { hs_m, tp_s, from_deg, spectrum: "jonswap".into(), gamma: None, seed: 1 }));
         }
     });
 }

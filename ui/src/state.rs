@@ -77,6 +77,8 @@ pub struct InstructorState {
     pub current_kn: f64,
     /// Environment: the current's set, where it flows to [deg].
     pub current_towards_deg: f64,
+    /// Environment: the sea to set: Hs [m], Tp [s], where it comes from [deg].
+    pub waves: (f64, f64, f64),
 }
 
 impl Default for InstructorState {
@@ -98,6 +100,7 @@ impl Default for InstructorState {
             wind_from_deg: 45.0,
             current_kn: 1.0,
             current_towards_deg: 90.0,
+            waves: (2.0, 8.0, 0.0),
         }
     }
 }

@@ -432,6 +432,8 @@ pub struct EnvironmentView {
     /// The trainee's tug's speed through the water [kn] (its log) beside its speed over the
     /// ground (the attitude card's).
     pub tug_speed_through_water_kn: f64,
+    /// The sea: (Hs [m], Tp [s], the direction it comes from [°, 0…360]).
+    pub waves: Option<(f64, f64, f64)>,
 }
 
 /// The escort envelope at the ship's present speed: every equilibrium of the tug's capability

@@ -42,6 +42,9 @@ pub enum BuildError {
         /// What went wrong.
         reason: String,
     },
+    /// The environment could not be set up.
+    #[error("environment: {0}")]
+    Environment(String),
 }
 
 /// Shortest unstretched length the winch can leave out [m] ([A]).
@@ -238,6 +241,10 @@ impl Scenario {
         }
         let mut world = World::with_towlines(self.dt_s, list, lines);
         world.set_current(current);
+        if let Some(w) = &self.environment.waves {
+            // Checked when the scenario was read.
+            world.set_sea(crate::waves::WaveField::new(w).map_err(|e| BuildError::Environment(e.to_string()))?);
+        }
         world.set_gusts(self.environment.gusts);
         world.set_wind(self.environment.wind);
         for (i, v) in self.vessels.iter().enumerate() {

@@ -20,6 +20,7 @@ pub fn read_command(t: &Table<'_>) -> Option<Command> {
         "winch",
         "set_escort_controller",
         "set_trainee_tug",
+        "set_waves",
         "tug_order",
         "set_current",
         "set_wind",
@@ -43,6 +44,21 @@ pub fn read_command(t: &Table<'_>) -> Option<Command> {
             speed_kn: t.number("speed_kn", Check::Range(0.0, 150.0))?,
             from_deg: t.number("from_deg", Check::Range(-360.0, 360.0))?,
         },
+        "set_waves" => {
+            let seed = t.number_or("seed", 1.0, Check::Range(0.0, 9_007_199_254_740_991.0));
+            if seed.fract() != 0.0 {
+                t.report("seed", "expected a whole number ≥ 0 (the sea's random phases)");
+                return None;
+            }
+            Command::SetWaves {
+                hs_m: t.number("hs_m", Check::Range(0.0, 20.0))?,
+                tp_s: t.number("tp_s", Check::Range(1.0, 30.0))?,
+                from_deg: t.number_or("from_deg", 0.0, Check::Range(-360.0, 360.0)),
+                spectrum: t.choice("spectrum", &crate::waves::SpectrumKind::NAMES, Some("jonswap"))?.to_string(),
+                gamma: t.opt_number("gamma", Check::Range(1.0, 10.0)),
+                seed: seed as u64,
+            }
+        }
         "set_current" => Command::SetCurrent {
             speed_kn: t.number("speed_kn", Check::Range(0.0, 10.0))?,
             towards_deg: t.number("towards_deg", Check::Range(-360.0, 360.0))?,
@@ -112,7 +128,7 @@ pub(super) fn check_target(t: &Table<'_>, c: &Command, vessels: &[VesselSpec], l
             Fault::WinchBrake { line } | Fault::TowlineBreak { line } => return check_line(t, line, lines),
         },
         Command::Winch { line, .. } => return check_line(t, line, lines),
-        Command::SetCurrent { .. } | Command::SetWind { .. } => return,
+        Command::SetCurrent { .. } | Command::SetWind { .. } | Command::SetWaves { .. } => return,
     };
     let Some(target) = vessels.iter().find(|v| &v.vessel.name == name) else {
         t.report("vessel", format!("no vessel named \"{name}\" in this scenario"));

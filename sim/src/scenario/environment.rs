@@ -14,10 +14,13 @@
 //! # or gusty: speed_kn the 1-hour mean at 10 m; gusts "none" (default), "npd" or "harris";
 //! # seed an integer ≥ 0 (default 1)
 //! wind = { speed_kn = 30.0, from_deg = 45.0, gusts = "npd", seed = 7 }
+//! waves = { hs_m = 2.0, tp_s = 8.0, from_deg = 0.0, spectrum = "jonswap", gamma = 3.3, seed = 3 }
+//! # spectrum "jonswap" (default), "pm" or "ittc"; optional spreading_s (cos-2s, short-crested)
+//! # and components (default 100); the seed an integer ≥ 0 (default 1)
 //! ```
 //!
-//! Waves are not yet in the dynamics: a `waves` entry is refused with that said, rather than
-//! silently ignored.
+//! The waves move every vessel with its wave-frequency motion (`waves/motion.rs`), and the
+//! towlines' ends with them.
 
 use crate::config::{Check, Table};
 use crate::wind::{GustConditions, GustSpectrum};
@@ -39,6 +42,8 @@ pub struct Environment {
     pub wind: Option<(f64, f64)>,
     /// The gusts about the mean wind (`None`: steady).
     pub gusts: Option<GustConditions>,
+    /// The sea (`None`: calm water).
+    pub waves: Option<crate::waves::WaveConditions>,
 }
 
 impl Environment {
@@ -85,12 +90,7 @@ fn read_current_field(c: &Table<'_>) -> Option<std::sync::Arc<crate::current_fie
 /// Reads the optional `[environment]` table.
 pub fn read_environment(root: &Table<'_>) -> Environment {
     let Some(env) = root.opt_table("environment") else { return Environment::default() };
-    for key in ["waves"] {
-        if env.contains(key) {
-            env.report(key, format!("{key} is not yet in the dynamics (a uniform current and a steady wind are); remove it"));
-            env.allow(&[key]);
-        }
-    }
+    let waves = env.opt_table("waves").and_then(read_waves);
     let mut current_field = None;
     let current = env.opt_table("current").and_then(|c| {
         if c.contains("field") {
@@ -134,5 +134,46 @@ pub fn read_environment(root: &Table<'_>) -> Environment {
         Some((crate::units::kn_to_m_s(speed?), from?.to_radians()))
     });
     env.finish();
-    Environment { current, current_field, wind, gusts }
+    Environment { current, current_field, wind, gusts, waves }
+}
+
+/// The `waves` table: the sea's spectrum, height, period, direction, spreading, components and
+/// seed, checked as the sea is built from them.
+fn read_waves(w: Table<'_>) -> Option<crate::waves::WaveConditions> {
+    use crate::waves::{DEFAULT_COMPONENTS, MAX_COMPONENTS, SpectrumKind, WaveConditions, WaveError, WaveField};
+    let hs = w.number("hs_m", Check::Range(0.0, 20.0));
+    let tp = w.number("tp_s", Check::Range(1.0, 30.0));
+    let from = w.number_or("from_deg", 0.0, Check::Range(-360.0, 360.0));
+    let spectrum = w.choice("spectrum", &SpectrumKind::NAMES, Some("jonswap")).and_then(SpectrumKind::from_name);
+    let gamma = w.opt_number("gamma", Check::Range(1.0, 10.0));
+    let spreading_s = w.opt_number("spreading_s", Check::Range(0.0, 100.0));
+    let components = w.number_or("components", DEFAULT_COMPONENTS as f64, Check::Range(1.0, MAX_COMPONENTS as f64));
+    let seed = w.opt_number("seed", Check::Range(0.0, MAX_SEED));
+    if seed.is_some_and(|s| s.fract() != 0.0) {
+        w.report("seed", "expected a whole number ≥ 0 (the sea's random phases)");
+        return None;
+    }
+    if components.fract() != 0.0 {
+        w.report("components", "expected a whole number of wave components");
+        return None;
+    }
+    if gamma.is_some() && spectrum != Some(SpectrumKind::Jonswap) {
+        w.report("gamma", "the peak enhancement γ is a JONSWAP parameter: give spectrum = \"jonswap\" or remove gamma");
+    }
+    let c = WaveConditions {
+        spectrum: spectrum?,
+        hs_m: hs?,
+        tp_s: tp?,
+        gamma,
+        from_deg: from,
+        spreading_s,
+        components: components as usize,
+        seed: seed.map_or(DEFAULT_GUST_SEED, |s| s as u64),
+    };
+    let built = WaveField::new(&c);
+    if let Err(WaveError::Field { field, value, expected }) = &built {
+        w.report(field, format!("{value}: expected {expected}"));
+    }
+    w.finish();
+    built.ok().map(|_| c)
 }

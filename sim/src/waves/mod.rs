@@ -5,6 +5,8 @@
 //! * [`spectrum`]: Pierson–Moskowitz, JONSWAP (DNV-RP-C205 (2010) §3.5.5) and ITTC (1978)
 //!   spectra S(ω);
 //! * [`spreading`]: the cos-2s directional spreading of a short-crested sea;
+//! * [`motion`]: the vessels' first-order wave-frequency motions (RAOs, superposed on the
+//!   manoeuvring motion);
 //! * [`field`]: the discretisation into N components with seeded random phases and the
 //!   [`WaveField`]: elevation, slope, and particle velocity and acceleration at a point and
 //!   depth, deep water.
@@ -16,6 +18,7 @@
 //! level has z = +d.
 
 pub mod field;
+pub mod motion;
 pub mod spectrum;
 pub mod spreading;
 

@@ -217,6 +217,24 @@ impl Gusts {
     pub fn speed_m_s(&self, t_s: f64) -> f64 {
         (self.mean_m_s + self.fluctuation_m_s(t_s)).max(0.0)
     }
+
+    /// U(t) at a Runge–Kutta step's stage times t0, t0 + dt/2 and t0 + dt, from the phases at t0
+    /// (each component's cos and sin once, the stages by a rotation through half a step, from
+    /// its series: the same values as [`Self::speed_m_s`] to round-off, at a quarter of the
+    /// cost of four evaluations).
+    pub fn stage_speeds_m_s(&self, t0: f64, dt: f64) -> [f64; 3] {
+        let mut u = [0.0; 3];
+        for c in &self.components {
+            let (s0, c0) = (c.omega * t0 + c.phase_rad).sin_cos();
+            let (sh, ch) = crate::waves::motion::rotation(0.5 * c.omega * dt);
+            let (s1, c1) = (s0 * ch + c0 * sh, c0 * ch - s0 * sh);
+            let c2 = c1 * ch - s1 * sh;
+            u[0] += c.amplitude_m_s * c0;
+            u[1] += c.amplitude_m_s * c1;
+            u[2] += c.amplitude_m_s * c2;
+        }
+        u.map(|v| (self.mean_m_s + v).max(0.0))
+    }
 }
 
 #[cfg(test)]

@@ -102,14 +102,15 @@ fn the_environment_table_is_checked_and_speeds_are_through_the_water() {
     };
     let bad = write(
         "bad.toml",
-        "[environment]\ncurrent = { speed_kn = 40.0, towards = 90.0 }\nwaves = { hs_m = 2.0, tp_s = 8.0 }\nwind = { speed_kn = 20.0, from_deg = 0.0, gusts = \"davenport\", seed = 1.5 }\n",
+        "[environment]\ncurrent = { speed_kn = 40.0, towards = 90.0 }\nwaves = { hs_m = 2.0, tp_s = 0.5, spectrum = \"bretschneider\" }\nwind = { speed_kn = 20.0, from_deg = 0.0, gusts = \"davenport\", seed = 1.5 }\n",
     );
     let text = read_scenario(&bad).expect_err("a bad environment").to_string();
     for said in [
         "speed_kn",
         "towards_deg",
         "towards",
-        "waves is not yet in the dynamics",
+        "waves.tp_s",
+        "unknown value \"bretschneider\"; expected one of: jonswap, pm, ittc",
         "unknown value \"davenport\"; expected one of: none, npd, harris",
         "wind.seed",
         "expected a whole number",

@@ -14,5 +14,6 @@ mod gz;
 mod tanker;
 mod towline;
 mod tug;
+mod waves_dynamics;
 mod wind_dynamics;
 mod wind_gusts;

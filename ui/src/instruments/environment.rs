@@ -1,7 +1,8 @@
 //! The wind and the current as the tug master reads them: the true wind (mean, where it comes
 //! from, and the gust now), the apparent wind over the tug's deck (speed and the side and angle
 //! off the bow it comes from), and the current's set (where it flows to) and drift (its speed),
-//! with the tug's speed through the water. Drawn only when there is wind or current.
+//! with the tug's speed through the water, and the sea (Hs, Tp, where it comes from). Drawn only
+//! when there is wind, current or sea.
 
 use egui::{Align2, Ui, pos2, vec2};
 
@@ -10,11 +11,11 @@ use crate::palette::Palette;
 use crate::view::EnvironmentView;
 
 /// Size of the card [points].
-pub const ENVIRONMENT_SIZE: egui::Vec2 = vec2(246.0, 66.0);
+pub const ENVIRONMENT_SIZE: egui::Vec2 = vec2(246.0, 84.0);
 
 /// True when there is anything to show (wind or current).
 pub fn has_environment(e: &EnvironmentView) -> bool {
-    e.true_wind.is_some() || e.current.is_some()
+    e.true_wind.is_some() || e.current.is_some() || e.waves.is_some()
 }
 
 /// Paints the card.
@@ -57,6 +58,14 @@ pub fn environment_ui(ui: &mut Ui, e: &EnvironmentView, pal: &Palette) -> egui::
         None => ("none".to_string(), "no current".to_string()),
     };
     row(rect.top() + 36.0, "CURRENT", current.0, current.1);
+    let sea = match e.waves {
+        Some((hs, tp, from)) => (
+            format!("Hs {hs:.1} m Tp {tp:.0} s from {}", common::heading(from)),
+            format!("sea Hs {hs:.1} m, Tp {tp:.0} s, from {}", common::heading(from)),
+        ),
+        None => ("calm".to_string(), "calm sea".to_string()),
+    };
+    row(rect.top() + 54.0, "SEA", sea.0, sea.1);
     common::describe(&response, said.join("; "));
     response
 }

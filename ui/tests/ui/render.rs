@@ -423,7 +423,8 @@ fn pilot_orders_tell_the_trainee_and_put_an_ai_tug_to_work() {
     assert_eq!(harness.state().1.last(), Some(&(None, order("bow_tug", "brake", None, true))));
 }
 
-/// The instructor sets the wind and the current: `set_wind` and `set_current` commands.
+/// The instructor sets the wind, the current and the sea: `set_wind`, `set_current` and
+/// `set_waves` commands.
 #[test]
 fn the_instructor_sets_wind_and_current() {
     let mut view = ConsoleView::sample();
@@ -436,9 +437,15 @@ fn the_instructor_sets_wind_and_current() {
     harness.run();
     harness.get_by_label("Set current").click();
     harness.run();
+    harness.get_by_label("Set waves").click();
+    harness.run();
     assert_eq!(
         harness.state().1,
-        vec![(None, Command::SetWind { speed_kn: 20.0, from_deg: 45.0 }), (None, Command::SetCurrent { speed_kn: 1.0, towards_deg: 90.0 })]
+        vec![
+            (None, Command::SetWind { speed_kn: 20.0, from_deg: 45.0 }),
+            (None, Command::SetCurrent { speed_kn: 1.0, towards_deg: 90.0 }),
+            (None, Command::SetWaves { hs_m: 2.0, tp_s: 8.0, from_deg: 0.0, spectrum: "jonswap".into(), gamma: None, seed: 1 }),
+        ]
     );
 }
 
@@ -539,13 +546,14 @@ fn the_environment_card_and_the_tension_peak_read_out() {
         apparent_wind: Some((38.0, 25.0)),
         current: Some((1.5, 120.0)),
         tug_speed_through_water_kn: 9.8,
+        waves: Some((2.0, 8.0, 0.0)),
     };
     assert!(instruments::has_environment(&e));
     assert!(!instruments::has_environment(&tugsim_ui::view::EnvironmentView::default()));
     instrument(
         "environment",
         Vec2::new(320.0, 120.0),
-        "true wind 30 kn from 045°, now 34; apparent wind 38 kn from S 25° off the bow; current set 120° drift 1.5 kn, tug 9.8 kn through the water",
+        "true wind 30 kn from 045°, now 34; apparent wind 38 kn from S 25° off the bow; current set 120° drift 1.5 kn, tug 9.8 kn through the water; sea Hs 2.0 m, Tp 8 s, from 000°",
         |ui, pal| {
             instruments::environment_ui(ui, &e, pal);
         },
