@@ -160,7 +160,10 @@ fn set_waves_raises_and_calms_the_sea() {
         let t = r.world.time_s();
         let field = r.world.sea().elevation(r.world.vessel_state(1)[0], r.world.vessel_state(1)[1], t);
         if (10.5..39.5).contains(&t) {
-            assert!((r.world.wave_motion(1).elevation_m - field).abs() < 1e-3, "one field: {e} against {field}");
+            // The phases are exact at each second's refresh and carried between at the step's
+            // encounter frequency: off by k·|a_LF|·dt²/2 a step, some 10⁻³ rad over a second
+            // for the tug's wave-frequency accelerations (a few millimetres of elevation).
+            assert!((r.world.wave_motion(1).elevation_m - field).abs() < 5e-3, "one field: {e} against {field}");
         }
         // A command at t applies before the step that starts at t.
         match t {
