@@ -52,9 +52,10 @@ impl Wind {
         self.gusts.as_ref().map_or(self.mean_m_s, |g| g.speed_m_s(t_s))
     }
 
-    /// The speed at a Runge–Kutta step's stage times t0, t0 + dt/2, t0 + dt [m/s].
-    pub fn stage_speeds_m_s(&self, t0: f64, dt: f64) -> [f64; 3] {
-        self.gusts.as_ref().map_or([self.mean_m_s; 3], |g| g.stage_speeds_m_s(t0, dt))
+    /// The speed at a Runge–Kutta step's stage times t0, t0 + dt/2, t0 + dt [m/s] (the gusts'
+    /// phases carried from step to step).
+    pub fn stage_speeds_m_s(&mut self, t0: f64, dt: f64) -> [f64; 3] {
+        self.gusts.as_mut().map_or([self.mean_m_s; 3], |g| g.stage_speeds_m_s(t0, dt))
     }
 }
 

@@ -605,6 +605,15 @@ impl World {
         &self.sea
     }
 
+    /// The sea's elevation (up) at vessel `i`'s CO now [m] (zero in calm water).
+    pub fn wave_elevation_m(&self, i: usize) -> f64 {
+        if self.sea.is_calm() {
+            return 0.0;
+        }
+        let x = self.vessel_state(i);
+        self.sea.elevation(x[0], x[1], self.time_s)
+    }
+
     /// Vessel `i`'s wave-frequency motion now (zero in calm water).
     pub fn wave_motion(&self, i: usize) -> WfMotion {
         self.wf_now.get(i).copied().unwrap_or_default()
@@ -1188,6 +1197,8 @@ impl World {
                 line.part();
             }
         }
+        let (t0, dt) = (self.time_s, self.dt_s);
+        let wind_stages = self.wind.as_mut().map_or([0.0; 3], |w| w.stage_speeds_m_s(t0, dt));
         let mut dynamics = Dynamics {
             vessels: &self.vessels,
             motions: &self.motions,
@@ -1202,7 +1213,7 @@ impl World {
             wind: self.wind.as_ref(),
             windages: &self.windages,
             waves: waves.then_some(&self.wf_stages),
-            wind_stages: self.wind.as_ref().map_or([0.0; 3], |w| w.stage_speeds_m_s(self.time_s, self.dt_s)),
+            wind_stages,
             t0: self.time_s,
             dt: self.dt_s,
         };
@@ -1392,7 +1403,7 @@ impl World {
         for i in 0..self.vessels.len() {
             let m = self.wave_motion(i);
             let d = &m.disp;
-            out.extend_from_slice(&[m.elevation_m, d[0], d[1], -d[2], d[3].to_degrees(), d[4].to_degrees()]);
+            out.extend_from_slice(&[self.wave_elevation_m(i), d[0], d[1], -d[2], d[3].to_degrees(), d[4].to_degrees()]);
         }
     }
 }

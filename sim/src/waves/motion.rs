@@ -153,8 +153,7 @@ pub fn component_response(hull: &WaveHull, c: &WaveComponent, heading_rad: f64, 
 }
 
 /// A vessel's WF motion at one instant: displacement, velocity and acceleration per DOF (surge
-/// and sway in body axes, heave down, roll, pitch), the wave elevation at its LF position, and,
-/// for a vessel whose equations the waves force ([`WaveCoupling::Forced`]), the force.
+/// and sway in body axes, heave down, roll, pitch), and, for a vessel whose equations the waves force ([`WaveCoupling::Forced`]), the force.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct WfMotion {
     /// Displacement [m, m, m, rad, rad].
@@ -163,8 +162,6 @@ pub struct WfMotion {
     pub vel: [f64; DOF],
     /// Acceleration [m/s², …, rad/s²].
     pub acc: [f64; DOF],
-    /// Elevation of the sea at the vessel's CO (up) [m].
-    pub elevation_m: f64,
     /// Superposed on the LF state (the towline's ends move with it), or carried by the
     /// vessel's own equations under [`Self::force`].
     pub kinematic: bool,
@@ -257,7 +254,14 @@ pub struct VesselWaves {
     /// next step's start; computed exactly at every refresh.
     phasors: Vec<(f64, f64)>,
     phasor_t: f64,
+    /// The components the vessel answers to (those whose response is above [`NEGLIGIBLE`]).
+    active: Vec<usize>,
 }
+
+/// A component's response below this (m, or rad) in every DOF is left out of the sums [A]: a
+/// 320 m ship hardly answers to the short waves of an escort sea, and 100 such components add
+/// less than 0.1 mm to her motion.
+pub const NEGLIGIBLE: f64 = 1e-6;
 
 /// (sin θ, cos θ) of a small angle from their series (to θ⁹ and θ¹⁰: exact to round-off below
 /// 0.3 rad, where a step's phase advance lies), else exactly.
@@ -276,7 +280,7 @@ impl VesselWaves {
     /// A vessel of `hull`, its motion entering as `coupling` (its responses computed at the
     /// first step).
     pub fn new(hull: WaveHull, coupling: WaveCoupling) -> Self {
-        Self { hull, coupling, responses: Vec::new(), refreshed_at_s: None, phasors: Vec::new(), phasor_t: f64::NAN }
+        Self { hull, coupling, responses: Vec::new(), refreshed_at_s: None, phasors: Vec::new(), phasor_t: f64::NAN, active: Vec::new() }
     }
 
     /// The hull.
@@ -306,14 +310,19 @@ impl VesselWaves {
         if stale {
             self.responses = field.components().iter().map(|c| component_response(&self.hull, c, heading, speed)).collect();
             self.refreshed_at_s = Some(t0);
+            let answers = |r: &ComponentResponse| r.pq.iter().any(|(p, q)| p.abs().max(q.abs()) > NEGLIGIBLE);
+            self.active = (0..n).filter(|&k| answers(&self.responses[k])).collect();
         }
-        let carried = !stale && self.phasors.len() == n && (self.phasor_t - t0).abs() < 1e-9;
+        let carried = !stale && self.phasors.len() == self.active.len() && (self.phasor_t - t0).abs() < 1e-9;
         if !carried {
-            self.phasors = field.components().iter().map(|c| c.phase_at(x[0], x[1], t0).sin_cos()).collect();
+            let c = field.components();
+            self.phasors = self.active.iter().map(|&k| c[k].phase_at(x[0], x[1], t0).sin_cos()).collect();
         }
-        // Accumulators per stage: elevation, then per DOF displacement, velocity, acceleration.
-        let mut acc = [[0.0f64; 1 + 3 * DOF]; 3];
-        for ((c, r), phasor) in field.components().iter().zip(&self.responses).zip(self.phasors.iter_mut()) {
+        // Accumulators per stage: per DOF displacement, velocity, acceleration.
+        let mut acc = [[0.0f64; 3 * DOF]; 3];
+        let components = field.components();
+        for (&k, phasor) in self.active.iter().zip(self.phasors.iter_mut()) {
+            let (c, r) = (&components[k], &self.responses[k]);
             let we = c.omega - (c.kx * over.x + c.ky * over.y);
             let w2 = we * we;
             // The phase at the three stages: a rotation through half a step, twice.
@@ -322,22 +331,20 @@ impl VesselWaves {
             let (s1, c1) = (s0 * ch + c0 * sh, c0 * ch - s0 * sh);
             let (s2, c2) = (s1 * ch + c1 * sh, c1 * ch - s1 * sh);
             for (a, (s, co)) in acc.iter_mut().zip([(s0, c0), (s1, c1), (s2, c2)]) {
-                a[0] += c.amplitude_m * co;
                 for (j, (p, q)) in r.pq.iter().enumerate() {
                     let x = p * co + q * s;
-                    a[1 + j] += x;
-                    a[1 + DOF + j] += we * (q * co - p * s);
-                    a[1 + 2 * DOF + j] -= w2 * x;
+                    a[j] += x;
+                    a[DOF + j] += we * (q * co - p * s);
+                    a[2 * DOF + j] -= w2 * x;
                 }
             }
             *phasor = (s2, c2);
         }
         let mut out = [WfMotion::default(); 3];
         for (m, a) in out.iter_mut().zip(&acc) {
-            m.elevation_m = a[0];
-            m.disp.copy_from_slice(&a[1..1 + DOF]);
-            m.vel.copy_from_slice(&a[1 + DOF..1 + 2 * DOF]);
-            m.acc.copy_from_slice(&a[1 + 2 * DOF..]);
+            m.disp.copy_from_slice(&a[..DOF]);
+            m.vel.copy_from_slice(&a[DOF..2 * DOF]);
+            m.acc.copy_from_slice(&a[2 * DOF..]);
         }
         self.phasor_t = t0 + dt;
         for m in &mut out {

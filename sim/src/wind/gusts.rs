@@ -164,7 +164,24 @@ pub struct Gusts {
     conditions: GustConditions,
     mean_m_s: f64,
     components: Vec<GustComponent>,
+    /// The phases carried from step to step by [`Self::stage_speeds_m_s`].
+    carried: Option<Carried>,
 }
+
+/// Each component's (sin, cos) of its phase at `t`, and of its advance over half a step `dt/2`,
+/// exact at `anchored_at` and carried by rotation since.
+#[derive(Clone, Debug, PartialEq)]
+struct Carried {
+    t: f64,
+    dt: f64,
+    anchored_at: f64,
+    phase: Vec<(f64, f64)>,
+    half_step: Vec<(f64, f64)>,
+}
+
+/// Interval at which the carried gust phases are computed afresh [s] [A]: the rotation's
+/// round-off grows by some 10⁻¹⁶ a step, 10⁻¹³ over a minute.
+const REANCHOR_S: f64 = 60.0;
 
 impl Gusts {
     /// The gusts of `conditions` about the 1-hour mean speed `mean_m_s` at 10 m (none below or
@@ -185,7 +202,7 @@ impl Gusts {
                 GustComponent { f_hz, df_hz, amplitude_m_s, phase_rad, omega: 2.0 * PI * f_hz }
             })
             .collect();
-        Self { conditions, mean_m_s: mean, components }
+        Self { conditions, mean_m_s: mean, components, carried: None }
     }
 
     /// What they were made from.
@@ -218,21 +235,34 @@ impl Gusts {
         (self.mean_m_s + self.fluctuation_m_s(t_s)).max(0.0)
     }
 
-    /// U(t) at a Runge–Kutta step's stage times t0, t0 + dt/2 and t0 + dt, from the phases at t0
-    /// (each component's cos and sin once, the stages by a rotation through half a step, from
-    /// its series: the same values as [`Self::speed_m_s`] to round-off, at a quarter of the
-    /// cost of four evaluations).
-    pub fn stage_speeds_m_s(&self, t0: f64, dt: f64) -> [f64; 3] {
+    /// U(t) at a Runge–Kutta step's stage times t0, t0 + dt/2 and t0 + dt. Called step after
+    /// step, it carries each component's phase from one step's end to the next by a rotation
+    /// through half a step (computed once), recomputing the phases exactly every
+    /// [`REANCHOR_S`] and whenever the steps do not follow on: the values of
+    /// [`Self::speed_m_s`] to round-off, with no trigonometry in the steps between.
+    pub fn stage_speeds_m_s(&mut self, t0: f64, dt: f64) -> [f64; 3] {
+        let follows = self.carried.as_ref().is_some_and(|c| (c.t - t0).abs() < 1e-9 && c.dt == dt && t0 - c.anchored_at < REANCHOR_S);
+        if !follows {
+            self.carried = Some(Carried {
+                t: t0,
+                dt,
+                anchored_at: t0,
+                phase: self.components.iter().map(|c| (c.omega * t0 + c.phase_rad).sin_cos()).collect(),
+                half_step: self.components.iter().map(|c| (0.5 * c.omega * dt).sin_cos()).collect(),
+            });
+        }
         let mut u = [0.0; 3];
-        for c in &self.components {
-            let (s0, c0) = (c.omega * t0 + c.phase_rad).sin_cos();
-            let (sh, ch) = crate::waves::motion::rotation(0.5 * c.omega * dt);
+        let Some(carried) = self.carried.as_mut() else { return u.map(|v| (self.mean_m_s + v).max(0.0)) };
+        for ((c, ph), (sh, ch)) in self.components.iter().zip(carried.phase.iter_mut()).zip(&carried.half_step) {
+            let (s0, c0) = *ph;
             let (s1, c1) = (s0 * ch + c0 * sh, c0 * ch - s0 * sh);
-            let c2 = c1 * ch - s1 * sh;
+            let (s2, c2) = (s1 * ch + c1 * sh, c1 * ch - s1 * sh);
             u[0] += c.amplitude_m_s * c0;
             u[1] += c.amplitude_m_s * c1;
             u[2] += c.amplitude_m_s * c2;
+            *ph = (s2, c2);
         }
+        carried.t = t0 + dt;
         u.map(|v| (self.mean_m_s + v).max(0.0))
     }
 }

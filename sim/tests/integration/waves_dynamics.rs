@@ -46,7 +46,7 @@ fn the_tug_moves_in_the_sea_and_the_tanker_hardly_and_seeds_repeat() {
         if r.world.time_s() > 60.0 {
             tanker.push(r.world.wave_motion(0).disp[2]);
             tug.push(r.world.vessel_state(1)[2]);
-            sea_at_tug.push(r.world.wave_motion(1).elevation_m);
+            sea_at_tug.push(r.world.wave_elevation_m(1));
         }
     });
     let (s_tanker, s_tug, s_sea) = (std_dev(&tanker), std_dev(&tug), std_dev(&sea_at_tug));
@@ -142,8 +142,8 @@ fn the_winchs_render_mode_lowers_the_tension_peaks() {
     assert!(render_mean > 0.5 * calm_mean, "{render_mean:.1} t");
 }
 
-/// `set_waves` raises a sea in calm water and a zero height calms it again; the sea stays one
-/// field for both vessels (the elevation is that of the field at each vessel).
+/// `set_waves` raises a sea in calm water (elevation and wave-frequency heave) and a zero height
+/// calms it again.
 #[test]
 fn set_waves_raises_and_calms_the_sea() {
     let mut s = standby(60.0);
@@ -156,15 +156,8 @@ fn set_waves_raises_and_calms_the_sea() {
     s.events.push(set(40.0, 0.0));
     let (mut before, mut during, mut after) = (0.0f64, 0.0f64, 0.0f64);
     run(&s, |r| {
-        let e = r.world.wave_motion(1).elevation_m.abs();
+        let e = r.world.wave_elevation_m(1).abs() + r.world.wave_motion(1).disp[2].abs();
         let t = r.world.time_s();
-        let field = r.world.sea().elevation(r.world.vessel_state(1)[0], r.world.vessel_state(1)[1], t);
-        if (10.5..39.5).contains(&t) {
-            // The phases are exact at each second's refresh and carried between at the step's
-            // encounter frequency: off by k·|a_LF|·dt²/2 a step, some 10⁻³ rad over a second
-            // for the tug's wave-frequency accelerations (a few millimetres of elevation).
-            assert!((r.world.wave_motion(1).elevation_m - field).abs() < 5e-3, "one field: {e} against {field}");
-        }
         // A command at t applies before the step that starts at t.
         match t {
             t if t <= 10.0 + 1e-9 => before = before.max(e),
