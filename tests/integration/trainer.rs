@@ -20,14 +20,20 @@ use crate::support;
 /// Guard against a hung physics thread (never a timing assertion).
 const SYNC: Duration = Duration::from_secs(300);
 
-/// The escort stand-by scenario, shortened to `duration_s`, with absolute asset paths.
-fn standby(dir: &Path, duration_s: f64) -> PathBuf {
-    let text = std::fs::read_to_string(support::asset("scenarios/escort_standby_10kn.toml")).unwrap();
+/// A shipped scenario (`scenarios/NAME`, its file's duration `from_s`) shortened to
+/// `duration_s`, with absolute asset paths, written as `file` in `dir`.
+fn shortened(dir: &Path, name: &str, from_s: f64, duration_s: f64, file: &str) -> PathBuf {
+    let text = std::fs::read_to_string(support::asset(&format!("scenarios/{name}"))).unwrap();
     let text = text
         .replace("../vessels/", "@VESSELS@/")
         .replace("../towlines/", "@VESSELS@/../towlines/")
-        .replace("duration_s = 3600.0", &format!("duration_s = {duration_s:.1}"));
-    support::write_scenario(dir, "standby_short.toml", &text)
+        .replace(&format!("duration_s = {from_s:.1}"), &format!("duration_s = {duration_s:.1}"));
+    support::write_scenario(dir, file, &text)
+}
+
+/// The escort stand-by scenario, shortened to `duration_s`, with absolute asset paths.
+fn standby(dir: &Path, duration_s: f64) -> PathBuf {
+    shortened(dir, "escort_standby_10kn.toml", 3600.0, duration_s, "standby_short.toml")
 }
 
 fn manual(scenario: &Path, out: &Path) -> PhysicsHandle {
@@ -36,6 +42,17 @@ fn manual(scenario: &Path, out: &Path) -> PhysicsHandle {
 
 fn throttle(unit: usize, frac: f64) -> Command {
     Command::SetThrottle { vessel: "tug".into(), unit, frac }
+}
+
+/// `tugsim replay` of the run folder `out` into `replay` reproduces its outputs byte for byte.
+fn assert_replays_identically(out: &Path, replay: &Path) {
+    let o = support::run(&["replay", out.to_str().unwrap(), "--out", replay.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", support::text(&o));
+    for file in ["timeseries.csv", "events.log", "summary.json"] {
+        let a = std::fs::read(out.join(file)).unwrap();
+        let b = std::fs::read(replay.join(file)).unwrap();
+        assert!(a == b, "{file} differs between the run and its replay ({} vs {} bytes)", a.len(), b.len());
+    }
 }
 
 fn journal(run_dir: &Path) -> Vec<(u64, Command)> {
@@ -87,14 +104,7 @@ fn commands_apply_at_their_stamped_step() {
     let summary = support::json(&out.join("summary.json"));
     assert_eq!(summary["completed"], false);
     assert_eq!(summary["steps"], 220.0);
-    let replay = dir.join("replayed");
-    let o = support::run(&["replay", out.to_str().unwrap(), "--out", replay.to_str().unwrap()]);
-    assert!(o.status.success(), "{}", support::text(&o));
-    for file in ["timeseries.csv", "events.log", "summary.json"] {
-        let a = std::fs::read(out.join(file)).unwrap();
-        let b = std::fs::read(replay.join(file)).unwrap();
-        assert!(a == b, "{file} differs between the stopped run and its replay ({} vs {} bytes)", a.len(), b.len());
-    }
+    assert_replays_identically(&out, &dir.join("replayed"));
 }
 
 #[test]
@@ -154,14 +164,7 @@ fn trainer_run_replays_bit_identically() {
     p.shutdown().unwrap();
     assert_eq!(journal(&out).len(), 6);
 
-    let replay = dir.join("replayed");
-    let o = support::run(&["replay", out.to_str().unwrap(), "--out", replay.to_str().unwrap()]);
-    assert!(o.status.success(), "{}", support::text(&o));
-    for file in ["timeseries.csv", "events.log", "summary.json"] {
-        let a = std::fs::read(out.join(file)).unwrap();
-        let b = std::fs::read(replay.join(file)).unwrap();
-        assert!(a == b, "{file} differs between the trainer run and its replay ({} vs {} bytes)", a.len(), b.len());
-    }
+    assert_replays_identically(&out, &dir.join("replayed"));
     let rows = std::fs::read_to_string(out.join("timeseries.csv")).unwrap().lines().count();
     assert_eq!(rows, 1 + 41, "header and one row per second from 0 to 40 s");
 }
@@ -429,14 +432,7 @@ fn continuous_lever_work_replays_byte_for_byte() {
             _ => assert_eq!(a, b),
         }
     }
-    let replay = dir.join("replayed");
-    let o = support::run(&["replay", out.to_str().unwrap(), "--out", replay.to_str().unwrap()]);
-    assert!(o.status.success(), "{}", support::text(&o));
-    for file in ["timeseries.csv", "events.log", "summary.json"] {
-        let a = std::fs::read(out.join(file)).unwrap();
-        let b = std::fs::read(replay.join(file)).unwrap();
-        assert!(a == b, "{file} differs between the trainer run and its replay");
-    }
+    assert_replays_identically(&out, &dir.join("replayed"));
 }
 
 #[test]
@@ -589,12 +585,7 @@ fn the_scene_follows_the_console_palette() {
 
 /// The two-tug escort shortened to `duration_s`, with absolute asset paths.
 fn two_tugs(dir: &Path, duration_s: f64) -> PathBuf {
-    let text = std::fs::read_to_string(support::asset("scenarios/escort_two_tugs_10kn.toml")).unwrap();
-    let text = text
-        .replace("../vessels/", "@VESSELS@/")
-        .replace("../towlines/", "@VESSELS@/../towlines/")
-        .replace("duration_s = 900.0", &format!("duration_s = {duration_s:.1}"));
-    support::write_scenario(dir, "two_tugs_short.toml", &text)
+    shortened(dir, "escort_two_tugs_10kn.toml", 900.0, duration_s, "two_tugs_short.toml")
 }
 
 /// The instructor hands the trainee the other tug: the console's tug and line follow, the tug
@@ -652,14 +643,7 @@ fn the_trainee_takes_the_other_tug_and_the_run_replays() {
     assert!(p.sync(SYNC));
     p.shutdown().unwrap();
     assert!(journal(&out).iter().any(|(_, c)| matches!(c, Command::SetTraineeTug { .. })));
-    let replay = dir.join("replayed");
-    let o = support::run(&["replay", out.to_str().unwrap(), "--out", replay.to_str().unwrap()]);
-    assert!(o.status.success(), "{}", support::text(&o));
-    for file in ["timeseries.csv", "events.log", "summary.json"] {
-        let a = std::fs::read(out.join(file)).unwrap();
-        let b = std::fs::read(replay.join(file)).unwrap();
-        assert!(a == b, "{file} differs between the trainer run and its replay");
-    }
+    assert_replays_identically(&out, &dir.join("replayed"));
 }
 
 /// The console's wind and current: a 20 kn wind from the east over a 1 kn current setting north
