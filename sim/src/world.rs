@@ -1404,13 +1404,16 @@ impl World {
             let m = self.wave_motion(i);
             let d = &m.disp;
             out.extend_from_slice(&[self.wave_elevation_m(i), d[0], d[1], -d[2], d[3].to_degrees(), d[4].to_degrees()]);
+            out.extend_from_slice(&m.drift);
         }
     }
 }
 
 /// Wave channels of every vessel (after its name), at the end of the row: the elevation of the
-/// sea at its CO (up) and its wave-frequency surge, sway, heave (up), roll and pitch.
-const WAVE_CHANNELS: [&str; 6] = ["wave_elevation_m", "surge_wf_m", "sway_wf_m", "heave_wf_m", "roll_wf_deg", "pitch_wf_deg"];
+/// sea at its CO (up), its wave-frequency surge, sway, heave (up), roll and pitch, and the mean
+/// drift force on it.
+const WAVE_CHANNELS: [&str; 9] =
+    ["wave_elevation_m", "surge_wf_m", "sway_wf_m", "heave_wf_m", "roll_wf_deg", "pitch_wf_deg", "X_drift_N", "Y_drift_N", "N_drift_Nm"];
 
 /// Wind-load channels of every vessel (after its name), at the end of the row.
 const WIND_CHANNELS: [&str; 3] = ["X_wind_N", "Y_wind_N", "N_wind_Nm"];

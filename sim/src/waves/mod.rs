@@ -7,6 +7,7 @@
 //! * [`spreading`]: the cos-2s directional spreading of a short-crested sea;
 //! * [`motion`]: the vessels' first-order wave-frequency motions (RAOs, superposed on the
 //!   manoeuvring motion);
+//! * [`drift`]: the mean second-order drift forces on the hulls;
 //! * [`field`]: the discretisation into N components with seeded random phases and the
 //!   [`WaveField`]: elevation, slope, and particle velocity and acceleration at a point and
 //!   depth, deep water.
@@ -17,6 +18,7 @@
 //! surface lies at z = −η in the z-down frame, and a point at depth d below the still water
 //! level has z = +d.
 
+pub mod drift;
 pub mod field;
 pub mod motion;
 pub mod spectrum;

@@ -165,8 +165,11 @@ pub struct WfMotion {
     /// Superposed on the LF state (the towline's ends move with it), or carried by the
     /// vessel's own equations under [`Self::force`].
     pub kinematic: bool,
-    /// The wave force on the vessel, body axes [N, N·m] (zero for a kinematic vessel).
+    /// The wave force on the vessel, body axes [N, N·m]: the mean drift ([`Self::drift`]) and,
+    /// for a forced vessel, the first-order force.
     pub force: [f64; 6],
+    /// The mean second-order drift force, body axes: X, Y [N] and N [N·m] (`drift.rs`).
+    pub drift: [f64; 3],
 }
 
 /// How a vessel's WF motion enters the world.
@@ -256,6 +259,8 @@ pub struct VesselWaves {
     phasor_t: f64,
     /// The components the vessel answers to (those whose response is above [`NEGLIGIBLE`]).
     active: Vec<usize>,
+    /// The mean drift force at the last refresh, body axes [N, N, N·m].
+    drift: [f64; 3],
 }
 
 /// A component's response below this (m, or rad) in every DOF is left out of the sums [A]: a
@@ -280,7 +285,16 @@ impl VesselWaves {
     /// A vessel of `hull`, its motion entering as `coupling` (its responses computed at the
     /// first step).
     pub fn new(hull: WaveHull, coupling: WaveCoupling) -> Self {
-        Self { hull, coupling, responses: Vec::new(), refreshed_at_s: None, phasors: Vec::new(), phasor_t: f64::NAN, active: Vec::new() }
+        Self {
+            hull,
+            coupling,
+            responses: Vec::new(),
+            refreshed_at_s: None,
+            phasors: Vec::new(),
+            phasor_t: f64::NAN,
+            active: Vec::new(),
+            drift: [0.0; 3],
+        }
     }
 
     /// The hull.
@@ -312,6 +326,8 @@ impl VesselWaves {
             self.refreshed_at_s = Some(t0);
             let answers = |r: &ComponentResponse| r.pq.iter().any(|(p, q)| p.abs().max(q.abs()) > NEGLIGIBLE);
             self.active = (0..n).filter(|&k| answers(&self.responses[k])).collect();
+            let (x, y) = super::drift::mean_drift_n(field.components(), self.hull.length_m, heading);
+            self.drift = [x, y, 0.0];
         }
         let carried = !stale && self.phasors.len() == self.active.len() && (self.phasor_t - t0).abs() < 1e-9;
         if !carried {
@@ -352,6 +368,10 @@ impl VesselWaves {
                 WaveCoupling::Kinematic => m.kinematic = true,
                 WaveCoupling::Forced(f) => m.force = f.force(m),
             }
+            m.drift = self.drift;
+            m.force[0] += self.drift[0];
+            m.force[1] += self.drift[1];
+            m.force[5] += self.drift[2];
         }
         out
     }

@@ -169,3 +169,24 @@ fn set_waves_raises_and_calms_the_sea() {
     assert!(during > 0.5, "a sea of Hs 2 m: largest elevation {during:.2} m");
     assert_eq!(after, 0.0);
 }
+
+/// The mean drift: head on it pushes the ship astern, on the beam along with the waves (a sea
+/// from the east sets her to port, west); on the ship it is that of the WAMIT tanker's
+/// coefficients Froude-scaled to her 320 m, and on the 30 m tug a small fraction of it.
+#[test]
+fn the_mean_drift_pushes_the_hulls_along_with_the_waves() {
+    let head = standby(5.0);
+    let r = run(&head, |_| {});
+    let ship = r.world.wave_motion(0).drift;
+    let x = r.world.vessel_state(0);
+    let expected = tugsim_sim::waves::drift::mean_drift_n(r.world.sea().components(), 320.0, x[5]);
+    assert!(ship[0] < 0.0 && (ship[0] - expected.0).abs() < 1e-6 * expected.0.abs(), "{ship:?} against {expected:?}");
+    assert!(ship[1].abs() < 0.05 * ship[0].abs(), "head on, hardly any sway drift: {ship:?}");
+    let tug = r.world.wave_motion(1).drift;
+    assert!(tug[0] < 0.0 && tug[0].abs() < 0.1 * ship[0].abs(), "the tug's drift is small: {tug:?} against the ship's {ship:?}");
+    let mut beam = standby(5.0);
+    beam.environment.waves = Some(WaveConditions { from_deg: 90.0, ..sea(3) });
+    let r = run(&beam, |_| {});
+    let ship = r.world.wave_motion(0).drift;
+    assert!(ship[1] < 0.0 && ship[1].abs() > 5.0 * ship[0].abs(), "a sea from the east sets her to port: {ship:?}");
+}
