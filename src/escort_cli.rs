@@ -42,11 +42,22 @@ pub struct PolarArgs {
     pub environment: Option<PathBuf>,
 }
 
-/// The wind the tug meets in the `[environment]` of `file`, the ship heading north (its
-/// directions are relative to her head): `None` in calm air, where a current alone changes
-/// nothing (the mimic is written through the water). Gusts are left out: the polar is steady,
-/// in the mean wind.
-pub fn rig_air(file: &Path, tug: &Path) -> Result<(Option<tugsim_sim::escort::rig::RigAir>, serde_json::Value)> {
+/// The environment of a polar: the wind the tug meets and the sea's mean drift on it.
+pub struct PolarEnvironment {
+    /// The wind (`None`: calm air).
+    pub air: Option<tugsim_sim::escort::rig::RigAir>,
+    /// The sea (`None`: calm water).
+    pub sea: Option<tugsim_sim::escort::rig::RigSea>,
+    /// What `summary.json` says of it.
+    pub described: serde_json::Value,
+}
+
+/// The environment of the `[environment]` of `file` for the tug of file `tug`, the ship heading
+/// north (its directions are relative to her head). A current alone changes nothing (the mimic is
+/// written through the water); gusts are left out (the polar is steady, in the mean wind); the
+/// waves enter as their mean drift on the tug (the first-order motions average out of a steady
+/// state).
+pub fn polar_environment(file: &Path, tug: &Path) -> Result<PolarEnvironment> {
     let env = tugsim_sim::scenario::read_environment_file(file).map_err(|p| anyhow::anyhow!("{p}"))?;
     if let Some(f) = &env.current_field {
         bail!(
@@ -63,14 +74,30 @@ pub fn rig_air(file: &Path, tug: &Path) -> Result<(Option<tugsim_sim::escort::ri
         "current_kn": env.current.map(|(v, _)| kn(v)),
         "current_towards_deg": env.current.map(|(_, t)| t.to_degrees()),
         "gusts_left_out": env.gusts.is_some(),
+        "waves_hs_m": env.waves.map(|w| w.hs_m),
+        "waves_tp_s": env.waves.map(|w| w.tp_s),
+        "waves_from_deg": env.waves.map(|w| w.from_deg),
+        "waves_as": env.waves.map(|_| "mean drift on the tug"),
         "ship_heading_deg": 0.0,
     });
-    let Some(wind) = env.wind else { return Ok((None, described)) };
-    let (_, windage) = tugsim_sim::scenario::read_vessel_windage(tug).map_err(|p| anyhow::anyhow!("{p}"))?;
-    let Some(windage) = windage else {
-        bail!("{}: the tug file has no [windage]: the polar in a wind needs the tug's windage areas", tug.display());
+    let (model, windage) = tugsim_sim::scenario::read_vessel_windage(tug).map_err(|p| anyhow::anyhow!("{p}"))?;
+    let sea = match (&env.waves, &model) {
+        (Some(w), tugsim_sim::vessel::VesselModel::Tug(t)) => {
+            let field = tugsim_sim::waves::WaveField::new(w).map_err(|e| anyhow::anyhow!("{}: waves: {e}", file.display()))?;
+            Some(tugsim_sim::escort::rig::RigSea { components: field.components().to_vec(), length_m: t.particulars.lwl_m })
+        }
+        _ => None,
     };
-    Ok((Some(tugsim_sim::escort::rig::RigAir::new(windage, Some(wind), env.current_ned())), described))
+    let air = match env.wind {
+        None => None,
+        Some(wind) => {
+            let Some(windage) = windage else {
+                bail!("{}: the tug file has no [windage]: the polar in a wind needs the tug's windage areas", tug.display());
+            };
+            Some(tugsim_sim::escort::rig::RigAir::new(windage, Some(wind), env.current_ned()))
+        }
+    };
+    Ok(PolarEnvironment { air, sea, described })
 }
 
 /// The default sweep of a rig: azimuths 0–180° by 5° (37 values) and 8 rpm levels.
@@ -250,12 +277,12 @@ pub fn polar(args: PolarArgs) -> Result<std::process::ExitCode> {
     if let Some(r) = args.rpms.as_ref().and_then(|r| r.iter().find(|r| !(r.is_finite() && **r >= 0.0)).copied()) {
         bail!("--rpm {r}: propeller speeds must be ≥ 0 rpm (the azimuth turns the thrust astern)");
     }
-    let (air, environment) = match &args.environment {
+    let (air, sea, environment) = match &args.environment {
         Some(file) => {
-            let (air, described) = rig_air(file, &args.tug)?;
-            (air, Some(described))
+            let e = polar_environment(file, &args.tug)?;
+            (e.air, e.sea, Some(e.described))
         }
-        None => (None, None),
+        None => (None, None, None),
     };
     std::fs::create_dir_all(&args.out).with_context(|| format!("cannot create {}", args.out.display()))?;
     let mut table = String::from(
@@ -269,6 +296,7 @@ pub fn polar(args: PolarArgs) -> Result<std::process::ExitCode> {
         }
         let mut rig = rig_from_files(&args.ship, &args.tug, &args.line, v, args.line_length_m).map_err(|e| anyhow::anyhow!("{e}"))?;
         rig.air = air;
+        rig.sea.clone_from(&sea);
         let spec = default_spec(&rig, args.azimuths_deg.clone(), args.rpms.clone())?;
         let mut bar = progress_bar(format!("escort polar {v} kn"));
         let mut quiet = |_: usize, _: usize| {};

@@ -206,3 +206,24 @@ fn the_polar_refuses_an_environment_file_without_one() {
     assert_eq!(o.status.code(), Some(1), "{}", text(&o));
     assert!(text(&o).contains("env.toml:2:") && text(&o).contains("speed_kn"), "{}", text(&o));
 }
+
+/// The polar in a sea takes its mean drift on the tug: a short sea from 60° on the starboard bow
+/// moves the equilibria, and a tug on the port quarter in it is the mirror image of one on the
+/// starboard quarter in the same sea from 60° on the port bow.
+#[test]
+fn the_polar_in_waves_takes_their_mean_drift() {
+    let dir = scratch("escort-polar-waves");
+    let waves = |from: f64| format!("[environment]\nwaves = {{ hs_m = 1.5, tp_s = 4.0, from_deg = {from}, seed = 2 }}\n");
+    let port = polar_in(&dir, "port", "60", Some(&waves(60.0)));
+    let stbd = polar_in(&dir, "stbd", "-60", Some(&waves(-60.0)));
+    for (p, s) in port.iter().zip(&stbd) {
+        for (key, sign) in [("steering_t", -1.0), ("y_rel_m", -1.0), ("heel_deg", -1.0), ("braking_t", 1.0)] {
+            assert!((p[key] - sign * s[key]).abs() < 1e-6 * p[key].abs().max(1.0), "{key}: {} against {}", p[key], s[key]);
+        }
+    }
+    let calm = polar_in(&dir, "calm", "60", None);
+    let moved = (port[0]["steering_t"] - calm[0]["steering_t"]).abs() + (port[0]["y_rel_m"] - calm[0]["y_rel_m"]).abs();
+    assert!(moved > 0.01, "the drift moves the equilibrium: {port:?} against {calm:?}");
+    let s = json(&dir.join("port").join("summary.json"));
+    assert_eq!(s["environment"]["waves_as"], "mean drift on the tug");
+}

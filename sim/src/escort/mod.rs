@@ -100,5 +100,6 @@ pub fn rig_from_parts(
         ship_lpp_m,
         tug,
         air: None,
+        sea: None,
     })
 }

@@ -47,6 +47,19 @@ pub struct EscortRig {
     pub bollard_pull_n: f64,
     /// The wind on the tug, if the analysis is made in one (`None`: calm air).
     pub air: Option<RigAir>,
+    /// The sea, as the mean drift force on the tug (`None`: calm water).
+    pub sea: Option<RigSea>,
+}
+
+/// A sea an escort analysis is made in, as the steady mean drift force on the tug
+/// (`waves/drift.rs`, for the tug's heading in the ship's frame; the ship heads north). The
+/// first-order motions average out of a steady state; the drift does not.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RigSea {
+    /// The sea's components (directions NED, the ship heading north).
+    pub components: Vec<crate::waves::WaveComponent>,
+    /// The tug's waterline length [m] (the drift coefficients' scale).
+    pub length_m: f64,
 }
 
 /// The wind an escort analysis is made in, as the tug meets it: its windage and the wind
@@ -241,7 +254,8 @@ impl EscortRig {
         x
     }
 
-    /// The wrench on the tug at state `x` (body axes) from the line and, in wind, the air.
+    /// The wrench on the tug at state `x` (body axes) from the line and, in wind, the air, and
+    /// in waves their mean drift.
     pub fn external_wrench(&self, x: &[f64], line: &LineSolution) -> [f64; 6] {
         let mut tau = body_wrench(x, self.tug_towing_point, line.force_on_tug_ned);
         if let Some(a) = &self.air {
@@ -249,6 +263,11 @@ impl EscortRig {
             for (t, w) in tau.iter_mut().zip(wind) {
                 *t += w;
             }
+        }
+        if let Some(sea) = &self.sea {
+            let (dx, dy) = crate::waves::drift::mean_drift_n(&sea.components, sea.length_m, x[5]);
+            tau[0] += dx;
+            tau[1] += dy;
         }
         tau
     }
