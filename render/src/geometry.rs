@@ -193,6 +193,7 @@ mod tests {
             camera: Camera::default(),
             lighting: crate::Lighting::Day,
             time_s: 0.0,
+            sea: vec![],
         };
         let rig = CameraRig::new(&frame.camera, 320, 240);
         let mut mesh = FrameMesh::default();

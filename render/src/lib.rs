@@ -54,7 +54,7 @@ pub use error::RenderError;
 pub use headless::{HeadlessRenderer, render_to_png, render_to_rgba, write_png};
 pub use palette::{Lighting, tension_colour};
 pub use renderer::{COLOR_FORMAT, DEPTH_FORMAT, SceneRenderer};
-pub use scene::{Arrow, Camera, HullKind, HullShape, SceneFrame, Towline, Track, VesselInstance};
+pub use scene::{Arrow, Camera, HullKind, HullShape, MAX_SEA_WAVES, SceneFrame, SeaWave, Towline, Track, VesselInstance};
 
 /// The wgpu crate this renderer is built against (30.0.2), for callers that create devices.
 pub use wgpu;

@@ -78,10 +78,12 @@ struct Globals {
     sky_horizon: [f32; 4],
     sea: [f32; 4],
     misc: [f32; 4],
+    /// Per sea component (render axes): k_x, k_z [rad/m], amplitude [m], phase at the eye [rad].
+    swell: [[f32; 4]; crate::scene::MAX_SEA_WAVES],
 }
 
 impl Globals {
-    fn new(rig: &CameraRig, palette: &Palette, time_s: f64) -> Self {
+    fn new(rig: &CameraRig, palette: &Palette, time_s: f64, sea: &[crate::scene::SeaWave]) -> Self {
         let v4 = |v: glam::DVec3, w: f64| [v.x as f32, v.y as f32, v.z as f32, w as f32];
         let c4 = |c: [f32; 3], w: f32| [c[0], c[1], c[2], w];
         let sun = render_from_ned(palette.sun_dir_ned);
@@ -97,9 +99,28 @@ impl Globals {
             sky_zenith: c4(palette.sky_zenith, (-eye.z) as f32),
             sky_horizon: c4(palette.sky_horizon, time_s.rem_euclid(1.0e5) as f32),
             sea: c4(palette.sea, palette.ripple),
-            misc: [eye.y.rem_euclid(RIPPLE_PERIOD_M) as f32, (-eye.x).rem_euclid(RIPPLE_PERIOD_M) as f32, sea_radius_m(rig) as f32, 0.0],
+            misc: [
+                eye.y.rem_euclid(RIPPLE_PERIOD_M) as f32,
+                (-eye.x).rem_euclid(RIPPLE_PERIOD_M) as f32,
+                sea_radius_m(rig) as f32,
+                sea.len().min(crate::scene::MAX_SEA_WAVES) as f32,
+            ],
+            swell: swell(sea, eye),
         }
     }
+}
+
+/// The sea's components in render axes (x east, z south) with their phases at the eye, which
+/// the shader continues to each point of the water relative to it (f64 here, so that large
+/// positions and times keep the phase exact).
+fn swell(sea: &[crate::scene::SeaWave], eye: glam::DVec3) -> [[f32; 4]; crate::scene::MAX_SEA_WAVES] {
+    let mut out = [[0.0; 4]; crate::scene::MAX_SEA_WAVES];
+    for (o, w) in out.iter_mut().zip(sea) {
+        let [kn, ke] = w.k_ned;
+        let phase = (w.phase_rad - (kn * eye.x + ke * eye.y)).rem_euclid(std::f64::consts::TAU);
+        *o = [ke as f32, -kn as f32, w.amplitude_m as f32, phase as f32];
+    }
+    out
 }
 
 /// The colour and depth textures the scene renders into.
@@ -378,7 +399,7 @@ impl SceneRenderer {
         self.vertices.upload(device, queue, bytemuck::cast_slice(&self.mesh.vertices));
         self.indices.upload(device, queue, bytemuck::cast_slice(&self.mesh.indices));
         let time_s = if frame.time_s.is_finite() { frame.time_s } else { 0.0 };
-        let globals = Globals::new(&rig, &palette, time_s);
+        let globals = Globals::new(&rig, &palette, time_s, &frame.sea);
         queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&globals));
 
         let h = palette.sky_horizon;

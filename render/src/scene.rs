@@ -169,4 +169,22 @@ pub struct SceneFrame {
     pub lighting: crate::Lighting,
     /// Time (s) that animates the sea ripples; a fixed value gives a fixed picture.
     pub time_s: f64,
+    /// The sea's largest wave components (at most [`MAX_SEA_WAVES`]), which shade the water
+    /// with their slopes: the same sea the physics moves the vessels in.
+    pub sea: Vec<SeaWave>,
+}
+
+/// The most sea components the renderer draws.
+pub const MAX_SEA_WAVES: usize = 8;
+
+/// One component of the sea: the elevation η(x) = a cos(φ − k·x) over the NED plane at the
+/// frame's time.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SeaWave {
+    /// Wave vector (k_north, k_east) [rad/m], along the direction of travel.
+    pub k_ned: [f64; 2],
+    /// Amplitude a [m].
+    pub amplitude_m: f64,
+    /// Phase φ at the NED origin at the frame's time [rad].
+    pub phase_rad: f64,
 }

@@ -35,8 +35,10 @@ struct Globals {
     // rgb: deep water; w: ripple slope
     sea: vec4<f32>,
     // xy: eye position (render x, z) modulo the ripple period (m); z: sea mesh radius (m);
-    // w: unused
+    // w: the number of sea components in swell
     misc: vec4<f32>,
+    // The sea's components: k_x, k_z (rad/m), amplitude (m), phase at the eye (rad)
+    swell: array<vec4<f32>, 8>,
 }
 
 @group(0) @binding(0) var<uniform> g: Globals;
@@ -165,6 +167,20 @@ fn ripple_gradient(p: vec2<f32>, t: f32, inv_footprint: f32) -> vec2<f32> {
     return grad * g.sea.w;
 }
 
+// Gradient of the sea's elevation a cos(phase − k·rel) at rel (m, relative to the eye): the
+// same waves the vessels move in, fading with distance like the ripples.
+fn swell_gradient(rel: vec2<f32>) -> vec2<f32> {
+    var grad = vec2<f32>(0.0, 0.0);
+    let n = i32(g.misc.w);
+    for (var i = 0; i < n; i = i + 1) {
+        let w = g.swell[i];
+        let k = w.xy;
+        // ∇(a cos(φ − k·r)) = a k sin(φ − k·r)
+        grad += k * (w.z * cheap_cos(w.w - dot(k, rel) - 1.5707963));
+    }
+    return grad;
+}
+
 @fragment
 fn fs_sea(in: SeaVaryings) -> @location(0) vec4<f32> {
     let ortho = g.cam_fwd.w > 0.5;
@@ -178,7 +194,7 @@ fn fs_sea(in: SeaVaryings) -> @location(0) vec4<f32> {
         footprint = dist * g.sun_colour.w / max(abs(dir.y), 0.08);
     }
     let p = in.rel.xz + g.misc.xy;
-    let grad = ripple_gradient(p, g.sky_horizon.w, 1.0 / footprint) * (1.0 / (1.0 + dist * (1.0 / 800.0)));
+    let grad = (ripple_gradient(p, g.sky_horizon.w, 1.0 / footprint) + swell_gradient(in.rel.xz)) * (1.0 / (1.0 + dist * (1.0 / 800.0)));
     var n = normalize(vec3<f32>(-grad.x, 1.0, -grad.y));
     if (h < 0.0) {
         n = -n;

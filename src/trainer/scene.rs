@@ -19,7 +19,7 @@
 //! outline where the equilibrium that delivers the pilot's present order would put it
 //! ([`Snapshot::ghost`], from the escort capability).
 
-use tugsim_render::{Arrow, Camera, HullKind, HullShape, Lighting, SceneFrame, Towline, Track, VesselInstance};
+use tugsim_render::{Arrow, Camera, HullKind, HullShape, Lighting, SceneFrame, SeaWave, Towline, Track, VesselInstance};
 use tugsim_sim::units::TONNE_FORCE;
 use tugsim_ui::PaletteKind;
 
@@ -202,6 +202,7 @@ pub fn scene_frame(s: &Snapshot, history: &History, mode: CameraMode, orbit: &Or
     if let (Some(g), Some(v)) = (s.ghost, s.tug_vessel()) {
         frame.tracks.push(Track { points_ned_m: ghost_outline(g, v.dims_m[0], v.dims_m[1]), colour: GHOST_COLOUR });
     }
+    frame.sea = s.environment.sea.iter().map(|w| SeaWave { k_ned: [w[0], w[1]], amplitude_m: w[2], phase_rad: w[3] }).collect();
     frame.camera = camera(s, mode, orbit);
     frame
 }

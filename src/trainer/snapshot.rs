@@ -294,7 +294,7 @@ pub struct Snapshot {
 }
 
 /// Wind and current, and the wind and water as the trainee's tug meets them.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct EnvironmentSnap {
     /// Mean wind: speed [m/s], the direction it comes from [rad] (`None`: calm air).
     pub wind: Option<(f64, f64)>,
@@ -309,6 +309,9 @@ pub struct EnvironmentSnap {
     pub tug_through_water_m_s: f64,
     /// The sea: Hs [m], Tp [s], the direction it comes from [deg] (`None`: calm).
     pub waves: Option<(f64, f64, f64)>,
+    /// The sea's largest components for the scene: (k_north, k_east [rad/m], amplitude [m],
+    /// phase at the origin now [rad]), η = a cos(phase − k·x).
+    pub sea: Vec<[f64; 4]>,
 }
 
 fn rpm(rad_s: f64) -> f64 {
@@ -408,6 +411,7 @@ impl Snapshot {
             apparent_wind: apparent,
             tug_through_water_m_s: through,
             waves: world.sea().conditions().map(|c| (c.hs_m, c.tp_s, c.from_deg)),
+            sea: largest_components(world),
         };
     }
 
@@ -505,6 +509,14 @@ impl Snapshot {
             t.line = world.towlines().iter().position(|l| ends_at(l, t.vessel));
         }
     }
+}
+
+/// The sea's largest components (by amplitude, at most the renderer's), their phases now.
+fn largest_components(world: &World) -> Vec<[f64; 4]> {
+    let mut c: Vec<&tugsim_sim::waves::WaveComponent> = world.sea().components().iter().collect();
+    c.sort_by(|a, b| b.amplitude_m.total_cmp(&a.amplitude_m));
+    let t = world.time_s();
+    c.iter().take(tugsim_render::MAX_SEA_WAVES).map(|w| [w.kx, w.ky, w.amplitude_m, w.omega * t + w.phase]).collect()
 }
 
 /// A set-point in words, as the trainee reads it: "az 35°, 195 rpm, bow 32° to port".

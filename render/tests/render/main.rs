@@ -12,8 +12,8 @@ use std::sync::Mutex;
 use std::time::Instant;
 
 use tugsim_render::{
-    Arrow, Camera, HeadlessRenderer, HullShape, Lighting, RenderError, SceneFrame, Towline, Track, VesselInstance, project_to_pixel,
-    render_to_png, render_to_rgba, tension_colour,
+    Arrow, Camera, HeadlessRenderer, HullShape, Lighting, RenderError, SceneFrame, SeaWave, Towline, Track, VesselInstance,
+    project_to_pixel, render_to_png, render_to_rgba, tension_colour,
 };
 
 /// Tests share the two CPU cores; rendering one at a time keeps the timings meaningful.
@@ -112,6 +112,7 @@ fn escort_frame(camera: Camera, tension: f32) -> SceneFrame {
         camera,
         lighting: Lighting::Day,
         time_s: 12.5,
+        sea: vec![],
     }
 }
 
@@ -440,4 +441,31 @@ fn example_images() {
         tugsim_render::write_png(&path, w, h, &rgba).unwrap();
         println!("wrote {}", path.display());
     }
+}
+
+/// The sea's own waves shade the water: seen from a tug's chase camera, a 1.5 m swell of 60 m
+/// travelling north changes the water's shading well beyond the ripples' (the mean difference
+/// from calm water over the lower half of the picture, where the sea is), and half a period
+/// later the pattern has moved by as much.
+#[test]
+fn the_sea_shows_its_waves() {
+    let _g = lock();
+    let Some(mut r) = headless(320, 240) else { return };
+    let camera = Camera::Chase { target_ned_m: [500.0, 300.0, -3.0], heading_rad: 0.3, distance_m: 75.0, height_m: 24.0 };
+    let calm = SceneFrame { camera, lighting: Lighting::Day, time_s: 0.0, ..SceneFrame::default() };
+    let k = std::f64::consts::TAU / 60.0;
+    let swell = |phase_rad: f64| SceneFrame { sea: vec![SeaWave { k_ned: [k, 0.0], amplitude_m: 1.5, phase_rad }], ..calm.clone() };
+    // Mean per-channel difference over the lower half (the sea in front of the eye).
+    let lower = |a: &[u8], b: &[u8]| {
+        let half = a.len() / 2;
+        let n = (a.len() - half) as f64;
+        a[half..].iter().zip(&b[half..]).map(|(x, y)| f64::from(x.abs_diff(*y))).sum::<f64>() / n
+    };
+    let (c, s0, s1) =
+        (r.render_rgba(&calm).unwrap(), r.render_rgba(&swell(0.0)).unwrap(), r.render_rgba(&swell(std::f64::consts::PI)).unwrap());
+    let later = r.render_rgba(&SceneFrame { time_s: 2.0, ..calm.clone() }).unwrap();
+    let (ripples, waves, moved) = (lower(&c, &later), lower(&c, &s0), lower(&s0, &s1));
+    tugsim_render::write_png(&out_dir().join("sea_swell.png"), 320, 240, &s0).unwrap();
+    assert!(waves > 1.5 * ripples + 0.5, "the swell shades the sea: {waves:.2} against the ripples' own change {ripples:.2}");
+    assert!(moved > 1.5 * ripples + 0.5, "half a period later the pattern has moved: {moved:.2} (ripples {ripples:.2})");
 }

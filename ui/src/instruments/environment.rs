@@ -60,7 +60,7 @@ pub fn environment_ui(ui: &mut Ui, e: &EnvironmentView, pal: &Palette) -> egui::
     row(rect.top() + 36.0, "CURRENT", current.0, current.1);
     let sea = match e.waves {
         Some((hs, tp, from)) => (
-            format!("Hs {hs:.1} m Tp {tp:.0} s from {}", common::heading(from)),
+            format!("Hs {hs:.1} m, {tp:.0} s, {}", common::heading(from)),
             format!("sea Hs {hs:.1} m, Tp {tp:.0} s, from {}", common::heading(from)),
         ),
         None => ("calm".to_string(), "calm sea".to_string()),
