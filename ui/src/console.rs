@@ -54,6 +54,14 @@ fn card(ui: &mut Ui, pal: &Palette, size: egui::Vec2, add: impl FnOnce(&mut Ui))
     add(&mut child);
 }
 
+/// An instrument card over the 3D view: the card on a mostly opaque panel of the background
+/// colour, so the scene behind does not show through its text.
+fn overlay_card(ui: &mut Ui, pal: &Palette, size: egui::Vec2, add: impl FnOnce(&mut Ui)) {
+    let rect = egui::Rect::from_min_size(ui.cursor().min, size);
+    ui.painter().rect_filled(rect, 4.0, pal.background.gamma_multiply(0.88));
+    card(ui, pal, size, add);
+}
+
 /// Lays out the console around the free central area and returns that area, the instructor's
 /// commands and the trainer's actions. Applies the palette to the context.
 pub fn console_ui(ui: &mut Ui, view: &ConsoleView, state: &mut UiState) -> ConsoleOutput {
@@ -180,9 +188,13 @@ pub fn console_ui(ui: &mut Ui, view: &ConsoleView, state: &mut UiState) -> Conso
             .frame(panel_frame(&pal, Margin::symmetric(10, 8)).fill(pal.surface))
             .show(ui, |ui| {
                 let pal = state.pal();
-                let station = instructor_ui(ui, view, &mut state.instructor, &pal);
-                out.commands = station.commands;
-                out.cancels = station.cancels;
+                // Above the console strip the station is taller than its panel at 720 lines:
+                // it scrolls, so the orders, the pending faults and the log stay in reach.
+                egui::ScrollArea::vertical().id_salt("tugsim_instructor_scroll").auto_shrink([false, false]).show(ui, |ui| {
+                    let station = instructor_ui(ui, view, &mut state.instructor, &pal);
+                    out.commands = station.commands;
+                    out.cancels = station.cancels;
+                });
             });
     }
 
@@ -192,7 +204,7 @@ pub fn console_ui(ui: &mut Ui, view: &ConsoleView, state: &mut UiState) -> Conso
         let size = instruments::CAPABILITY_SIZE + vec2(12.0, 12.0);
         let pos = out.scene_rect.left_bottom() + vec2(8.0, -(size.y + 8.0));
         egui::Area::new(egui::Id::unique("tugsim_capability")).fixed_pos(pos).order(egui::Order::Foreground).show(ui.ctx(), |ui| {
-            card(ui, &pal, size, |ui| {
+            overlay_card(ui, &pal, size, |ui| {
                 instruments::capability_ui(ui, cap, &pal);
             });
         });
@@ -201,7 +213,7 @@ pub fn console_ui(ui: &mut Ui, view: &ConsoleView, state: &mut UiState) -> Conso
         // Wind and current, under the camera label at the 3D view's top-left corner.
         let pos = out.scene_rect.left_top() + vec2(8.0, 34.0);
         egui::Area::new(egui::Id::unique("tugsim_environment")).fixed_pos(pos).order(egui::Order::Foreground).show(ui.ctx(), |ui| {
-            card(ui, &pal, instruments::ENVIRONMENT_SIZE, |ui| {
+            overlay_card(ui, &pal, instruments::ENVIRONMENT_SIZE, |ui| {
                 instruments::environment_ui(ui, &view.environment, &pal);
             });
         });
@@ -214,7 +226,7 @@ pub fn console_ui(ui: &mut Ui, view: &ConsoleView, state: &mut UiState) -> Conso
         egui::Area::new(egui::Id::unique("tugsim_other_tugs")).fixed_pos(pos).order(egui::Order::Foreground).show(ui.ctx(), |ui| {
             ui.spacing_mut().item_spacing = vec2(0.0, 4.0);
             for t in &view.other_tugs {
-                card(ui, &pal, size, |ui| {
+                overlay_card(ui, &pal, size, |ui| {
                     instruments::tug_panel_ui(ui, t, &pal);
                 });
             }

@@ -390,9 +390,12 @@ fn event_log_ui(ui: &mut Ui, view: &ConsoleView, state: &mut InstructorState, pa
         });
     });
     let filter = state.log_filter;
-    egui::ScrollArea::vertical().max_height(ui.available_height().max(60.0)).stick_to_bottom(true).auto_shrink([false, false]).show(
-        ui,
-        |ui| {
+    // Its own scroll, at most the room left (bounded: the station itself may scroll).
+    egui::ScrollArea::vertical()
+        .max_height(ui.available_height().clamp(60.0, 240.0))
+        .stick_to_bottom(true)
+        .auto_shrink([false, false])
+        .show(ui, |ui| {
             let mut shown = 0;
             for line in view.events.iter().filter(|l| filter.shows(l.kind)) {
                 log_line_ui(ui, line, pal);
@@ -401,8 +404,7 @@ fn event_log_ui(ui: &mut Ui, view: &ConsoleView, state: &mut InstructorState, pa
             if shown == 0 {
                 ui.label(RichText::new("no events yet").color(pal.dim));
             }
-        },
-    );
+        });
 }
 
 /// One log line: the sim time (dim, monospace), then the text in its kind's colour, wrapped.
