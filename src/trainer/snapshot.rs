@@ -118,6 +118,9 @@ pub struct TugSnap {
     pub capsized_at_s: Option<f64>,
     /// Its escort controller drives it (an AI tug).
     pub ai: bool,
+    /// The order it carries out: the pilot's last, else, while its model-based controller
+    /// drives it, the controller's own (the scenario's, e.g. "stand by astern").
+    pub order_text: Option<String>,
     /// Its towline (index into [`Snapshot::lines`]), if one is made fast to it.
     pub line: Option<usize>,
 }
@@ -532,6 +535,11 @@ fn fill_tug(snap: &mut TugSnap, world: &World, i: usize, t: &Tug) {
     let forces = world.propulsor_forces_ned(i);
     snap.vessel = i;
     snap.ai = world.controllers().iter().any(|c| c.tug == i && c.controller.enabled());
+    let own = world.controllers().iter().find(|c| c.tug == i && c.controller.enabled()).and_then(|c| match &c.controller {
+        tugsim_sim::escort::driver::EscortDriver::ModelBased(m) => Some(m.order().text.clone()),
+        tugsim_sim::escort::driver::EscortDriver::Baseline(_) => None,
+    });
+    snap.order_text = world.tug_order(i).map(|o| o.text.clone()).or(own);
     snap.deck_edge_rad = t.particulars.deck_edge_rad;
     snap.heel_limit_rad = t.particulars.heel_limit_rad;
     snap.hull_force_ned_n = world.hull_force_ned(i).to_array();

@@ -356,7 +356,7 @@ fn tug_panel(s: &Snapshot, t: &TugSnap, v: &VesselSnap) -> TugPanelView {
     TugPanelView {
         name: v.name.clone(),
         ai: t.ai,
-        order: s.orders.iter().find(|o| o.tug == v.name).map(|o| o.text.clone()),
+        order: t.order_text.clone(),
         towline: t.line.and_then(|k| s.lines.get(k)).map(towline_view).unwrap_or_default(),
         heel_deg: v.eta[3].to_degrees(),
         deck_edge_deg: t.deck_edge_rad.to_degrees(),

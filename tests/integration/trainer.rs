@@ -624,6 +624,7 @@ fn the_trainee_takes_the_other_tug_and_the_run_replays() {
     assert_eq!(view.tug_name, "stbd_tug");
     assert_eq!(view.other_tugs.len(), 1);
     assert_eq!(view.other_tugs[0].name, "port_tug");
+    assert_eq!(view.other_tugs[0].order.as_deref(), Some("steer 40 t to port"), "the AI tug's panel names its order");
     assert!(view.other_tugs[0].towline.tension_t > 10.0, "its line is loaded: {:?}", view.other_tugs[0].towline);
     assert_eq!(view.map.other_tugs.len(), 1);
     // The ghost: the order's equilibrium, its bow staple a taut line's chord (80 m line) from
