@@ -434,8 +434,7 @@ impl Snapshot {
             return;
         }
         let table = table.get();
-        let (_, through) = world.velocities_ned(tanker.vessel);
-        let speed_kn = tugsim_sim::units::m_s_to_kn(through.x.hypot(through.y));
+        let speed_kn = speed_through_water_kn(world, tanker.vessel);
         let side = if line.bearing_from_a_rad >= 0.0 { Side::Starboard } else { Side::Port };
         let Some((grid_speed_kn, points)) = table.envelope_at(speed_kn, side) else { return };
         let (steer, brake) = world.steering_braking_n(k);
@@ -462,15 +461,12 @@ impl Snapshot {
     fn fill_orders(&mut self, world: &World) {
         self.tugs.clear();
         self.orders.clear();
-        for (i, v) in world.vessels().iter().enumerate() {
-            if !matches!(v.model, VesselModel::Tug(_)) {
-                continue;
-            }
-            self.tugs.push(v.name.clone());
-            let Some(order) = world.tug_order(i) else { continue };
-            let ai = world.controllers().iter().any(|c| c.tug == i && c.controller.enabled());
-            let hint = world.order_hint(i).as_ref().map(hint_text);
-            self.orders.push(tugsim_ui::view::OrderView { tug: v.name.clone(), text: order.text.clone(), hint, ai });
+        for t in &self.fleet {
+            let name = &world.vessels()[t.vessel].name;
+            self.tugs.push(name.clone());
+            let Some(order) = world.tug_order(t.vessel) else { continue };
+            let hint = world.order_hint(t.vessel).as_ref().map(hint_text);
+            self.orders.push(tugsim_ui::view::OrderView { tug: name.clone(), text: order.text.clone(), hint, ai: t.ai });
         }
     }
 
@@ -481,8 +477,7 @@ impl Snapshot {
         self.ghost = None;
         let (Some(tug), Some(tanker)) = (&self.tug, &self.tanker) else { return };
         let (i, ship) = (tug.vessel, tanker.vessel);
-        let (_, through) = world.velocities_ned(ship);
-        let speed_kn = tugsim_sim::units::m_s_to_kn(through.x.hypot(through.y));
+        let speed_kn = speed_through_water_kn(world, ship);
         let from_table = || {
             let table = table.filter(|t| t.is_ready())?;
             world.tug_order(i)?.set_point(table.get(), speed_kn)
@@ -522,6 +517,12 @@ fn largest_components(world: &World) -> Vec<[f64; 4]> {
     c.iter().take(tugsim_render::MAX_SEA_WAVES).map(|w| [w.kx, w.ky, w.amplitude_m, w.omega * t + w.phase]).collect()
 }
 
+/// Vessel `i`'s horizontal speed through the water [kn] (the escort capability's speed).
+fn speed_through_water_kn(world: &World, i: usize) -> f64 {
+    let (_, through) = world.velocities_ned(i);
+    tugsim_sim::units::m_s_to_kn(through.x.hypot(through.y))
+}
+
 /// A set-point in words, as the trainee reads it: "az 35°, 195 rpm, bow 32° to port".
 fn hint_text(p: &tugsim_sim::escort::capability::SetPoint) -> String {
     let side = if p.heading_rel_deg < 0.0 { "port" } else { "starboard" };
@@ -534,8 +535,9 @@ fn fill_tug(snap: &mut TugSnap, world: &World, i: usize, t: &Tug) {
     let loads = t.loads(x, &[0.0; 6]);
     let forces = world.propulsor_forces_ned(i);
     snap.vessel = i;
-    snap.ai = world.controllers().iter().any(|c| c.tug == i && c.controller.enabled());
-    let own = world.controllers().iter().find(|c| c.tug == i && c.controller.enabled()).and_then(|c| match &c.controller {
+    let driving = world.controllers().iter().find(|c| c.tug == i && c.controller.enabled());
+    snap.ai = driving.is_some();
+    let own = driving.and_then(|c| match &c.controller {
         tugsim_sim::escort::driver::EscortDriver::ModelBased(m) => Some(m.order().text.clone()),
         tugsim_sim::escort::driver::EscortDriver::Baseline(_) => None,
     });
