@@ -5,8 +5,11 @@
 #   xvfb                         a virtual display for the windowed smoke test
 #   fonts-dejavu-core            the font used by the plots
 #   chromium                     headless rendering check of the exercise report (tests)
+#   python3, python3-venv        the Python package's tests (a virtual environment with maturin,
+#                                pytest, numpy, pandas, distributed; no python3-dev: the extension
+#                                module does not link libpython)
 set -euo pipefail
-pkgs=(pkg-config libudev-dev mesa-vulkan-drivers libvulkan1 libegl1 libgl1-mesa-dri xvfb fonts-dejavu-core chromium)
+pkgs=(pkg-config libudev-dev mesa-vulkan-drivers libvulkan1 libegl1 libgl1-mesa-dri xvfb fonts-dejavu-core chromium python3 python3-venv)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -256,10 +256,50 @@ fn summary_json(s: &PolarSummary, speed_kn: f64) -> serde_json::Value {
     })
 }
 
-/// Runs `escort polar`.
-/// Fails with "no equilibrium found" (after writing the files) when no point has one; Ctrl-C
-/// between speeds stops with exit 130 and complete files.
-pub fn polar(args: PolarArgs) -> Result<std::process::ExitCode> {
+/// A polar computed in memory: what `escort polar` writes, without the files.
+pub struct PolarOutcome {
+    /// The rig at the first speed.
+    pub rig: EscortRig,
+    /// The first speed [kn].
+    pub speed_kn: f64,
+    /// Its equilibria (the rows of `polar.csv`).
+    pub points: Vec<EscortPoint>,
+    /// Their summary.
+    pub summary: PolarSummary,
+    /// The object of `summary.json` (with the environment, without the `speeds_table` path).
+    pub summary_json: serde_json::Value,
+    /// The text of `speeds.csv` (every speed's envelope), with more than one speed.
+    pub speeds_csv: Option<String>,
+}
+
+impl PolarOutcome {
+    /// The text of `polar.csv`.
+    pub fn polar_csv(&self) -> String {
+        polar_csv(&self.points)
+    }
+
+    /// The error `escort polar` ends with when no point has an equilibrium.
+    pub fn no_equilibrium(&self) -> Option<String> {
+        (self.summary.converged == 0)
+            .then(|| format!("no equilibrium found at {} kn: the tug cannot hold a steady escort position at this speed", self.speed_kn))
+    }
+}
+
+/// What [`compute_polar`] calls once the first speed is computed: the rig, its points and
+/// summary, the speed.
+pub type FirstSpeedHook<'a> = dyn FnMut(&EscortRig, &[EscortPoint], &PolarSummary, f64) -> Result<()> + 'a;
+
+/// What [`compute_polar`] does around each speed.
+pub struct PolarHooks<'a> {
+    /// Before speed `k` (`v` kn): false stops the polar (an interrupt).
+    pub before_speed: &'a mut dyn FnMut(usize, f64) -> Result<bool>,
+    /// Once the first speed is computed: the rig, its points and summary, the speed.
+    pub after_first: &'a mut FirstSpeedHook<'a>,
+}
+
+/// Computes the polar of `args` (every field but `out`): the options checked, then each speed in
+/// turn. `None` when `hooks.before_speed` stopped it.
+pub fn compute_polar(args: &PolarArgs, hooks: PolarHooks<'_>) -> Result<Option<PolarOutcome>> {
     let mut speeds = vec![args.speed_kn];
     for s in &args.speeds_kn {
         if !speeds.contains(s) {
@@ -284,15 +324,13 @@ pub fn polar(args: PolarArgs) -> Result<std::process::ExitCode> {
         }
         None => (None, None, None),
     };
-    std::fs::create_dir_all(&args.out).with_context(|| format!("cannot create {}", args.out.display()))?;
     let mut table = String::from(
         "speed_kn,bollard_pull_t,max_steering_force_t,azimuth_at_max_steering_deg,max_braking_force_t,azimuth_at_max_braking_deg,capability_points,unstable_equilibria\n",
     );
-    let mut main_summary = None;
+    let mut main = None;
     for (k, &v) in speeds.iter().enumerate() {
-        if crate::files::interrupted() {
-            eprintln!("interrupted before {v} kn; the files written so far are complete");
-            return Ok(std::process::ExitCode::from(130));
+        if !(hooks.before_speed)(k, v)? {
+            return Ok(None);
         }
         let mut rig = rig_from_files(&args.ship, &args.tug, &args.line, v, args.line_length_m).map_err(|e| anyhow::anyhow!("{e}"))?;
         rig.air = air;
@@ -315,28 +353,53 @@ pub fn polar(args: PolarArgs) -> Result<std::process::ExitCode> {
             summary.unstable
         );
         if k == 0 {
-            crate::files::write_atomic(&args.out.join("polar.csv"), polar_csv(&points).as_bytes())?;
-            let title = format!("{}: escort mimic at {v} kn", rig.tug.type_name);
-            save_png(&polar_figure(&title, &rig, &points, &summary, v), &args.out.join("polar.png"))?;
-            main_summary = Some((summary, v));
+            (hooks.after_first)(&rig, &points, &summary, v)?;
+            main = Some((rig, points, summary, v));
         }
     }
-    let Some((summary, v)) = main_summary else { bail!("no speed to compute") };
+    let Some((rig, points, summary, v)) = main else { bail!("no speed to compute") };
     let mut j = summary_json(&summary, v);
     if let Some(e) = environment {
         j["environment"] = e;
     }
-    if speeds.len() > 1 {
-        crate::files::write_atomic(&args.out.join("speeds.csv"), table.as_bytes())?;
-        j["speeds_table"] = json!(args.out.join("speeds.csv").display().to_string());
+    let speeds_csv = (speeds.len() > 1).then_some(table);
+    Ok(Some(PolarOutcome { rig, speed_kn: v, points, summary, summary_json: j, speeds_csv }))
+}
+
+/// Runs `escort polar`.
+/// Fails with "no equilibrium found" (after writing the files) when no point has one; Ctrl-C
+/// between speeds stops with exit 130 and complete files.
+pub fn polar(args: PolarArgs) -> Result<std::process::ExitCode> {
+    let out = args.out.clone();
+    let mut before_speed = |k: usize, v: f64| -> Result<bool> {
+        if crate::files::interrupted() {
+            eprintln!("interrupted before {v} kn; the files written so far are complete");
+            return Ok(false);
+        }
+        if k == 0 {
+            std::fs::create_dir_all(&out).with_context(|| format!("cannot create {}", out.display()))?;
+        }
+        Ok(true)
+    };
+    let mut after_first = |rig: &EscortRig, points: &[EscortPoint], summary: &PolarSummary, v: f64| -> Result<()> {
+        crate::files::write_atomic(&out.join("polar.csv"), polar_csv(points).as_bytes())?;
+        let title = format!("{}: escort mimic at {v} kn", rig.tug.type_name);
+        save_png(&polar_figure(&title, rig, points, summary, v), &out.join("polar.png"))
+    };
+    let hooks = PolarHooks { before_speed: &mut before_speed, after_first: &mut after_first };
+    let Some(outcome) = compute_polar(&args, hooks)? else {
+        return Ok(std::process::ExitCode::from(130));
+    };
+    let mut j = outcome.summary_json.clone();
+    if let Some(table) = &outcome.speeds_csv {
+        crate::files::write_atomic(&out.join("speeds.csv"), table.as_bytes())?;
+        j["speeds_table"] = json!(out.join("speeds.csv").display().to_string());
     }
-    crate::files::write_atomic(&args.out.join("summary.json"), (serde_json::to_string_pretty(&j)? + "\n").as_bytes())?;
-    if summary.converged == 0 {
-        bail!(
-            "no equilibrium found at {v} kn: the tug cannot hold a steady escort position at this speed (files in {})",
-            args.out.display()
-        );
+    crate::files::write_atomic(&out.join("summary.json"), (serde_json::to_string_pretty(&j)? + "\n").as_bytes())?;
+    if let Some(e) = outcome.no_equilibrium() {
+        bail!("{e} (files in {})", out.display());
     }
+    let (summary, v) = (&outcome.summary, outcome.speed_kn);
     println!(
         "escort polar at {v} kn: max steering {:.1} t ({:.2} BP) at {:.0}°, max braking {:.1} t ({:.2} BP) at {:.0}°; {} equilibria in the capability, {} unstable; outputs in {}",
         summary.max_steering_force_t,
@@ -347,12 +410,19 @@ pub fn polar(args: PolarArgs) -> Result<std::process::ExitCode> {
         summary.azimuth_at_max_braking_deg,
         summary.capability,
         summary.unstable,
-        args.out.display()
+        out.display()
     );
-    if speeds.len() > 1 {
+    if let Some(table) = &outcome.speeds_csv {
         print!("{table}");
     }
     Ok(std::process::ExitCode::SUCCESS)
+}
+
+/// The ship and line files of an escort rig when none are given: the shipped KVLCC2 and HMPE
+/// 80 mm line in the assets folder (as `escort polar` takes them).
+pub fn default_ship_and_line() -> (PathBuf, PathBuf) {
+    let assets = crate::assets::assets_dir().unwrap_or_else(|| PathBuf::from("assets"));
+    (assets.join("vessels/kvlcc2.toml"), assets.join("towlines/hmpe_80mm.toml"))
 }
 
 /// Default output folder.

@@ -18,6 +18,7 @@ pub mod escort_report;
 pub mod exercise;
 pub mod files;
 pub mod headless;
+pub mod in_memory;
 pub mod loads_cli;
 pub mod output;
 pub mod plot;

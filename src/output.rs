@@ -76,12 +76,17 @@ impl CsvStream {
 
 /// Writes a summary as a JSON object with keys in order (through a temporary file and a rename).
 pub fn write_summary(path: &Path, summary: &Summary) -> Result<()> {
+    crate::files::write_atomic(path, summary_json(summary)?.as_bytes())
+}
+
+/// The text of `summary.json`: the summary as a pretty-printed JSON object with its keys in
+/// order, and a final newline (also what the Python package parses, so its values are the file's).
+pub fn summary_json(summary: &Summary) -> Result<String> {
     let mut map = serde_json::Map::new();
     for (k, v) in summary {
         map.insert(k.clone(), serde_json::to_value(v)?);
     }
-    let text = serde_json::to_string_pretty(&serde_json::Value::Object(map))?;
-    crate::files::write_atomic(path, (text + "\n").as_bytes())
+    Ok(serde_json::to_string_pretty(&serde_json::Value::Object(map))? + "\n")
 }
 
 /// Looks a number up in a summary.

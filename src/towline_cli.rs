@@ -18,7 +18,8 @@ pub const INPUT_COLUMNS: [&str; 5] = ["l_m", "h_m", "L_m", "W_N_per_m", "EA_N"];
 /// The columns appended to each row.
 pub const OUTPUT_COLUMNS: [&str; 6] = ["TH_N", "TV_B_N", "V_A_N", "iterations", "converged", "error"];
 
-fn describe(sol: &CatenarySolution) -> serde_json::Value {
+/// The JSON object `towline solve --json` prints for a solution.
+pub fn describe(sol: &CatenarySolution) -> serde_json::Value {
     json!({
         "TH_N": sol.horizontal_tension,
         "TV_B_N": sol.vertical_tension_b,
