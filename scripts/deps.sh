@@ -8,8 +8,12 @@
 #   python3, python3-venv        the Python package's tests (a virtual environment with maturin,
 #                                pytest, numpy, pandas, distributed; no python3-dev: the extension
 #                                module does not link libpython)
+#   gpsd, gpsd-clients           the NMEA output's test with a real consumer (gpsd on a loopback
+#                                UDP source, read with gpspipe; the test starts and stops it)
+#   python3-nmea2                the independent parser (pynmea2) the NMEA sentences are tested with
+#   strace                       the check that a run without --nmea makes no network socket
 set -euo pipefail
-pkgs=(pkg-config libudev-dev mesa-vulkan-drivers libvulkan1 libegl1 libgl1-mesa-dri xvfb fonts-dejavu-core chromium python3 python3-venv)
+pkgs=(pkg-config libudev-dev mesa-vulkan-drivers libvulkan1 libegl1 libgl1-mesa-dri xvfb fonts-dejavu-core chromium python3 python3-venv gpsd gpsd-clients python3-nmea2 strace)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

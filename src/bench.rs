@@ -136,7 +136,7 @@ fn recording_times(path: &Path) -> Result<(f64, f64)> {
     let dir = std::env::temp_dir().join(format!("tugsim-bench-{}", std::process::id()));
     let mut times = [0.0; 2];
     for (k, record) in [false, true].into_iter().enumerate() {
-        let telemetry = TelemetryOptions { record: record.then(|| dir.join("run.rrd")), viewer: false };
+        let telemetry = TelemetryOptions { record: record.then(|| dir.join("run.rrd")), viewer: false, ..Default::default() };
         let t0 = Instant::now();
         run_scenario_quietly(path, &dir, &telemetry)?;
         times[k] = t0.elapsed().as_secs_f64();

@@ -41,6 +41,8 @@ struct RunArgs {
     /// Streams the run to a Rerun viewer (connects to a running one or starts `rerun`).
     #[arg(long)]
     rerun: bool,
+    #[command(flatten)]
+    nmea: crate::nmea::NmeaArgs,
 }
 
 #[derive(Subcommand, Debug)]
@@ -151,6 +153,8 @@ enum Command {
         /// Streams the replay to a Rerun viewer.
         #[arg(long)]
         rerun: bool,
+        #[command(flatten)]
+        nmea: crate::nmea::NmeaArgs,
     },
     /// Writes the exercise report RUN_DIR/report.html (one self-contained file to mail).
     Report {
@@ -464,8 +468,8 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
             trainer::runtime_dir::ensure()?;
             trainer::debrief(&run_dir, Some(db))
         }
-        Some(Command::Replay { run_dir, out, record, rerun }) => {
-            headless::replay(&run_dir, out.as_deref(), &headless::TelemetryOptions { record, viewer: rerun })
+        Some(Command::Replay { run_dir, out, record, rerun, nmea }) => {
+            headless::replay(&run_dir, out.as_deref(), &headless::TelemetryOptions { record, viewer: rerun, nmea })
         }
         Some(Command::Report { run_dir }) => {
             println!("{}", crate::report::write_report(&run_dir)?.display());
@@ -544,8 +548,9 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
 
 /// `tugsim run SCENARIO ...` (and the bare `tugsim` on the default scenario).
 fn run_scenario(scenario: &std::path::Path, args: RunArgs) -> Result<ExitCode> {
-    let RunArgs { headless, out, print_peak_memory, bench_frames, record, rerun } = args;
-    let telemetry = headless::TelemetryOptions { record, viewer: rerun };
+    let RunArgs { headless, out, print_peak_memory, bench_frames, record, rerun, nmea } = args;
+    nmea.check()?;
+    let telemetry = headless::TelemetryOptions { record, viewer: rerun, nmea };
     let code = if headless {
         let out = out.unwrap_or_else(|| default_out(scenario));
         headless::run_scenario(scenario, &out, &telemetry)

@@ -26,13 +26,15 @@ use crate::telemetry::{Sink, Telemetry};
 /// most this much wall time of journal; every flush is a write to disk).
 const JOURNAL_FLUSH_INTERVAL: Duration = Duration::from_millis(50);
 
-/// Where a run's telemetry goes (Rerun).
+/// Where a run's telemetry goes (Rerun, NMEA 0183).
 #[derive(Clone, Debug, Default)]
 pub struct TelemetryOptions {
     /// Record to this `.rrd` file.
     pub record: Option<PathBuf>,
     /// Stream to a live viewer (connect to a running one, or spawn `rerun`).
     pub viewer: bool,
+    /// NMEA 0183 output over UDP (none by default).
+    pub nmea: crate::nmea::NmeaArgs,
 }
 
 impl TelemetryOptions {
@@ -143,8 +145,15 @@ pub fn drive(
 ) -> Result<ExitCode> {
     let stop_at = record.stop_step;
     let mut rerun = telemetry.start()?;
+    let mut nmea = crate::nmea::NmeaOutput::open(&telemetry.nmea, scenario, &run.world, true)?;
     let stop = interrupt_flag();
     let mut folder = RunFolder::open(&run, scenario, out_dir, record, JOURNAL_FLUSH_INTERVAL, &mut rerun)?;
+    if let Some(n) = &mut nmea {
+        if announce {
+            println!("{}", n.describe());
+        }
+        n.after_step(&run.world);
+    }
     let mut failure = None;
     while !run.done() && stop_at.is_none_or(|s| run.world.step_index() < s) {
         if stop.load(Ordering::Relaxed) {
@@ -159,6 +168,9 @@ pub fn drive(
             let msg = format!("{e:#}");
             let _ = folder.close(&run, Some(&msg));
             return Err(e.context(format!("{}: the run stopped at t = {:.1} s", scenario.name, run.world.time_s())));
+        }
+        if let Some(n) = &mut nmea {
+            n.after_step(&run.world);
         }
     }
     folder.close(&run, failure.as_deref())?;

@@ -20,6 +20,7 @@ pub mod files;
 pub mod headless;
 pub mod in_memory;
 pub mod loads_cli;
+pub mod nmea;
 pub mod output;
 pub mod plot;
 pub mod provenance;

@@ -37,7 +37,9 @@
 //! * **Reset** rebuilds the run from the scenario file as read at start: the journal restarts
 //!   empty, and the new attempt writes its own run folder next to the first
 //!   (`<out>-2`, `<out>-3`, …), each replayable on its own. The previous attempt is closed first.
-//! * **Telemetry** (Rerun, optional) is logged from this thread at the output interval.
+//! * **Telemetry** (Rerun, optional) is logged from this thread at the output interval; the NMEA
+//!   0183 sentences (optional, [`crate::nmea`]) are sent from it in simulated time, after the
+//!   step they describe (a send never blocks).
 
 use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
@@ -553,6 +555,8 @@ struct PhysicsThread {
     attempt_no: u32,
     run_dirs: Vec<PathBuf>,
     telemetry: Option<Telemetry>,
+    /// NMEA 0183 output (`--nmea`), if asked.
+    nmea: Option<crate::nmea::NmeaOutput>,
     tail: EventTail,
     /// Commands for later steps, by (step, id), not yet handed to the world.
     scheduled: Vec<Scheduled>,
@@ -596,6 +600,17 @@ impl PhysicsThread {
             }
             None => Attempt::open(&scenario, &base, config.out_dir.clone(), &mut telemetry, config.exercise.as_ref())?,
         };
+        let mut nmea = match crate::nmea::NmeaOutput::open(&config.telemetry.nmea, &scenario, &attempt.run.world, false) {
+            Ok(n) => n,
+            Err(e) => {
+                tail.push(0.0, LogKind::Fault, format!("NMEA output unavailable: {e:#}"));
+                None
+            }
+        };
+        if let Some(n) = &mut nmea {
+            tail.push(0.0, LogKind::Info, n.describe());
+            n.after_step(&attempt.run.world);
+        }
         let scale = clamp_time_scale(config.time_scale);
         let dt = scenario.dt_s;
         Ok(Self {
@@ -609,6 +624,7 @@ impl PhysicsThread {
             attempt,
             attempt_no: 0,
             telemetry,
+            nmea,
             tail,
             scheduled: Vec::new(),
             scale,
@@ -681,6 +697,9 @@ impl PhysicsThread {
                 break;
             }
             self.steps += 1;
+            if let Some(n) = &mut self.nmea {
+                n.after_step(&self.attempt.run.world);
+            }
         }
         Ok(())
     }
@@ -691,6 +710,9 @@ impl PhysicsThread {
         let dir = attempt_dir(&self.config.out_dir, self.attempt_no);
         self.tail = EventTail::default();
         self.attempt = Attempt::open(&self.scenario, &self.base, dir.clone(), &mut self.telemetry, self.config.exercise.as_ref())?;
+        if let Some(n) = &mut self.nmea {
+            n.after_step(&self.attempt.run.world);
+        }
         self.tail.push(0.0, LogKind::Info, format!("exercise reset (attempt {}): outputs in {}", self.attempt_no + 1, dir.display()));
         self.scheduled.clear();
         self.run_dirs.push(dir);

@@ -14,6 +14,7 @@ mod corpus;
 mod debrief;
 mod escort_report;
 mod exercise;
+mod nmea;
 mod records;
 mod reliability;
 mod report;

@@ -7,6 +7,8 @@
 //! duration_s = 1800.0
 //! dt_s = 0.05
 //! output_interval_s = 1.0
+//! origin_lat_deg = 51.95                   # optional: where x = y = 0 is on the earth
+//! origin_lon_deg = 4.05                    # (both or neither; default 0° N 0° E)
 //!
 //! [[vessel]]
 //! name = "tanker"
@@ -139,7 +141,13 @@ pub struct Scenario {
     pub controllers: Vec<controller::ControllerSpec>,
     /// Current (calm by default).
     pub environment: environment::Environment,
+    /// The geographic position of the NED origin (x = y = 0): latitude and longitude [deg],
+    /// for outputs that give positions on the earth (NMEA). Default [`DEFAULT_ORIGIN_DEG`].
+    pub origin_deg: (f64, f64),
 }
+
+/// The origin of a scenario that gives none: 0° N 0° E.
+pub const DEFAULT_ORIGIN_DEG: (f64, f64) = (0.0, 0.0);
 
 /// Reads and checks a scenario file, and every vessel file it names.
 impl Scenario {
@@ -178,7 +186,7 @@ pub fn read_environment_file(path: &Path) -> Result<environment::Environment, Pr
 
 fn read(root: &Table<'_>) -> Option<Scenario> {
     let s = root.table("scenario");
-    let (name, duration, dt, out_dt) = match &s {
+    let (name, duration, dt, out_dt, origin) = match &s {
         Some(s) => {
             s.allow(&["description"]);
             let _ = s.opt_string("description");
@@ -204,9 +212,9 @@ fn read(root: &Table<'_>) -> Option<Scenario> {
                     s.report("output_interval_s", format!("{out_dt} s is not a whole number of steps of {dt} s"));
                 }
             }
-            (name, duration, dt, out_dt)
+            (name, duration, dt, out_dt, read_origin(s))
         }
-        None => (None, None, None, 1.0),
+        None => (None, None, None, 1.0, DEFAULT_ORIGIN_DEG),
     };
     if let Some(s) = s {
         s.finish();
@@ -318,7 +326,23 @@ fn read(root: &Table<'_>) -> Option<Scenario> {
         towlines,
         controllers,
         environment,
+        origin_deg: origin,
     })
+}
+
+/// `origin_lat_deg` in [-89, 89] and `origin_lon_deg` in [-180, 180], both or neither.
+fn read_origin(s: &Table<'_>) -> (f64, f64) {
+    let lat = s.opt_number("origin_lat_deg", Check::Range(-89.0, 89.0));
+    let lon = s.opt_number("origin_lon_deg", Check::Range(-180.0, 180.0));
+    match (s.contains("origin_lat_deg"), s.contains("origin_lon_deg")) {
+        (true, false) => s.report("origin_lat_deg", "give origin_lon_deg with it (the origin is both or neither)"),
+        (false, true) => s.report("origin_lon_deg", "give origin_lat_deg with it (the origin is both or neither)"),
+        _ => {}
+    }
+    match (lat, lon) {
+        (Some(lat), Some(lon)) => (lat, lon),
+        _ => DEFAULT_ORIGIN_DEG,
+    }
 }
 
 fn read_vessel(vt: &Table<'_>) -> Option<VesselSpec> {
