@@ -9,10 +9,12 @@
 //! ```
 //!
 //! with the WGS-84 semi-major axis a = 6 378 137 m and flattening f = 1/298.257 223 563
-//! (e² = f(2 − f)). The scale is that of the origin's parallel and meridian everywhere, so the
-//! position error grows with the square of the distance from the origin: about 1 m at 10 km and
-//! 20 m at 50 km north or south of it at mid-latitudes (the change of M and of N cos φ with
-//! latitude), which is below what a chart plotter draws for the few kilometres of an escort run.
+//! (e² = f(2 − f)). The scale is the origin's everywhere. Against the ellipsoid (a point `n`
+//! north along the meridian, then `e` east along its parallel) the north error is small (8 cm at
+//! n = 10 km) and the east error is about `e · n · tan φ₀ / R` (R ≈ 6 371 km): at 45°, 0.6 m at
+//! 2 km × 2 km, 16 m at 10 km × 10 km, where the parallel's radius has changed by 0.16 %. An
+//! escort run's few kilometres are drawn true to a chart plotter's eye; a run tens of kilometres
+//! across is off by tens of metres or more.
 //! Longitude is wrapped into [−180°, 180°); latitude is held within [−90°, 90°].
 
 /// WGS-84 semi-major axis [m].
@@ -131,6 +133,26 @@ mod tests {
         let (lat, lon) = p.to_geo(1852.0, 0.0);
         assert!(((lat - 45.0) * 60.0 - 1.0).abs() < 1e-3, "{}", (lat - 45.0) * 60.0);
         assert_eq!(lon, 10.0);
+    }
+
+    /// The documented error against the ellipsoid: `n` north along the meridian (its arc
+    /// integrated over M), then `e` east along that parallel (N cos φ there).
+    #[test]
+    fn the_error_is_the_documented_one() {
+        let (lat0, n, e) = (45.0f64, 10_000.0, 10_000.0);
+        let mut phi = lat0.to_radians();
+        for _ in 0..1000 {
+            phi += (n / 1000.0) / meridian_radius_m(phi.to_degrees());
+        }
+        let p = FlatEarth::new(lat0, 0.0);
+        let (lat, lon) = p.to_geo(n, e);
+        let north_error = (lat.to_radians() - phi) * meridian_radius_m(lat);
+        let east_true_rad = e / (prime_vertical_radius_m(phi.to_degrees()) * phi.cos());
+        let east_error = (lon.to_radians() - east_true_rad) * prime_vertical_radius_m(phi.to_degrees()) * phi.cos();
+        assert!(north_error.abs() < 0.1, "{north_error}");
+        let estimate = e * n * lat0.to_radians().tan() / 6_371_000.0;
+        assert!((east_error.abs() / estimate - 1.0).abs() < 0.01, "{east_error} vs {estimate}");
+        assert!((east_error.abs() - 15.7).abs() < 0.1, "{east_error}");
     }
 
     #[test]
