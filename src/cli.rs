@@ -82,6 +82,30 @@ enum Command {
         #[command(subcommand)]
         analysis: EscortAnalysis,
     },
+    /// Parameter sweeps: every case of a sweep file in parallel (resumable), one case (--case,
+    /// for a batch system's job array), or the gathering of the cases' rows (--collect).
+    Sweep {
+        /// Sweep file (TOML, e.g. assets/sweeps/escort_envelope.toml).
+        file: PathBuf,
+        /// Worker threads (default: the machine's available parallelism).
+        #[arg(long, value_name = "N")]
+        jobs: Option<usize>,
+        /// Output folder (default runs/sweeps/<sweep name>).
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Runs only case I (0-based) into DIR/cases/NNNN/ (I with four digits at least).
+        #[arg(long, value_name = "I", conflicts_with = "collect")]
+        case: Option<usize>,
+        /// Gathers every DIR/cases/*/row.json into DIR/sweep.csv, reporting the missing cases.
+        #[arg(long, value_name = "DIR", conflicts_with_all = ["out", "jobs"])]
+        collect: Option<PathBuf>,
+        /// No progress bar.
+        #[arg(long)]
+        quiet: bool,
+        /// Runs again the cases whose row holds an error (otherwise done cases are skipped).
+        #[arg(long)]
+        retry_failed: bool,
+    },
     /// Benchmarks: real-time factors, catenary solves, the escort polar by both methods.
     Bench {
         /// One JSON object on stdout.
@@ -524,6 +548,9 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
             let dir = assets::assets_dir().ok_or_else(|| anyhow::anyhow!("cannot find the assets folder (set TUGSIM_ASSETS)"))?;
             bench::bench(&dir, json)?;
             Ok(ExitCode::SUCCESS)
+        }
+        Some(Command::Sweep { file, jobs, out, case, collect, quiet, retry_failed }) => {
+            crate::sweep::runner::sweep_command(&crate::sweep::runner::SweepCommand { file, jobs, out, case, collect, quiet, retry_failed })
         }
         Some(Command::History { trainee, exercise, json, db }) => {
             records::report::history(&db, trainee.as_deref(), exercise.as_deref(), json)

@@ -28,6 +28,7 @@ pub mod records;
 pub mod report;
 pub mod rewind;
 pub mod run_folder;
+pub mod sweep;
 pub mod telemetry;
 pub mod telemetry_bridge;
 pub mod telemetry_viewer;

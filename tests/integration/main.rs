@@ -19,5 +19,6 @@ mod records;
 mod reliability;
 mod report;
 mod support;
+mod sweep;
 mod telemetry;
 mod trainer;

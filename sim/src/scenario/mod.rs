@@ -159,7 +159,17 @@ impl Scenario {
 }
 
 pub fn read_scenario(path: &Path) -> Result<Scenario, Problems> {
-    let doc = Document::read(path)?;
+    read_scenario_document(Document::read(path)?)
+}
+
+/// Reads and checks a scenario whose text is in memory as if it were the file `path` (a sweep's
+/// case: the base file with its overrides): the files it names resolve against `path`'s folder,
+/// problems are located in `text` and labelled `label`.
+pub fn read_scenario_text(label: &str, path: &Path, text: String) -> Result<Scenario, Problems> {
+    read_scenario_document(Document::from_text(label, path, text))
+}
+
+fn read_scenario_document(doc: Document) -> Result<Scenario, Problems> {
     let root_tree = doc.parse()?;
     let diag = Diagnostics::new();
     let root = Table::root(&doc, &diag, &root_tree);
