@@ -139,6 +139,9 @@ pub fn read_rows(sweep: &Sweep) -> (Vec<CaseRow>, Vec<usize>) {
 /// Gathers the rows of the sweep's cases in `dir` into `dir/sweep.csv` (the cases that have one),
 /// returning the rows and the cases without a row.
 pub fn collect(sweep: &Sweep, dir: &Path) -> Result<(Vec<CaseRow>, Vec<usize>, PathBuf)> {
+    if !dir.is_dir() {
+        anyhow::bail!("{}: no such folder (give the --out folder the cases ran into)", dir.display());
+    }
     let sweep = sweep.clone().with_out_dir(dir);
     let (rows, missing) = read_rows(&sweep);
     let path = dir.join("sweep.csv");

@@ -143,6 +143,8 @@ fn single_cases_then_collect_and_the_library_give_the_same_table() {
     assert_eq!(read(&parts.join("sweep.csv")), reference);
     let o = sweep(&[s(&file), "--case", "4", "--out", s(&parts)]);
     assert!(!o.status.success() && text(&o).contains("has 4 cases, numbered 0 to 3"), "{}", text(&o));
+    let o = sweep(&[s(&file), "--collect", s(&dir.join("nowhere"))]);
+    assert!(o.status.code() == Some(1) && text(&o).contains("no such folder"), "{}", text(&o));
 
     // The library, as the Python package drives it: rows through their JSON.
     let lib = tugsim::sweep::Sweep::read(&file).unwrap().with_out_dir(dir.join("lib"));
