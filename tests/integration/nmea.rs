@@ -236,7 +236,10 @@ fn check_stream(parsed: &[serde_json::Value], cols: &BTreeMap<String, Vec<f64>>,
 #[test]
 fn every_sentence_parses_with_pynmea2_and_agrees_with_the_csv() {
     let dir = support::scratch("nmea-parse");
-    let sc = scenario(&dir, 10.0);
+    // 4 s: 9 groups, a burst that fits a loopback socket's default receive buffer (~250
+    // datagrams; UDP drops what a receiver has no room for, and this run sends as fast as it
+    // computes).
+    let sc = scenario(&dir, 4.0);
     let (tug, ship) = (Receiver::new(), Receiver::new());
     let out = dir.join("run");
     let o = support::run(&[
@@ -254,16 +257,15 @@ fn every_sentence_parses_with_pynmea2_and_agrees_with_the_csv() {
     ]);
     assert!(o.status.success(), "{}", support::text(&o));
     assert!(support::text(&o).contains("NMEA 0183 output: tug to udp://127.0.0.1:"), "{}", support::text(&o));
-    // 21 groups (0, 0.5, …, 10 s at the default 2 Hz): the tug's of 11 sentences
-    // (RMC GGA VTG HDT ROT RSA 4×RPM XDR), the ship's of 7 (RMC GGA VTG HDT ROT RSA RPM XDR less
-    // the engine: 8).
-    let (tug_s, ship_s) = (tug.take(21 * 11), ship.take(21 * 8));
+    // 9 groups (0, 0.5, …, 4 s at the default 2 Hz): the tug's of 11 sentences
+    // (RMC GGA VTG HDT ROT RSA 4×RPM XDR), the ship's of 8 (RMC GGA VTG HDT ROT RSA RPM XDR).
+    let (tug_s, ship_s) = (tug.take(9 * 11), ship.take(9 * 8));
     assert!(tug_s.iter().chain(&ship_s).all(|s| s.starts_with('$') && s.ends_with("\r\n") && s.len() <= 82), "{tug_s:?}");
     let cols = csv(&out.join("timeseries.csv"));
     let groups = check_stream(&pynmea2(&tug_s), &cols, "tug", ("GP", "II"));
-    assert_eq!((groups, tug_s.len()), (21, 21 * 11), "the tug's groups");
+    assert_eq!((groups, tug_s.len()), (9, 9 * 11), "the tug's groups");
     let groups = check_stream(&pynmea2(&ship_s), &cols, "tanker", ("GN", "IN"));
-    assert_eq!((groups, ship_s.len()), (21, 21 * 8), "the ship's groups");
+    assert_eq!((groups, ship_s.len()), (9, 9 * 8), "the ship's groups");
     // The tug moves: its position is not the origin's and changes from group to group.
     let lats: Vec<&String> = tug_s.iter().filter(|s| s.starts_with("$GPRMC")).collect();
     assert!(lats.windows(2).all(|w| w[0] != w[1]));
@@ -283,11 +285,17 @@ fn every_sentence_parses_with_pynmea2_and_agrees_with_the_csv() {
     assert!(o.status.success(), "{}", support::text(&o));
     assert_eq!(again.take(tug_s.len()), tug_s, "the replay's sentences");
 
-    // At 10 Hz: ten groups a second.
+    // At 10 Hz, paced: ten groups a second of simulated and of wall time.
+    let short = support::write_scenario(
+        &dir,
+        "one_second.toml",
+        &std::fs::read_to_string(&sc).unwrap().replace("duration_s = 4.0", "duration_s = 1.0"),
+    );
     let fast = Receiver::new();
+    let t0 = Instant::now();
     let o = support::run(&[
         "run",
-        sc.to_str().unwrap(),
+        short.to_str().unwrap(),
         "--headless",
         "--out",
         dir.join("fast").to_str().unwrap(),
@@ -295,9 +303,15 @@ fn every_sentence_parses_with_pynmea2_and_agrees_with_the_csv() {
         &fast.url(),
         "--nmea-rate-hz",
         "10",
+        "--nmea-realtime",
+        "--nmea-epoch",
+        EPOCH,
     ]);
     assert!(o.status.success(), "{}", support::text(&o));
-    assert_eq!(fast.take(101 * 11).iter().filter(|s| s.starts_with("$GPRMC")).count(), 101);
+    assert!(t0.elapsed() >= Duration::from_secs(1), "1 s of simulated time took {:?} paced", t0.elapsed());
+    let rmc: Vec<String> = fast.take(11 * 11).into_iter().filter(|s| s.starts_with("$GPRMC")).map(|s| s[7..16].to_string()).collect();
+    let expected: Vec<String> = (0..=10).map(|k| format!("1200{:02}.{:02}", k / 10, (k % 10) * 10)).collect();
+    assert_eq!(rmc, expected);
 }
 
 /// Kills and reaps a child process on every path out of the test.
