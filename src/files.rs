@@ -126,9 +126,11 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     f.commit()
 }
 
+/// The process's interrupt flag, once made.
+static FLAG: OnceLock<Arc<AtomicBool>> = OnceLock::new();
+
 /// The process's interrupt flag, set by Ctrl-C or SIGTERM (installed once, on first use).
 pub fn interrupt_flag() -> Arc<AtomicBool> {
-    static FLAG: OnceLock<Arc<AtomicBool>> = OnceLock::new();
     FLAG.get_or_init(|| {
         let flag = Arc::new(AtomicBool::new(false));
         let f = flag.clone();
@@ -137,6 +139,14 @@ pub fn interrupt_flag() -> Arc<AtomicBool> {
         flag
     })
     .clone()
+}
+
+/// For a host that keeps the process's signals to itself (the Python interpreter that imports
+/// the Python package): the interrupt flag made without a signal handler, for the host to set
+/// (and clear) itself. Called before any [`interrupt_flag`], it keeps Ctrl-C and SIGTERM the
+/// host's; afterwards it returns the flag already made.
+pub fn interrupt_flag_for_host() -> Arc<AtomicBool> {
+    FLAG.get_or_init(|| Arc::new(AtomicBool::new(false))).clone()
 }
 
 /// True once Ctrl-C or SIGTERM was received.

@@ -13,6 +13,8 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use tugsim::in_memory::{InMemoryRun, RunError, run_in_memory};
 
+mod sweep;
+
 /// The exception classes live in `tugsim._errors` (pure Python, so that `ScenarioError` is also
 /// a `ValueError`).
 fn error(py: Python<'_>, class: &str, message: impl Into<String>) -> PyErr {
@@ -223,11 +225,15 @@ fn catenary_many<'py>(
 /// The compiled module.
 #[pymodule]
 fn _tugsim(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    // Ctrl-C and SIGTERM stay the interpreter's: the library's runs see an interrupt only
+    // through the flag this package sets itself (no signal handler is installed).
+    let _ = tugsim::files::interrupt_flag_for_host();
     m.add_class::<RunData>()?;
     m.add_function(wrap_pyfunction!(run_scenario, m)?)?;
     m.add_function(wrap_pyfunction!(escort_polar, m)?)?;
     m.add_function(wrap_pyfunction!(catenary, m)?)?;
     m.add_function(wrap_pyfunction!(catenary_many, m)?)?;
+    sweep::register(m)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -18,8 +18,6 @@ and line of the escort analyses are found in ``$TUGSIM_ASSETS`` or ``./assets``.
 
 from __future__ import annotations
 
-import csv as _csv
-import io as _io
 import json as _json
 import os as _os
 from pathlib import Path as _Path
@@ -29,6 +27,9 @@ import numpy as _np
 
 from . import _tugsim
 from ._errors import ScenarioError, TugsimError
+from ._sweep import sweep
+from ._tables import read_csv_text as _read_csv_text
+from ._tables import table as _table
 
 __version__ = _tugsim.__version__
 
@@ -40,47 +41,8 @@ __all__ = [
     "catenary",
     "escort_polar",
     "run_scenario",
+    "sweep",
 ]
-
-try:  # pandas is optional: without it tables are dicts of numpy arrays.
-    import pandas as _pd
-except ImportError:  # pragma: no cover - exercised only where pandas is absent
-    _pd = None
-
-# pandas before 3 reads floats to the last digit only when asked; from 3 on it always does (and
-# the option is deprecated).
-_ROUND_TRIP = {} if _pd is None or int(_pd.__version__.split(".")[0]) >= 3 else {"float_precision": "round_trip"}
-
-
-def _table(columns: list[str], arrays: list[_np.ndarray]):
-    """A DataFrame (or, without pandas, a dict of arrays) of named columns."""
-    data = dict(zip(columns, arrays))
-    if _pd is None:
-        return data
-    return _pd.DataFrame(data, copy=False)
-
-
-def _column(values: list[str]) -> _np.ndarray:
-    """One CSV column as pandas would read it: booleans, numbers (empty: NaN) or text."""
-    if values and all(v in ("true", "false") for v in values):
-        return _np.array([v == "true" for v in values], dtype=bool)
-    try:
-        return _np.array([float(v) if v != "" else _np.nan for v in values], dtype=_np.float64)
-    except ValueError:
-        return _np.array([v if v != "" else None for v in values], dtype=object)
-
-
-def _read_csv_text(text: str):
-    """A CSV text as ``pandas.read_csv(..., float_precision="round_trip")`` reads it, or, without
-    pandas, as a dict of numpy arrays."""
-    if _pd is not None:
-        return _pd.read_csv(_io.StringIO(text), **_ROUND_TRIP)
-    rows = list(_csv.reader(_io.StringIO(text)))
-    if not rows:
-        return {}
-    header, body = rows[0], rows[1:]
-    return {name: _column([r[i] if i < len(r) else "" for r in body]) for i, name in enumerate(header)}
-
 
 class Run:
     """The outputs of one scenario run, in memory (see :func:`run_scenario`).
