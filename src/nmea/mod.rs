@@ -43,7 +43,7 @@ pub struct NmeaArgs {
     /// NMEA 0183 output of the ship (talkers GN/IN), to its own destination (or the tug's).
     #[arg(long, value_name = "udp://HOST:PORT", value_parser = parse_target)]
     pub nmea_ship: Option<Target>,
-    /// Sentences per second of simulated time, 1-10 (default 2).
+    /// Sentence groups (one of each sentence) per second of simulated time, 1-10 (default 2).
     #[arg(long, value_name = "HZ", value_parser = parse_rate)]
     pub nmea_rate_hz: Option<f64>,
     /// Headless run or replay: hold simulated time to wall time (for a chart plotter).

@@ -266,6 +266,13 @@ fn every_sentence_parses_with_pynmea2_and_agrees_with_the_csv() {
     assert_eq!((groups, tug_s.len()), (9, 9 * 11), "the tug's groups");
     let groups = check_stream(&pynmea2(&ship_s), &cols, "tanker", ("GN", "IN"));
     assert_eq!((groups, ship_s.len()), (9, 9 * 8), "the ship's groups");
+    // The outputs are those of a run without NMEA, byte for byte.
+    let plain = dir.join("plain");
+    let o = support::run(&["run", sc.to_str().unwrap(), "--headless", "--out", plain.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", support::text(&o));
+    for file in ["timeseries.csv", "events.log", "summary.json"] {
+        assert!(std::fs::read(out.join(file)).unwrap() == std::fs::read(plain.join(file)).unwrap(), "{file} differs with --nmea");
+    }
     // The tug moves: its position is not the origin's and changes from group to group.
     let lats: Vec<&String> = tug_s.iter().filter(|s| s.starts_with("$GPRMC")).collect();
     assert!(lats.windows(2).all(|w| w[0] != w[1]));
