@@ -11,7 +11,8 @@
 //!   [`projection`] about the scenario's `origin_lat_deg`, `origin_lon_deg`.
 //! * **When:** every `1/rate` of simulated time (`--nmea-rate-hz`, 1–10, default 2), at the
 //!   step whose index is a multiple of `round(1 / (rate · dt))`: the timestamps are simulated
-//!   time after an epoch (`--nmea-epoch`, default the wall clock's UTC second at the start).
+//!   time after an epoch (`--nmea-epoch`, default the wall clock's UTC second at the start; at
+//!   the trainer's reset a default epoch moves on to the wall clock, after the last time sent).
 //! * **Pacing:** a headless run or replay goes as fast as it computes unless `--nmea-realtime`
 //!   holds simulated time to wall time ([`sink::Pacer`]); the trainer is paced by its own clock.
 //! * **Where:** [`sink`]: one datagram per sentence, never blocking.
@@ -125,6 +126,10 @@ pub struct NmeaOutput {
     every: u64,
     last_step: Option<u64>,
     epoch_unix_s: i64,
+    /// `--nmea-epoch` given: kept through a reset (the stream restarts at it).
+    epoch_given: bool,
+    /// The UTC [s] of the last group sent.
+    last_sent_unix_s: f64,
     projection: FlatEarth,
     names: Vec<String>,
     values: Vec<f64>,
@@ -164,6 +169,8 @@ impl NmeaOutput {
             every: steps_between(args.nmea_rate_hz.unwrap_or(DEFAULT_RATE_HZ), world.dt_s()),
             last_step: None,
             epoch_unix_s,
+            epoch_given: args.nmea_epoch.is_some(),
+            last_sent_unix_s: f64::NEG_INFINITY,
             projection: FlatEarth::new(lat0, lon0),
             names: world.channel_names(),
             values: Vec::new(),
@@ -189,7 +196,15 @@ impl NmeaOutput {
     pub fn after_step(&mut self, world: &World) {
         let step = world.step_index();
         if step.is_multiple_of(self.every) && self.last_step != Some(step) {
+            if self.last_step.is_some_and(|l| step < l) && !self.epoch_given {
+                // The trainer's reset: simulated time starts again, the UTC goes on (a chart
+                // plotter drops fixes that go back in time).
+                let now = jiff::Timestamp::now().as_second();
+                let after = (self.last_sent_unix_s + 1.0).ceil() as i64;
+                self.epoch_unix_s = now.max(after) - world.time_s().floor() as i64;
+            }
             self.last_step = Some(step);
+            self.last_sent_unix_s = self.epoch_unix_s as f64 + world.time_s();
             self.send(world);
         }
         if let Some(p) = &self.pacer {

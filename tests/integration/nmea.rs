@@ -444,14 +444,41 @@ fn the_trainer_sends_from_its_physics_thread_in_simulated_time() {
         nmea_epoch: Some(EPOCH_S as i64),
         ..Default::default()
     };
-    let mut handle = PhysicsHandle::spawn(config).unwrap();
+    let handle = PhysicsHandle::spawn(config).unwrap();
     // 2 s of 0.02 s steps: groups at 0, 0.5, 1, 1.5 and 2 s.
     handle.advance(100);
     assert!(handle.sync(Duration::from_secs(120)));
     let got = rx.take(5 * 11);
     let times: Vec<&str> = got.iter().filter(|s| s.starts_with("$GPRMC")).map(|s| &s[7..16]).collect();
     assert_eq!(times, ["120000.00", "120000.50", "120001.00", "120001.50", "120002.00"], "{got:?}");
-    let _ = handle.latest();
+    handle.shutdown().unwrap();
+
+    // Without --nmea-epoch the UTC is the wall clock's, and a reset does not take it back.
+    let rx = Receiver::new();
+    let mut config = PhysicsConfig { pacing: Pacing::Manual, ..PhysicsConfig::new(&sc, dir.join("run2")) };
+    config.telemetry.nmea =
+        tugsim::nmea::NmeaArgs { nmea: Some(tugsim::nmea::sink::parse_target(&rx.url()).unwrap()), ..Default::default() };
+    let before = jiff::Timestamp::now().as_second();
+    let handle = PhysicsHandle::spawn(config).unwrap();
+    handle.advance(100);
+    assert!(handle.sync(Duration::from_secs(120)));
+    handle.reset();
+    handle.advance(50);
+    assert!(handle.sync(Duration::from_secs(120)));
+    let got = rx.take(8 * 11);
+    let stamps: Vec<f64> = got
+        .iter()
+        .filter(|s| s.starts_with("$GPRMC"))
+        .map(|s| {
+            let f: Vec<&str> = s.split(',').collect();
+            let (t, d) = (f[1], f[9]);
+            let text = format!("20{}-{}-{}T{}:{}:{}Z", &d[4..6], &d[2..4], &d[0..2], &t[0..2], &t[2..4], &t[4..]);
+            text.parse::<jiff::Timestamp>().unwrap().as_millisecond() as f64 / 1000.0
+        })
+        .collect();
+    assert_eq!(stamps.len(), 8, "5 groups, the reset's step 0, 0.5 and 1 s: {got:?}");
+    assert!(stamps.windows(2).all(|w| w[1] > w[0]), "the UTC goes back: {stamps:?}");
+    assert!(stamps[0] >= before as f64 && stamps[0] <= before as f64 + 60.0, "{stamps:?} vs the wall clock {before}");
     handle.shutdown().unwrap();
 }
 
