@@ -6,6 +6,7 @@
 //! or analysis that failed).
 
 use std::path::PathBuf;
+use std::time::{Duration, Instant};
 
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
 use pyo3::exceptions::PyValueError;
@@ -86,6 +87,9 @@ impl RunData {
     }
 }
 
+/// How often a run looks for Ctrl-C (a Python signal handler's exception).
+const SIGNAL_CHECK_INTERVAL: Duration = Duration::from_millis(50);
+
 /// Runs the scenario file `path` in memory with the GIL released (checking for Ctrl-C now and
 /// then); `duration_s` replaces the scenario's duration.
 #[pyfunction]
@@ -93,11 +97,20 @@ impl RunData {
 fn run_scenario(py: Python<'_>, path: PathBuf, duration_s: Option<f64>) -> PyResult<RunData> {
     let mut interrupt: Option<PyErr> = None;
     let result = py.detach(|| {
-        let mut keep_going = || match Python::attach(|py| py.check_signals()) {
-            Ok(()) => true,
-            Err(e) => {
-                interrupt = Some(e);
-                false
+        // The GIL is taken back for the check at most every SIGNAL_CHECK_INTERVAL, so a busy
+        // Python thread beside the run delays it little.
+        let mut last = Instant::now();
+        let mut keep_going = || {
+            if last.elapsed() < SIGNAL_CHECK_INTERVAL {
+                return true;
+            }
+            last = Instant::now();
+            match Python::attach(|py| py.check_signals()) {
+                Ok(()) => true,
+                Err(e) => {
+                    interrupt = Some(e);
+                    false
+                }
             }
         };
         run_in_memory(&path, duration_s, &mut keep_going)
