@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import io
+import re
 
 import numpy as np
 
@@ -25,10 +26,19 @@ def table(columns: list[str], arrays: list[np.ndarray]):
     return pd.DataFrame(data, copy=False)
 
 
+_INTEGER = re.compile(r"[+-]?[0-9]{1,18}")
+
+
 def _column(values: list[str]) -> np.ndarray:
-    """One CSV column as pandas would read it: booleans, numbers (empty: NaN) or text."""
-    if values and all(v in ("true", "false") for v in values):
-        return np.array([v == "true" for v in values], dtype=bool)
+    """One CSV column as pandas would read it: booleans (with a gap: objects, None there), integers
+    (int64, no gap), numbers (empty: NaN) or text (empty: None)."""
+    present = [v for v in values if v != ""]
+    if present and all(v in ("true", "false") for v in present):
+        if len(present) == len(values):
+            return np.array([v == "true" for v in values], dtype=bool)
+        return np.array([None if v == "" else v == "true" for v in values], dtype=object)
+    if present and len(present) == len(values) and all(_INTEGER.fullmatch(v) for v in values):
+        return np.array([int(v) for v in values], dtype=np.int64)
     try:
         return np.array([float(v) if v != "" else np.nan for v in values], dtype=np.float64)
     except ValueError:
