@@ -22,7 +22,6 @@ from pathlib import Path
 
 import distributed
 import pandas as pd
-
 import tugsim
 
 FILE = sys.argv[1] if len(sys.argv) > 1 else "assets/sweeps/failure_manoeuvre.toml"

@@ -31,7 +31,7 @@ def cli(tugsim_bin):
     """Runs ``tugsim ARGS...`` in the repository root; returns the completed process."""
 
     def run(*args, check=True) -> subprocess.CompletedProcess:
-        p = subprocess.run([str(tugsim_bin), *map(str, args)], cwd=REPO, capture_output=True, text=True)
+        p = subprocess.run([str(tugsim_bin), *map(str, args)], cwd=REPO, capture_output=True, text=True, check=False)
         if check and p.returncode != 0:
             raise AssertionError(f"tugsim {' '.join(map(str, args))} failed ({p.returncode}):\n{p.stderr}")
         return p

@@ -7,13 +7,12 @@ import json
 
 import numpy as np
 import pytest
-
 import tugsim
 
 CASES = [
-    dict(span=79, height=-6.6, length=80, weight=31.13, ea=2.265e8),  # the README's HMPE line
-    dict(span=60, height=-6.6, length=80, weight=31.13, ea=2.265e8),  # slack: on the seabed side
-    dict(span=80.5, height=2.0, length=80, weight=-5.0, ea=1.0e7),  # buoyant and stretched
+    {"span": 79, "height": -6.6, "length": 80, "weight": 31.13, "ea": 2.265e8},  # the README's HMPE line
+    {"span": 60, "height": -6.6, "length": 80, "weight": 31.13, "ea": 2.265e8},  # slack: on the seabed side
+    {"span": 80.5, "height": 2.0, "length": 80, "weight": -5.0, "ea": 1.0e7},  # buoyant and stretched
 ]
 
 

@@ -7,7 +7,6 @@ import json
 
 import pandas as pd
 import pytest
-
 import tugsim
 from conftest import ROUND_TRIP
 
@@ -32,7 +31,9 @@ def test_the_issue_example_equals_the_cli(cli, tmp_path):
 
 
 def test_options_as_on_the_command_line(cli, tmp_path):
-    table, summary = cli_polar(cli, tmp_path, "--speed-kn", 8, "--azimuths", "0,40,80,120,160", "--rpm", "120,200", "--speeds", "10", "--line-length-m", 70)
+    table, summary = cli_polar(
+        cli, tmp_path, "--speed-kn", 8, "--azimuths", "0,40,80,120,160", "--rpm", "120,200", "--speeds", "10", "--line-length-m", 70
+    )
     polar = tugsim.escort_polar(TUG, 8, azimuths=[0, 40, 80, 120, 160], rpm=[120, 200], speeds=[10], line_length_m=70)
     pd.testing.assert_frame_equal(polar.table, table, check_exact=True)
     speeds_table = summary.pop("speeds_table")

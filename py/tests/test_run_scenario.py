@@ -10,7 +10,6 @@ import time
 import numpy as np
 import pandas as pd
 import pytest
-
 import tugsim
 from conftest import ASSETS, ROUND_TRIP
 

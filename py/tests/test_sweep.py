@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import pandas as pd
 import pytest
-
 import tugsim
 from conftest import REPO, ROUND_TRIP
 
@@ -36,9 +35,10 @@ def test_local_sweep_equals_the_cli(cli_table, tmp_path):
 def test_dask_sweep_on_a_local_cluster_equals_the_cli(cli_table, tmp_path):
     distributed = pytest.importorskip("distributed")
     text, expected = cli_table
-    with distributed.LocalCluster(
-        n_workers=2, processes=True, threads_per_worker=1, host="127.0.0.1", dashboard_address=None
-    ) as cluster, distributed.Client(cluster) as client:
+    with (
+        distributed.LocalCluster(n_workers=2, processes=True, threads_per_worker=1, host="127.0.0.1", dashboard_address=None) as cluster,
+        distributed.Client(cluster) as client,
+    ):
         workers = set(client.scheduler_info()["workers"])
         assert len(workers) == 2 and all(w.startswith("tcp://127.0.0.1:") for w in workers)
         with distributed.get_task_stream(client) as stream:

@@ -8,13 +8,12 @@ import io
 import numpy as np
 import pandas as pd
 import pytest
-
 from conftest import ROUND_TRIP
 from tugsim import _tables
 
 TEXTS = {
-    "numbers, booleans, gaps": "a,b,c,d\n1,true,0.1,x\n-0,false,,\n2.5e-300,true,NaN,\"y,z\"\n",
-    "booleans with a gap": "case,flag,error\n0,false,\n1,,\"bad, very\"\n2,true,\n",
+    "numbers, booleans, gaps": 'a,b,c,d\n1,true,0.1,x\n-0,false,,\n2.5e-300,true,NaN,"y,z"\n',
+    "booleans with a gap": 'case,flag,error\n0,false,\n1,,"bad, very"\n2,true,\n',
 }
 
 

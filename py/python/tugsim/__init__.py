@@ -44,6 +44,7 @@ __all__ = [
     "sweep",
 ]
 
+
 class Run:
     """The outputs of one scenario run, in memory (see :func:`run_scenario`).
 
@@ -55,7 +56,7 @@ class Run:
         events: the events ``(t_s, message)`` in order, the lines of ``events.log``.
     """
 
-    __slots__ = ("_data", "name", "summary", "timeseries", "events")
+    __slots__ = ("_data", "events", "name", "summary", "timeseries")
 
     def __init__(self, data: _tugsim.RunData) -> None:
         self._data = data
@@ -107,7 +108,7 @@ class Polar:
         speeds: with ``speeds``, the envelope against speed (``speeds.csv``); else None.
     """
 
-    __slots__ = ("table", "summary", "speeds")
+    __slots__ = ("speeds", "summary", "table")
 
     def __init__(self, table, summary: dict[str, _Any], speeds) -> None:
         self.table = table
