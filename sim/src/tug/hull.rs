@@ -26,6 +26,7 @@
 
 use super::geometry::{HullGeometry, Strips, Table1d};
 use crate::linalg::{Mat6, ZERO6};
+use wide::f64x4;
 
 /// Hoerner's 2-D cross-flow drag table, C_D against B/(2T).
 #[derive(Clone, Debug, PartialEq)]
@@ -124,6 +125,53 @@ pub struct TugHull {
     pub heel_projection: bool,
     /// Heel placeholder derivatives.
     pub heel: HeelDerivatives,
+    /// The strips' cross-flow constants, four strips to an entry (from `strips`, `cd`, `rho`).
+    cross_flow_lanes: CrossFlowLanes,
+}
+
+/// Per strip i, with k_i = −½ ρ C_D,i T_i Δx: (x_i, k_i, x_i k_i, ½ T_i k_i), four strips to an
+/// entry (vector lanes; the padding strips have k = 0). The cross-flow loads at heel factor c
+/// are Y = c Σ k w, N = c Σ x k w, K = −c² Σ ½ T k w with w = |v + x r|(v + x r).
+#[derive(Clone, Debug, Default, PartialEq)]
+struct CrossFlowLanes {
+    x: Vec<f64x4>,
+    k: Vec<f64x4>,
+    xk: Vec<f64x4>,
+    half_tk: Vec<f64x4>,
+}
+
+impl CrossFlowLanes {
+    fn new(strips: &Strips, cd: &[f64], rho: f64) -> Self {
+        let n = strips.x.len();
+        let k: Vec<f64> = (0..n).map(|i| -0.5 * rho * cd[i] * strips.lateral_draught[i] * strips.dx).collect();
+        let lanes = |f: &dyn Fn(usize) -> f64| -> Vec<f64x4> {
+            (0..n.div_ceil(4)).map(|e| f64x4::new(std::array::from_fn(|l| if 4 * e + l < n { f(4 * e + l) } else { 0.0 }))).collect()
+        };
+        Self {
+            x: lanes(&|i| strips.x[i]),
+            k: lanes(&|i| k[i]),
+            xk: lanes(&|i| strips.x[i] * k[i]),
+            half_tk: lanes(&|i| 0.5 * strips.lateral_draught[i] * k[i]),
+        }
+    }
+
+    /// (Σ k w, Σ x k w, Σ ½ T k w) at sway `v` and yaw rate `r`.
+    fn sums(&self, v: f64, r: f64) -> [f64; 3] {
+        let (v, r) = (f64x4::splat(v), f64x4::splat(r));
+        let (mut y, mut n, mut k) = (f64x4::ZERO, f64x4::ZERO, f64x4::ZERO);
+        for (((&x, &kc), &xk), &tk) in self.x.iter().zip(&self.k).zip(&self.xk).zip(&self.half_tk) {
+            let vl = v + x * r;
+            let w = vl.abs() * vl;
+            y += kc * w;
+            n += xk * w;
+            k += tk * w;
+        }
+        let total = |s: f64x4| {
+            let s = s.to_array();
+            (s[0] + s[1]) + (s[2] + s[3])
+        };
+        [total(y), total(n), total(k)]
+    }
 }
 
 /// Hull force components about CO (body frame).
@@ -156,7 +204,7 @@ impl TugHull {
         let m2d: Vec<f64> = strips.lateral_draught.iter().map(|t| c22 * rho * std::f64::consts::FRAC_PI_2 * t * t).collect();
         let m_max = m2d.iter().copied().fold(0.0, f64::max);
         let t_lat_max = strips.lateral_draught.iter().copied().fold(0.0, f64::max);
-        let cd = strips.beam.iter().zip(&strips.lateral_draught).map(|(b, t)| cross_flow.cd(b / (2.0 * t.max(1e-6)))).collect();
+        let cd: Vec<f64> = strips.beam.iter().zip(&strips.lateral_draught).map(|(b, t)| cross_flow.cd(b / (2.0 * t.max(1e-6)))).collect();
         let running = |order: &mut dyn Iterator<Item = usize>| {
             let mut me = 0.0_f64;
             let (mut me0, mut me1) = (0.0, 0.0);
@@ -170,7 +218,9 @@ impl TugHull {
         let n = strips.x.len();
         let ahead = running(&mut (0..n).rev());
         let astern = running(&mut (0..n));
+        let cross_flow_lanes = CrossFlowLanes::new(&strips, &cd, rho);
         Self {
+            cross_flow_lanes,
             length_m: geometry.length_m,
             rho,
             strips,
@@ -247,18 +297,9 @@ impl TugHull {
         let y_sb = -u.abs() * self.m_max * c2 * (v + x_te * r);
         let n_sb = x_te * y_sb - u * c2 * (v * k.me0 + r * k.me1);
         let k_sb = -self.z_sb * c * y_sb;
-        // Cross-flow drag, strip by strip.
-        let s = &self.strips;
-        let (mut y_hc, mut n_hc, mut k_hc) = (0.0, 0.0, 0.0);
-        for i in 0..s.x.len() {
-            let x = s.x[i];
-            let t = s.lateral_draught[i] * c;
-            let vl = v + x * r;
-            let dy = -0.5 * self.rho * self.cd[i] * t * vl.abs() * vl * s.dx;
-            y_hc += dy;
-            n_hc += x * dy;
-            k_hc -= 0.5 * t * dy;
-        }
+        // Cross-flow drag, strip by strip: dY = −½ ρ C_D (c T) |v + x r|(v + x r) Δx.
+        let [y_w, n_w, k_w] = self.cross_flow_lanes.sums(v, r);
+        let (y_hc, n_hc, k_hc) = (c * y_w, c * n_w, -(c2 * k_w));
         let x_rt = self.resistance_n(u);
         let h = &self.heel;
         let heel = if h.y_phi == 0.0 && h.n_phi == 0.0 && h.k_phi == 0.0 && h.y_vvphi == 0.0 {

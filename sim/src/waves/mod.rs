@@ -23,6 +23,7 @@ pub mod field;
 pub mod motion;
 pub mod spectrum;
 pub mod spreading;
+pub mod superposition;
 
 pub use field::{DEFAULT_COMPONENTS, ENERGY_FRACTION, MAX_COMPONENTS, WaveComponent, WaveConditions, WaveField, WaveSample};
 pub use spectrum::{Spectrum, SpectrumKind, deep_water_wave_number, encounter_frequency, fitted_peak_period};

@@ -36,18 +36,30 @@
 //! motion and line and tug are solved together [A] (the force-RAO variant of the reference §3.2,
 //! with the motion RAOs above).
 //!
-//! Cost: the RAOs depend on the heading and speed, which change slowly: they are recomputed
-//! every [`REFRESH_S`] of simulated time [A]; the phases are exact at each step's start and
-//! advanced to the Runge–Kutta stages at the step's encounter frequency.
+//! Cost: the RAOs depend on the heading and speed, which change slowly: every [`REFRESH_S`] of
+//! simulated time the phases are anchored afresh at the vessel's position, and the responses are
+//! recomputed when the heading or the speed has moved beyond [`RESPONSE_HEADING_TOLERANCE_RAD`] /
+//! [`RESPONSE_SPEED_TOLERANCE_M_S`] since they were [A]. Between refreshes the phases are carried
+//! by rotation at the step's encounter frequency, a step starts from the motion the last one
+//! ended with, and the sums over the components run in vector lanes
+//! ([`super::superposition`]): two instants a step (the half step and the end), not three.
 
 use glam::DVec3;
 
 use super::field::{WaveComponent, WaveField};
+use super::superposition::{ActiveComponent, Columns, MotionSums};
 use crate::units::GRAVITY;
 
 /// Interval between recomputations of a vessel's RAOs [s] [A]: the heading and speed change
 /// little in a second.
 pub const REFRESH_S: f64 = 1.0;
+/// A refresh recomputes the responses only when the heading has turned by more than this since
+/// they were computed [rad] [A]: 0.5°, under which the RAOs change by less than 1 % of their
+/// range (a steady escort holds its heading within it; a turning tug passes it every refresh).
+pub const RESPONSE_HEADING_TOLERANCE_RAD: f64 = 0.5 * std::f64::consts::PI / 180.0;
+/// … or the speed along the heading by more than this [m/s] [A] (ω_e moves by k·0.05, under
+/// 0.1 % of ω for the waves a vessel answers to).
+pub const RESPONSE_SPEED_TOLERANCE_M_S: f64 = 0.05;
 /// Roll damping ratio ζ₄ of the WF roll oscillator [A].
 pub const ROLL_DAMPING_RATIO: f64 = 0.10;
 /// Smallest |ω_e/ω| the closed forms are evaluated at [A] (a following sea overtaken by the
@@ -251,14 +263,18 @@ impl WfMotion {
 pub struct VesselWaves {
     hull: WaveHull,
     coupling: WaveCoupling,
+    /// Every component's response, at the last refresh.
     responses: Vec<ComponentResponse>,
     refreshed_at_s: Option<f64>,
-    /// Each component's (sin ψ, cos ψ) at `phasor_t`, the end of the last step, carried to the
-    /// next step's start; computed exactly at every refresh.
-    phasors: Vec<(f64, f64)>,
+    /// The heading [rad] and speed over the ground along it [m/s] the responses are for.
+    responded_at: Option<(f64, f64)>,
+    /// The components the vessel answers to (those whose response is above [`NEGLIGIBLE`]):
+    /// their waves, responses and phases (sin ψ, cos ψ at `phasor_t`, the end of the last step,
+    /// carried to the next step's start; computed exactly at every refresh).
+    columns: Columns,
     phasor_t: f64,
-    /// The components the vessel answers to (those whose response is above [`NEGLIGIBLE`]).
-    active: Vec<usize>,
+    /// The motion at `phasor_t`, the next step's start when the phases are carried.
+    at_end: Option<WfMotion>,
     /// The mean drift force at the last refresh, body axes [N, N, N·m].
     drift: [f64; 3],
 }
@@ -267,19 +283,6 @@ pub struct VesselWaves {
 /// 320 m ship hardly answers to the short waves of an escort sea, and 100 such components add
 /// less than 0.1 mm to her motion.
 pub const NEGLIGIBLE: f64 = 1e-6;
-
-/// (sin θ, cos θ) of a small angle from their series (to θ⁹ and θ¹⁰: exact to round-off below
-/// 0.3 rad, where a step's phase advance lies), else exactly.
-pub(crate) fn rotation(th: f64) -> (f64, f64) {
-    if th.abs() < 0.3 {
-        let t2 = th * th;
-        let s = th * (1.0 - t2 / 6.0 * (1.0 - t2 / 20.0 * (1.0 - t2 / 42.0 * (1.0 - t2 / 72.0))));
-        let c = 1.0 - t2 / 2.0 * (1.0 - t2 / 12.0 * (1.0 - t2 / 30.0 * (1.0 - t2 / 56.0 * (1.0 - t2 / 90.0))));
-        (s, c)
-    } else {
-        th.sin_cos()
-    }
-}
 
 impl VesselWaves {
     /// A vessel of `hull`, its motion entering as `coupling` (its responses computed at the
@@ -290,9 +293,10 @@ impl VesselWaves {
             coupling,
             responses: Vec::new(),
             refreshed_at_s: None,
-            phasors: Vec::new(),
+            responded_at: None,
+            columns: Columns::default(),
             phasor_t: f64::NAN,
-            active: Vec::new(),
+            at_end: None,
             drift: [0.0; 3],
         }
     }
@@ -304,8 +308,10 @@ impl VesselWaves {
 
     /// Forgets the responses (a new sea): they are recomputed at the next step.
     pub fn reset(&mut self) {
+        self.columns = Columns::default();
         self.responses.clear();
-        self.phasors.clear();
+        self.responded_at = None;
+        self.at_end = None;
         self.refreshed_at_s = None;
     }
 
@@ -314,66 +320,82 @@ impl VesselWaves {
     /// velocity. The phases are computed exactly at every refresh ([`REFRESH_S`]) and carried
     /// from one step's end to the next step's start in between, advanced at the encounter
     /// frequency of the step's start [A] (the phase error is k·a·dt²/2 a step, some 10⁻⁵ rad, and
-    /// is reset at each refresh).
+    /// is reset at each refresh). A step that starts where the last one ended with its phases
+    /// carried starts from the motion that step ended with (the encounter frequency of one step
+    /// earlier in its velocity and acceleration: the motion is one function of time between
+    /// refreshes).
     pub fn stage_motions(&mut self, field: &WaveField, x: &[f64], t0: f64, dt: f64) -> [WfMotion; 3] {
-        let heading = x[5];
         let over = crate::kinematics::world_from_body(x[3], x[4], x[5]) * DVec3::new(x[6], x[7], x[8]);
-        let speed = over.x * heading.cos() + over.y * heading.sin();
         let n = field.components().len();
-        let stale = self.refreshed_at_s.is_none_or(|t| t0 - t >= REFRESH_S - 1e-9) || self.responses.len() != n;
-        if stale {
-            self.responses = field.components().iter().map(|c| component_response(&self.hull, c, heading, speed)).collect();
-            self.refreshed_at_s = Some(t0);
-            let answers = |r: &ComponentResponse| r.pq.iter().any(|(p, q)| p.abs().max(q.abs()) > NEGLIGIBLE);
-            self.active = (0..n).filter(|&k| answers(&self.responses[k])).collect();
-            let (x, y) = super::drift::mean_drift_n(field.components(), self.hull.length_m, heading);
-            self.drift = [x, y, 0.0];
+        let due = self.refreshed_at_s.is_none_or(|t| t0 - t >= REFRESH_S - 1e-9) || self.responses.len() != n;
+        let carried = !due && (self.phasor_t - t0).abs() < 1e-9;
+        if due {
+            self.refresh(field, x, t0, over);
+        } else if !carried {
+            self.columns.anchor(field.components(), x[0], x[1], t0);
         }
-        let carried = !stale && self.phasors.len() == self.active.len() && (self.phasor_t - t0).abs() < 1e-9;
-        if !carried {
-            let c = field.components();
-            self.phasors = self.active.iter().map(|&k| c[k].phase_at(x[0], x[1], t0).sin_cos()).collect();
-        }
-        // Accumulators per stage: per DOF displacement, velocity, acceleration.
-        let mut acc = [[0.0f64; 3 * DOF]; 3];
-        let components = field.components();
-        for (&k, phasor) in self.active.iter().zip(self.phasors.iter_mut()) {
-            let (c, r) = (&components[k], &self.responses[k]);
-            let we = c.omega - (c.kx * over.x + c.ky * over.y);
-            let w2 = we * we;
-            // The phase at the three stages: a rotation through half a step, twice.
-            let (sh, ch) = rotation(0.5 * we * dt);
-            let (s0, c0) = *phasor;
-            let (s1, c1) = (s0 * ch + c0 * sh, c0 * ch - s0 * sh);
-            let (s2, c2) = (s1 * ch + c1 * sh, c1 * ch - s1 * sh);
-            for (a, (s, co)) in acc.iter_mut().zip([(s0, c0), (s1, c1), (s2, c2)]) {
-                for (j, (p, q)) in r.pq.iter().enumerate() {
-                    let x = p * co + q * s;
-                    a[j] += x;
-                    a[DOF + j] += we * (q * co - p * s);
-                    a[2 * DOF + j] -= w2 * x;
-                }
+        let start = match (carried, self.at_end) {
+            (true, Some(m)) => m,
+            _ => {
+                let sums = self.columns.sums_now(over.x, over.y);
+                self.motion(&sums)
             }
-            *phasor = (s2, c2);
-        }
-        let mut out = [WfMotion::default(); 3];
-        for (m, a) in out.iter_mut().zip(&acc) {
-            m.disp.copy_from_slice(&a[..DOF]);
-            m.vel.copy_from_slice(&a[DOF..2 * DOF]);
-            m.acc.copy_from_slice(&a[2 * DOF..]);
-        }
+        };
+        let [half, end] = self.columns.advance(over.x, over.y, dt);
+        let out = [start, self.motion(&half), self.motion(&end)];
         self.phasor_t = t0 + dt;
-        for m in &mut out {
-            match &self.coupling {
-                WaveCoupling::Kinematic => m.kinematic = true,
-                WaveCoupling::Forced(f) => m.force = f.force(m),
-            }
-            m.drift = self.drift;
-            m.force[0] += self.drift[0];
-            m.force[1] += self.drift[1];
-            m.force[5] += self.drift[2];
-        }
+        self.at_end = Some(out[2]);
         out
+    }
+
+    /// The refresh at `t0`: the responses and the drift recomputed when the heading or the speed
+    /// has moved by more than [`RESPONSE_HEADING_TOLERANCE_RAD`] or
+    /// [`RESPONSE_SPEED_TOLERANCE_M_S`] since they were (or for a new sea), and the phases
+    /// anchored afresh at the position now.
+    fn refresh(&mut self, field: &WaveField, x: &[f64], t0: f64, over: DVec3) {
+        let components = field.components();
+        let heading = x[5];
+        let speed = over.x * heading.cos() + over.y * heading.sin();
+        self.refreshed_at_s = Some(t0);
+        let moved = self.responded_at.is_none_or(|(h, u)| {
+            crate::units::wrap_to_pi(heading - h).abs() > RESPONSE_HEADING_TOLERANCE_RAD || (speed - u).abs() > RESPONSE_SPEED_TOLERANCE_M_S
+        });
+        if moved || self.responses.len() != components.len() {
+            self.responses = components.iter().map(|c| component_response(&self.hull, c, heading, speed)).collect();
+            self.responded_at = Some((heading, speed));
+            let (dx, dy) = super::drift::mean_drift_n(components, self.hull.length_m, heading);
+            self.drift = [dx, dy, 0.0];
+            let answers = |r: &ComponentResponse| r.pq.iter().any(|(p, q)| p.abs().max(q.abs()) > NEGLIGIBLE);
+            let active = components.iter().enumerate().zip(&self.responses).filter(|(_, r)| answers(r));
+            self.columns = Columns::new(active.map(|((index, c), r)| ActiveComponent {
+                index,
+                omega: c.omega,
+                kx: c.kx,
+                ky: c.ky,
+                response: r,
+                phase: c.phase_at(x[0], x[1], t0),
+            }));
+        } else {
+            self.columns.anchor(components, x[0], x[1], t0);
+        }
+        self.at_end = None;
+    }
+
+    /// The motion of `sums`, with the drift and, for a forced vessel, its force.
+    fn motion(&self, sums: &MotionSums) -> WfMotion {
+        let mut m = WfMotion::default();
+        m.disp.copy_from_slice(&sums[..DOF]);
+        m.vel.copy_from_slice(&sums[DOF..2 * DOF]);
+        m.acc.copy_from_slice(&sums[2 * DOF..]);
+        match &self.coupling {
+            WaveCoupling::Kinematic => m.kinematic = true,
+            WaveCoupling::Forced(f) => m.force = f.force(&m),
+        }
+        m.drift = self.drift;
+        m.force[0] += self.drift[0];
+        m.force[1] += self.drift[1];
+        m.force[5] += self.drift[2];
+        m
     }
 }
 

@@ -54,6 +54,7 @@
 use std::f64::consts::PI;
 
 use crate::waves::field::{stream, unit};
+use wide::f64x4;
 
 /// Number of gust components [A].
 pub const GUST_COMPONENTS: usize = 200;
@@ -169,14 +170,67 @@ pub struct Gusts {
 }
 
 /// Each component's (sin, cos) of its phase at `t`, and of its advance over half a step `dt/2`,
-/// exact at `anchored_at` and carried by rotation since.
+/// exact at `anchored_at` and carried by rotation since, four components to an entry (vector
+/// lanes: multiplications and additions only, summed in a fixed order), with the fluctuation at
+/// `t` they give.
 #[derive(Clone, Debug, PartialEq)]
 struct Carried {
     t: f64,
     dt: f64,
     anchored_at: f64,
-    phase: Vec<(f64, f64)>,
-    half_step: Vec<(f64, f64)>,
+    amplitude: Vec<f64x4>,
+    sin: Vec<f64x4>,
+    cos: Vec<f64x4>,
+    sin_half: Vec<f64x4>,
+    cos_half: Vec<f64x4>,
+    fluctuation: f64,
+}
+
+impl Carried {
+    /// The phases of `components` at `t` and their advance over `dt/2`.
+    fn anchored(components: &[GustComponent], t: f64, dt: f64) -> Self {
+        let lanes = |f: &dyn Fn(&GustComponent) -> f64| -> Vec<f64x4> {
+            components.chunks(4).map(|c| f64x4::new(std::array::from_fn(|l| c.get(l).map_or(0.0, f)))).collect()
+        };
+        let cos = lanes(&|c| (c.omega * t + c.phase_rad).cos());
+        let amplitude = lanes(&|c| c.amplitude_m_s);
+        let fluctuation = lane_total(amplitude.iter().zip(&cos).fold(f64x4::ZERO, |u, (&a, &c)| u + a * c));
+        Self {
+            t,
+            dt,
+            anchored_at: t,
+            sin: lanes(&|c| (c.omega * t + c.phase_rad).sin()),
+            cos,
+            sin_half: lanes(&|c| (0.5 * c.omega * dt).sin()),
+            cos_half: lanes(&|c| (0.5 * c.omega * dt).cos()),
+            amplitude,
+            fluctuation,
+        }
+    }
+
+    /// The fluctuation at t + dt/2 and t + dt, the phases carried to t + dt.
+    fn advance(&mut self) -> [f64; 2] {
+        let (mut u1, mut u2) = (f64x4::ZERO, f64x4::ZERO);
+        let phases = self.sin.iter_mut().zip(self.cos.iter_mut());
+        let steps = self.sin_half.iter().zip(&self.cos_half);
+        for (((s, c), (&sh, &ch)), &a) in phases.zip(steps).zip(&self.amplitude) {
+            let (s0, c0) = (*s, *c);
+            let (s1, c1) = (s0 * ch + c0 * sh, c0 * ch - s0 * sh);
+            let (s2, c2) = (s1 * ch + c1 * sh, c1 * ch - s1 * sh);
+            u1 += a * c1;
+            u2 += a * c2;
+            (*s, *c) = (s2, c2);
+        }
+        self.t += self.dt;
+        self.fluctuation = lane_total(u2);
+        [lane_total(u1), self.fluctuation]
+    }
+}
+
+/// The sum of a vector's lanes in a fixed order.
+fn lane_total(v: f64x4) -> f64 {
+    let v = v.to_array();
+    (v[0] + v[1]) + (v[2] + v[3])
 }
 
 /// Interval at which the carried gust phases are computed afresh [s] [A]: the rotation's
@@ -243,27 +297,12 @@ impl Gusts {
     pub fn stage_speeds_m_s(&mut self, t0: f64, dt: f64) -> [f64; 3] {
         let follows = self.carried.as_ref().is_some_and(|c| (c.t - t0).abs() < 1e-9 && c.dt == dt && t0 - c.anchored_at < REANCHOR_S);
         if !follows {
-            self.carried = Some(Carried {
-                t: t0,
-                dt,
-                anchored_at: t0,
-                phase: self.components.iter().map(|c| (c.omega * t0 + c.phase_rad).sin_cos()).collect(),
-                half_step: self.components.iter().map(|c| (0.5 * c.omega * dt).sin_cos()).collect(),
-            });
+            self.carried = Some(Carried::anchored(&self.components, t0, dt));
         }
-        let mut u = [0.0; 3];
-        let Some(carried) = self.carried.as_mut() else { return u.map(|v| (self.mean_m_s + v).max(0.0)) };
-        for ((c, ph), (sh, ch)) in self.components.iter().zip(carried.phase.iter_mut()).zip(&carried.half_step) {
-            let (s0, c0) = *ph;
-            let (s1, c1) = (s0 * ch + c0 * sh, c0 * ch - s0 * sh);
-            let (s2, c2) = (s1 * ch + c1 * sh, c1 * ch - s1 * sh);
-            u[0] += c.amplitude_m_s * c0;
-            u[1] += c.amplitude_m_s * c1;
-            u[2] += c.amplitude_m_s * c2;
-            *ph = (s2, c2);
-        }
-        carried.t = t0 + dt;
-        u.map(|v| (self.mean_m_s + v).max(0.0))
+        let Some(carried) = self.carried.as_mut() else { return [self.mean_m_s.max(0.0); 3] };
+        let u0 = carried.fluctuation;
+        let [u1, u2] = carried.advance();
+        [u0, u1, u2].map(|v| (self.mean_m_s + v).max(0.0))
     }
 }
 
