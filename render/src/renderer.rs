@@ -30,12 +30,23 @@ pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 /// Period (m) of the ripple pattern; the eye position is passed to the shader modulo it.
 const RIPPLE_PERIOD_M: f64 = 2048.0;
 
-/// Radius of the sea mesh (m): well past the distance where the fog is complete.
+/// Radius of the sea mesh (m): well past the distance where the fog is complete; its rings are
+/// laid out for this radius.
 const SEA_RADIUS_M: f64 = 50_000.0;
 
-/// Ring radii of the polar sea mesh as fractions of its radius, and segments around.
-const SEA_RINGS: [f32; 8] = [0.001, 0.003, 0.008, 0.02, 0.05, 0.12, 0.3, 1.0];
-const SEA_SEGMENTS: u32 = 48;
+/// Ring radii of the polar sea mesh [m at the default radius]: every 20 m out to 400 m, where
+/// the vertex shader lifts the water to the swell's elevation (five points to a 100 m wave),
+/// then 12 % farther each ring to 1.5 km, then widening to the rim.
+fn sea_rings_m() -> Vec<f64> {
+    let mut rings: Vec<f64> = (1..=20).map(|i| 20.0 * f64::from(i)).collect();
+    while let Some(&r) = rings.last().filter(|r| **r < 1500.0) {
+        rings.push(r * 1.12);
+    }
+    rings.extend([0.05, 0.12, 0.3, 0.6, 1.0].map(|f| f * SEA_RADIUS_M));
+    rings
+}
+/// Segments around each ring of the sea mesh (20 m apart at 400 m).
+const SEA_SEGMENTS: u32 = 128;
 
 fn sea_radius_m(rig: &CameraRig) -> f64 {
     if rig.ortho { SEA_RADIUS_M.max(2.0 * rig.half_x.hypot(rig.half_y)) } else { SEA_RADIUS_M }
@@ -43,8 +54,10 @@ fn sea_radius_m(rig: &CameraRig) -> f64 {
 
 /// The unit-radius polar sea mesh: vertices (x, z) and triangle indices.
 fn sea_mesh() -> (Vec<[f32; 2]>, Vec<u32>) {
+    let rings = sea_rings_m();
     let mut vertices = vec![[0.0f32, 0.0]];
-    for r in SEA_RINGS {
+    for r in &rings {
+        let r = (r / SEA_RADIUS_M) as f32;
         for k in 0..SEA_SEGMENTS {
             let a = std::f32::consts::TAU * k as f32 / SEA_SEGMENTS as f32;
             vertices.push([r * a.cos(), r * a.sin()]);
@@ -55,7 +68,7 @@ fn sea_mesh() -> (Vec<[f32; 2]>, Vec<u32>) {
     for k in 0..SEA_SEGMENTS {
         indices.extend_from_slice(&[0, ring(0, k), ring(0, k + 1)]);
     }
-    for i in 0..(SEA_RINGS.len() as u32 - 1) {
+    for i in 0..(rings.len() as u32 - 1) {
         for k in 0..SEA_SEGMENTS {
             let (a, b, c, d) = (ring(i, k), ring(i, k + 1), ring(i + 1, k + 1), ring(i + 1, k));
             indices.extend_from_slice(&[a, b, c, a, c, d]);
@@ -470,6 +483,18 @@ mod tests {
     fn renderer_can_live_in_a_ui_resource_map() {
         fn send_sync<T: Send + Sync + 'static>() {}
         send_sync::<SceneRenderer>();
+    }
+
+    #[test]
+    fn the_sea_mesh_resolves_a_100_m_swell_near_the_eye() {
+        // Rings and segments no farther apart than a fifth of a 100 m wave out to 400 m.
+        let (v, _) = sea_mesh();
+        let radius = SEA_RADIUS_M as f32;
+        let mut rings: Vec<f32> = v.iter().map(|p| p[0].hypot(p[1]) * radius).filter(|r| *r <= 420.0).collect();
+        rings.sort_by(f32::total_cmp);
+        rings.dedup_by(|a, b| (*a - *b).abs() < 1e-3);
+        assert!(rings.windows(2).all(|w| w[1] - w[0] <= 20.0 + 1e-3), "{rings:?}");
+        assert!(std::f32::consts::TAU * 400.0 / SEA_SEGMENTS as f32 <= 20.0);
     }
 
     #[test]

@@ -6,8 +6,8 @@
 // Drawing order: meshes, sea, hidden arrows, sky.
 // * vs_mesh / fs_mesh: lit triangles (hulls, towline, arrows, tracks, lights): ambient + sun,
 //   emissive fraction in the colour alpha, distance fog.
-// * vs_sea / fs_sea: the sea plane y = -eye_height, a polar mesh under the eye reaching past the
-//   fog. Drawn after the meshes with the depth test, so it covers hull parts below the
+// * vs_sea / fs_sea: the sea surface y = -eye_height + the swell's elevation (near the eye), a
+//   polar mesh under the eye reaching past the fog. Drawn after the meshes with the depth test, so it covers hull parts below the
 //   waterline and is not shaded where a hull stands in front. Water shading: ripple normals,
 //   Fresnel reflection of the sky gradient, sun glint, distance fog.
 // * fs_ghost: the arrows again, faintly, where they are hidden (inside hulls or under water).
@@ -133,9 +133,28 @@ struct SeaVaryings {
     @location(0) rel: vec3<f32>,
 }
 
+// Elevation of the sea a cos(phase − k·rel) at rel (m, relative to the eye), the same waves the
+// vessels move in; faded out between 700 m and 1.5 km, where the mesh is too coarse to carry it
+// and a swell is a sub-pixel height anyway (its normals keep shading the water there).
+fn swell_height(rel: vec2<f32>) -> f32 {
+    var h = 0.0;
+    let n = i32(g.misc.w);
+    for (var i = 0; i < n; i = i + 1) {
+        let w = g.swell[i];
+        h += w.z * cos(w.w - dot(w.xy, rel));
+    }
+    let fade = clamp((1500.0 - length(rel)) * (1.0 / 800.0), 0.0, 1.0);
+    return h * fade;
+}
+
 @vertex
 fn vs_sea(@location(0) unit: vec2<f32>) -> SeaVaryings {
-    let rel = vec3<f32>(unit.x * g.misc.z, -g.sky_zenith.w, unit.y * g.misc.z);
+    let flat = vec2<f32>(unit.x * g.misc.z, unit.y * g.misc.z);
+    var lift = 0.0;
+    if (g.cam_fwd.w < 0.5) {
+        lift = swell_height(flat);
+    }
+    let rel = vec3<f32>(flat.x, lift - g.sky_zenith.w, flat.y);
     var out: SeaVaryings;
     out.clip = g.view_proj * vec4<f32>(rel, 1.0);
     out.rel = rel;

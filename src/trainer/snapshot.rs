@@ -321,6 +321,22 @@ fn rpm(rad_s: f64) -> f64 {
     rad_s * 60.0 / TAU
 }
 
+/// The pose drawn of a vessel whose wave-frequency motion is superposed on her manoeuvring state
+/// (the ship; a tug's is in its own state already): the body-axis surge and sway turned into
+/// north and east, heave (down), roll and pitch added to `eta`.
+fn add_superposed_wave_motion(eta: &mut [f64; 6], m: &tugsim_sim::waves::motion::WfMotion) {
+    if !m.kinematic {
+        return;
+    }
+    let [surge, sway, heave, roll, pitch] = m.disp;
+    let (s, c) = eta[5].sin_cos();
+    eta[0] += surge * c - sway * s;
+    eta[1] += surge * s + sway * c;
+    eta[2] += heave;
+    eta[3] += roll;
+    eta[4] += pitch;
+}
+
 /// NED position of a body-frame point of a vessel at pose `eta` (zyx Euler angles).
 pub fn body_to_ned(eta: &[f64; 6], p: [f64; 3]) -> [f64; 3] {
     let (sf, cf) = eta[3].sin_cos();
@@ -356,6 +372,7 @@ impl Snapshot {
             s.name.clone_from(&v.name);
             s.eta.copy_from_slice(&x[0..6]);
             s.nu.copy_from_slice(&x[6..12]);
+            add_superposed_wave_motion(&mut s.eta, &world.wave_motion(i));
             let (l, b, d, t) = v.dimensions();
             s.dims_m = [l, b, d, t];
             match &v.model {
@@ -646,6 +663,23 @@ impl Snapshot {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_ship_is_drawn_with_her_wave_motion_and_a_forced_tug_with_its_own_state() {
+        use tugsim_sim::waves::motion::WfMotion;
+        let heading_east = [100.0, 200.0, 0.0, 0.0, 0.0, std::f64::consts::FRAC_PI_2];
+        let m = WfMotion { disp: [1.0, 0.5, -0.3, 0.02, -0.01], kinematic: true, ..WfMotion::default() };
+        let mut eta = heading_east;
+        add_superposed_wave_motion(&mut eta, &m);
+        // Surge along the heading (east), sway to starboard (south), heave up, roll and pitch.
+        let expected = [99.5, 201.0, -0.3, 0.02, -0.01, std::f64::consts::FRAC_PI_2];
+        for (a, b) in eta.iter().zip(expected) {
+            assert!((a - b).abs() < 1e-12, "{eta:?}");
+        }
+        let mut tug = heading_east;
+        add_superposed_wave_motion(&mut tug, &WfMotion { kinematic: false, ..m });
+        assert_eq!(tug, heading_east);
+    }
 
     #[test]
     fn body_to_ned_rotates_by_heading() {
