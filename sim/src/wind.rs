@@ -130,16 +130,24 @@ pub struct WindLoads {
 impl Windage {
     /// The loads of a relative wind of `speed_m_s` coming from `angle_rad` off the bow.
     pub fn loads(&self, speed_m_s: f64, angle_rad: f64) -> WindLoads {
-        use std::f64::consts::FRAC_PI_2;
         let gamma = crate::units::wrap_to_pi(angle_rad);
+        let (sin, cos) = gamma.sin_cos();
+        self.loads_at(speed_m_s, gamma, cos, sin)
+    }
+
+    /// [`Self::loads`] at the angle γ ∈ [−π, π] whose cosine and sine are known.
+    fn loads_at(&self, speed_m_s: f64, gamma: f64, cos_gamma: f64, sin_gamma: f64) -> WindLoads {
+        use std::f64::consts::FRAC_PI_2;
         let g = gamma.abs();
         let side = if gamma < 0.0 { -1.0 } else { 1.0 };
+        let (cos_g, sin_g) = (cos_gamma, sin_gamma.abs());
         let b = &self.kind;
         let cd_l_af = if g <= FRAC_PI_2 { b.cd_l_af_bow } else { b.cd_l_af_stern };
         let cd_l = cd_l_af * self.frontal_area_m2 / self.lateral_area_m2;
-        let d = 1.0 - 0.5 * b.delta * (1.0 - cd_l / b.cd_t) * (2.0 * g).sin().powi(2);
-        let cx = -cd_l_af * g.cos() / d;
-        let cy = -side * b.cd_t * g.sin() / d;
+        let sin_2g = 2.0 * sin_g * cos_g;
+        let d = 1.0 - 0.5 * b.delta * (1.0 - cd_l / b.cd_t) * sin_2g * sin_2g;
+        let cx = -cd_l_af * cos_g / d;
+        let cy = -side * b.cd_t * sin_g / d;
         let l = self.length_overall_m;
         let cn = cy * (self.lateral_centroid_x_m / l - 0.18 * (g - FRAC_PI_2));
         let h_m = self.lateral_area_m2 / l;
@@ -195,8 +203,11 @@ pub fn read_windage(root: &Table<'_>) -> Option<Windage> {
 /// `from_rad`, NED) less the vessel's velocity over the ground, taken in the body's horizontal
 /// plane; its angle off the bow is where it comes from (0 = head wind, + from starboard).
 pub fn wind_wrench(windage: &Windage, speed_m_s: f64, from_rad: f64, x: &[f64]) -> ([f64; 6], WindLoads) {
-    let (apparent, angle) = relative_wind(speed_m_s, from_rad, x);
-    let l = windage.loads(apparent, angle);
+    let rel = relative_wind_body(speed_m_s, from_rad, x);
+    let (apparent, angle) = (rel.x.hypot(rel.y), (-rel.y).atan2(-rel.x));
+    // The angle's cosine and sine from the components (the same angle, without its trigonometry).
+    let (cos, sin) = if apparent > 0.0 { (-rel.x / apparent, -rel.y / apparent) } else { (angle.cos(), angle.sin()) };
+    let l = windage.loads_at(apparent, angle, cos, sin);
     ([l.x_n, l.y_n, 0.0, l.k_nm, 0.0, l.n_nm], l)
 }
 
@@ -204,11 +215,16 @@ pub fn wind_wrench(windage: &Windage, speed_m_s: f64, from_rad: f64, x: &[f64]) 
 /// of `speed_m_s` from `from_rad` (NED): its speed [m/s] and the angle it comes from off the bow
 /// [rad] (0 = head wind, + from starboard), in the body's horizontal plane.
 pub fn relative_wind(speed_m_s: f64, from_rad: f64, x: &[f64]) -> (f64, f64) {
-    let air = glam::DVec3::new(-speed_m_s * from_rad.cos(), -speed_m_s * from_rad.sin(), 0.0);
-    let r = crate::kinematics::world_from_body(x[3], x[4], x[5]);
-    let over_ground = r * glam::DVec3::new(x[6], x[7], x[8]);
-    let rel = r.transpose() * (air - over_ground);
+    let rel = relative_wind_body(speed_m_s, from_rad, x);
     (rel.x.hypot(rel.y), (-rel.y).atan2(-rel.x))
+}
+
+/// The air's velocity relative to the vessel in body axes, R(Θ)ᵀ·v_air − ν [m/s].
+fn relative_wind_body(speed_m_s: f64, from_rad: f64, x: &[f64]) -> glam::DVec3 {
+    let (s, c) = from_rad.sin_cos();
+    let air = glam::DVec3::new(-speed_m_s * c, -speed_m_s * s, 0.0);
+    let r = crate::kinematics::world_from_body(x[3], x[4], x[5]);
+    r.transpose() * air - glam::DVec3::new(x[6], x[7], x[8])
 }
 
 #[cfg(test)]

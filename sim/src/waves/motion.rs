@@ -172,7 +172,8 @@ pub struct WfMotion {
     pub disp: [f64; DOF],
     /// Velocity [m/s, …, rad/s].
     pub vel: [f64; DOF],
-    /// Acceleration [m/s², …, rad/s²].
+    /// Acceleration [m/s², …, rad/s²] (of a vessel the waves force; zero for one moved
+    /// kinematically, whose equations do not use it).
     pub acc: [f64; DOF],
     /// Superposed on the LF state (the towline's ends move with it), or carried by the
     /// vessel's own equations under [`Self::force`].
@@ -367,14 +368,17 @@ impl VesselWaves {
             self.drift = [dx, dy, 0.0];
             let answers = |r: &ComponentResponse| r.pq.iter().any(|(p, q)| p.abs().max(q.abs()) > NEGLIGIBLE);
             let active = components.iter().enumerate().zip(&self.responses).filter(|(_, r)| answers(r));
-            self.columns = Columns::new(active.map(|((index, c), r)| ActiveComponent {
-                index,
-                omega: c.omega,
-                kx: c.kx,
-                ky: c.ky,
-                response: r,
-                phase: c.phase_at(x[0], x[1], t0),
-            }));
+            self.columns = Columns::new(
+                active.map(|((index, c), r)| ActiveComponent {
+                    index,
+                    omega: c.omega,
+                    kx: c.kx,
+                    ky: c.ky,
+                    response: r,
+                    phase: c.phase_at(x[0], x[1], t0),
+                }),
+                matches!(self.coupling, WaveCoupling::Forced(_)),
+            );
         } else {
             self.columns.anchor(components, x[0], x[1], t0);
         }

@@ -38,6 +38,12 @@ pub struct Columns {
     cos: Vec<Lane>,
     /// Scratch of one step: per entry the factors of two instants' sums.
     factors: Vec<[StageFactors; 2]>,
+    /// Per DOF, whether every P is zero (surge and sway: X = Q sin ψ), so its sums skip them
+    /// (the same bits: 0·f + y = y).
+    p_zero: [bool; DOF],
+    /// Whether the accelerations are summed (a vessel moved kinematically uses none; they are
+    /// left at zero).
+    accelerations: bool,
 }
 
 /// The factors one instant's sums need of an entry's phases, for the kernel [`stage_sums`]:
@@ -77,8 +83,8 @@ pub struct ActiveComponent<'a> {
 
 impl Columns {
     /// The columns of `components`, padded with silent components to a multiple of [`LANES`].
-    pub fn new<'a>(components: impl Iterator<Item = ActiveComponent<'a>>) -> Self {
-        let mut c = Self::default();
+    pub fn new<'a>(components: impl Iterator<Item = ActiveComponent<'a>>, accelerations: bool) -> Self {
+        let mut c = Self { accelerations, ..Self::default() };
         for (i, a) in components.enumerate() {
             let (entry, lane) = (i / LANES, i % LANES);
             if lane == 0 {
@@ -97,6 +103,7 @@ impl Columns {
             set(&mut c.sin, s);
             set(&mut c.cos, co);
         }
+        c.p_zero = std::array::from_fn(|j| c.p[j].iter().all(|p| p.to_array() == [0.0; LANES]));
         c
     }
 
@@ -172,7 +179,13 @@ impl Columns {
         let mut out = [[0.0; 3 * DOF]; 2];
         for j in 0..DOF {
             for (k, o) in out.iter_mut().enumerate() {
-                [o[j], o[DOF + j], o[2 * DOF + j]] = stage_sums(&self.p[j], &self.q[j], &self.factors, k);
+                let (p, q, f) = (&self.p[j], &self.q[j], &self.factors);
+                [o[j], o[DOF + j], o[2 * DOF + j]] = match (self.p_zero[j], self.accelerations) {
+                    (false, true) => stage_sums::<true, true>(p, q, f, k),
+                    (false, false) => stage_sums::<true, false>(p, q, f, k),
+                    (true, true) => stage_sums::<false, true>(p, q, f, k),
+                    (true, false) => stage_sums::<false, false>(p, q, f, k),
+                };
             }
         }
         out
@@ -181,14 +194,25 @@ impl Columns {
 
 /// One DOF's (x, ẋ, ẍ) sums at instant `k` (0 or 1) from the response columns `p`, `q` and the
 /// instants' factors, in [`LANES`] partial sums (vector lanes: multiplications and additions
-/// only, no fused multiply-add, so the same on every processor) added in a fixed order.
-fn stage_sums(p: &[Lane], q: &[Lane], factors: &[[StageFactors; 2]], k: usize) -> [f64; 3] {
+/// only, no fused multiply-add, so the same on every processor) added in a fixed order; the P
+/// terms only `WITH_P`, ẍ only `WITH_ACC` (else 0).
+fn stage_sums<const WITH_P: bool, const WITH_ACC: bool>(p: &[Lane], q: &[Lane], factors: &[[StageFactors; 2]], k: usize) -> [f64; 3] {
     let (mut x, mut v, mut a) = (f64x4::ZERO, f64x4::ZERO, f64x4::ZERO);
     for ((&p, &q), f) in p.iter().zip(q).zip(factors) {
         let f = &f[k & 1];
-        x += p * f.cos + q * f.sin;
-        v += p * f.minus_we_sin + q * f.we_cos;
-        a += p * f.minus_we2_cos + q * f.minus_we2_sin;
+        if WITH_P {
+            x += p * f.cos + q * f.sin;
+            v += p * f.minus_we_sin + q * f.we_cos;
+            if WITH_ACC {
+                a += p * f.minus_we2_cos + q * f.minus_we2_sin;
+            }
+        } else {
+            x += q * f.sin;
+            v += q * f.we_cos;
+            if WITH_ACC {
+                a += q * f.minus_we2_sin;
+            }
+        }
     }
     let total = |s: f64x4| {
         let s = s.to_array();
@@ -277,7 +301,12 @@ mod tests {
         let (p, q, w, s, c) = (column(1.1, 0.0), column(2.3, 0.0), column(0.7, 1.0), column(0.9, 0.0), column(1.9, 0.0));
         let factors: Vec<[StageFactors; 2]> =
             (0..n / LANES).map(|e| [StageFactors::of(w[e], s[e], c[e]), StageFactors::of(w[e], c[e], s[e])]).collect();
-        let (first, second) = (stage_sums(&p, &q, &factors, 0), stage_sums(&p, &q, &factors, 1));
+        let (first, second) = (stage_sums::<true, true>(&p, &q, &factors, 0), stage_sums::<true, true>(&p, &q, &factors, 1));
+        // Without P the sums are those of the Q terms alone, to the bit; without ẍ, ẍ is 0.
+        let zero = vec![f64x4::ZERO; p.len()];
+        assert_eq!(stage_sums::<false, true>(&zero, &q, &factors, 1), stage_sums::<true, true>(&zero, &q, &factors, 1));
+        let [x, v, a] = stage_sums::<true, false>(&p, &q, &factors, 0);
+        assert_eq!([x, v, a], [first[0], first[1], 0.0]);
         let at = |col: &[Lane], i: usize| col[i / LANES].to_array()[i % LANES];
         let plain = |s: &[Lane], c: &[Lane]| -> [f64; 3] {
             let x = (0..n).map(|i| at(&p, i) * at(c, i) + at(&q, i) * at(s, i)).sum();
