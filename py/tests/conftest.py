@@ -1,6 +1,6 @@
 """Shared fixtures: the repository root and the `tugsim` command line the package is checked
-against (``target/release/tugsim``, built by ``cargo test --workspace --release``; ``TUGSIM_BIN``
-names another)."""
+against (``target/release/tugsim``, built by ``cargo test --workspace --release``, under
+``CARGO_TARGET_DIR`` when that is set; ``TUGSIM_BIN`` names another)."""
 
 from __future__ import annotations
 
@@ -20,7 +20,8 @@ ASSETS = REPO / "assets"
 
 @pytest.fixture(scope="session")
 def tugsim_bin() -> Path:
-    path = Path(os.environ.get("TUGSIM_BIN", REPO / "target" / "release" / "tugsim"))
+    target = Path(os.environ.get("CARGO_TARGET_DIR", REPO / "target"))
+    path = Path(os.environ.get("TUGSIM_BIN", (REPO / target) / "release" / "tugsim"))
     if not path.is_file():
         pytest.fail(f"{path} not found: build it first (cargo build --release -p tugsim)")
     return path
