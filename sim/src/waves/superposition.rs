@@ -131,16 +131,6 @@ impl Columns {
         }
     }
 
-    /// The number of components held (padding included).
-    pub fn len(&self) -> usize {
-        self.omega.len() * LANES
-    }
-
-    /// True without components.
-    pub fn is_empty(&self) -> bool {
-        self.omega.is_empty()
-    }
-
     /// ω_e of entry `i` for a vessel moving at `(vn, ve)` over the ground [m/s].
     fn encounter(&self, i: usize, vn: f64, ve: f64) -> Lane {
         self.omega[i] - (self.kx[i] * vn + self.ky[i] * ve)
@@ -150,10 +140,9 @@ impl Columns {
     /// vessel moving at `(vn, ve)` over the ground [m/s].
     pub fn sums_now(&mut self, vn: f64, ve: f64) -> MotionSums {
         for i in 0..self.omega.len() {
-            let f = StageFactors::of(self.encounter(i, vn, ve), self.sin[i], self.cos[i]);
-            self.factors[i] = [f, f];
+            self.factors[i][0] = StageFactors::of(self.encounter(i, vn, ve), self.sin[i], self.cos[i]);
         }
-        self.stage_sums()[0]
+        self.stage_sums(1)[0]
     }
 
     /// Advances the phases by a step `dt` at the encounter frequencies of a vessel moving at
@@ -171,14 +160,15 @@ impl Columns {
             (*sin, *cos) = (s2, c2);
             *factors = [StageFactors::of(we, s1, c1), StageFactors::of(we, s2, c2)];
         }
-        self.stage_sums()
+        self.stage_sums(2)
     }
 
-    /// The sums of the two instants whose factors are held, DOF by DOF.
-    fn stage_sums(&self) -> [MotionSums; 2] {
+    /// The sums of the first `instants` (1 or 2) of the two instants whose factors are held,
+    /// DOF by DOF (the others left at zero).
+    fn stage_sums(&self, instants: usize) -> [MotionSums; 2] {
         let mut out = [[0.0; 3 * DOF]; 2];
         for j in 0..DOF {
-            for (k, o) in out.iter_mut().enumerate() {
+            for (k, o) in out.iter_mut().enumerate().take(instants) {
                 let (p, q, f) = (&self.p[j], &self.q[j], &self.factors);
                 [o[j], o[DOF + j], o[2 * DOF + j]] = match (self.p_zero[j], self.accelerations) {
                     (false, true) => stage_sums::<true, true>(p, q, f, k),
@@ -252,7 +242,7 @@ const C12: f64 = 1.0 / 132.0;
 
 /// (sin θ, cos θ) of a small angle from their series (to θ¹¹ and θ¹²: the first term left out
 /// is below 3·10⁻¹⁷ of the result under 0.3 rad, where a step's phase advance lies), else exactly.
-pub(crate) fn rotation(th: f64) -> (f64, f64) {
+fn rotation(th: f64) -> (f64, f64) {
     if th.abs() < SERIES_LIMIT { series(th) } else { exactly(th) }
 }
 
