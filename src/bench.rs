@@ -12,6 +12,7 @@
 //! * one 36-azimuth × 8-rpm escort polar at 10 kn by the direct solver and by time-domain
 //!   marching, and their ratio.
 
+use std::fmt::Write as _;
 use std::hint::black_box;
 use std::path::Path;
 use std::time::Instant;
@@ -78,38 +79,55 @@ fn scenario_rtf(mut scenario: tugsim_sim::scenario::Scenario, seconds: f64) -> R
     Ok(seconds / t0.elapsed().as_secs_f64())
 }
 
-/// Wall time of a 1-hour headless run of the tanker (outputs written) with and without 10⁵
-/// scripted rudder orders: the cost of the journal (appended, never rewritten) must stay linear.
-fn journal_times(assets: &Path) -> Result<(f64, f64)> {
+/// The journal-cost runs: a 1-hour headless run of the tanker (outputs written) without
+/// commands, and with 10⁵ scripted rudder orders as `[[event]]` tables and as an events file.
+struct JournalTimes {
+    none_s: f64,
+    tables_s: f64,
+    events_file_s: f64,
+}
+
+/// Wall times of the journal-cost runs, each the median of five taken in turn: the cost of
+/// reading, scheduling, applying, logging and journaling commands (appended, never rewritten)
+/// must stay linear.
+fn journal_times(assets: &Path) -> Result<JournalTimes> {
     let dir = std::env::temp_dir().join(format!("tugsim-bench-journal-{}", std::process::id()));
     std::fs::create_dir_all(&dir)?;
     // The scenario lives in a temporary folder: its vessel file must be named absolutely.
     let ship = std::fs::canonicalize(assets.join("vessels/kvlcc2.toml")).context("the KVLCC2 vessel file")?;
-    let base = format!(
-        "[scenario]\nname = \"journal cost\"\nduration_s = 3600.0\ndt_s = 0.02\noutput_interval_s = 1.0\n[[vessel]]\nname = \"tanker\"\nfile = \"{}\"\n[vessel.initial]\nspeed_kn = 10.0\npropeller = \"self_propulsion\"\n",
-        ship.display()
-    );
-    let mut with_events = base.clone();
+    let base = |events_file: &str| {
+        format!(
+            "[scenario]\nname = \"journal cost\"\nduration_s = 3600.0\ndt_s = 0.02\noutput_interval_s = 1.0\n{events_file}[[vessel]]\nname = \"tanker\"\nfile = \"{}\"\n[vessel.initial]\nspeed_kn = 10.0\npropeller = \"self_propulsion\"\n",
+            ship.display()
+        )
+    };
+    let order = |k: u32| (f64::from(k) * 0.036, if k.is_multiple_of(2) { 2 } else { -2 });
+    let mut tables = base("");
+    let mut lines = String::new();
     for k in 0..100_000u32 {
-        let _ = std::fmt::Write::write_fmt(
-            &mut with_events,
-            format_args!(
-                "[[event]]\nt_s = {}\ntype = \"set_rudder\"\nvessel = \"tanker\"\ndeg = {}\n",
-                f64::from(k) * 0.036,
-                if k % 2 == 0 { 2 } else { -2 }
-            ),
-        );
+        let (t, deg) = order(k);
+        let _ = writeln!(tables, "[[event]]\nt_s = {t}\ntype = \"set_rudder\"\nvessel = \"tanker\"\ndeg = {deg}");
+        let _ = writeln!(lines, "{{\"t_s\": {t}, \"command\": {{\"type\": \"set_rudder\", \"vessel\": \"tanker\", \"deg\": {deg}}}}}");
     }
-    let mut times = [0.0; 2];
-    for (k, text) in [base, with_events].iter().enumerate() {
-        let p = dir.join(format!("s{k}.toml"));
-        std::fs::write(&p, text)?;
-        let t0 = Instant::now();
-        run_scenario_quietly(&p, &dir.join(format!("out{k}")), &TelemetryOptions::default())?;
-        times[k] = t0.elapsed().as_secs_f64();
+    std::fs::write(dir.join("orders.jsonl"), lines)?;
+    let texts = [base(""), tables, base("events_file = \"orders.jsonl\"\n")];
+    let mut times: [Vec<f64>; 3] = Default::default();
+    for _ in 0..5 {
+        for (k, text) in texts.iter().enumerate() {
+            let p = dir.join(format!("s{k}.toml"));
+            std::fs::write(&p, text)?;
+            let t0 = Instant::now();
+            run_scenario_quietly(&p, &dir.join(format!("out{k}")), &TelemetryOptions::default())?;
+            times[k].push(t0.elapsed().as_secs_f64());
+        }
     }
     let _ = std::fs::remove_dir_all(&dir);
-    Ok((times[0], times[1]))
+    let median = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    let [mut none, mut tables, mut file] = times;
+    Ok(JournalTimes { none_s: median(&mut none), tables_s: median(&mut tables), events_file_s: median(&mut file) })
 }
 
 /// Longest `tugsim check` (read, build, 10 s pre-run) over the shipped scenarios [s].
@@ -257,7 +275,7 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
     // In contact: the time contact adds to a step, as a fraction of the coupled step.
     let contact_in_contact = (step_push - step_push_off) / step_coupled;
     let (plain_s, recorded_s) = recording_times(&coupled).context("recording overhead")?;
-    let (journal_none_s, journal_1e5_s) = journal_times(assets).context("journal cost")?;
+    let journal = journal_times(assets).context("journal cost")?;
     let check_s = check_time(assets).context("check time")?;
     let (rtf_tanker, step_tanker) = run_rtf(&assets.join("scenarios/kvlcc2_turning_stbd35.toml"), None).context("tanker scenario")?;
     // The tug alone, free running for 600 s: full power, both units at 20° (a steady turn).
@@ -313,7 +331,8 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
         "contact_in_contact_us": (step_push - step_push_off) * 1e6,
         "contact_cost_in_contact_of_pushing_step": rtf_push_off / rtf_push - 1.0,
         "coupled_step_us": step_coupled * 1e6,
-        "journal_1e5_events_slowdown": journal_1e5_s / journal_none_s,
+        "journal_1e5_events_slowdown": journal.tables_s / journal.none_s,
+        "journal_1e5_events_file_slowdown": journal.events_file_s / journal.none_s,
         "check_max_s": check_s,
         "recording_slowdown": recorded_s / plain_s,
         "tanker_realtime_factor": rtf_tanker,
@@ -353,8 +372,12 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
             100.0 * (rtf_push_off / rtf_push - 1.0)
         );
         println!(
-            "1-hour tanker run with 10^5 scripted commands (journal appended): {:.2}x the time without ({journal_1e5_s:.2} s vs {journal_none_s:.2} s)",
-            journal_1e5_s / journal_none_s
+            "1-hour tanker run with 10^5 scripted commands (journal appended): {:.2}x the time without as an events file, {:.2}x as [[event]] tables ({:.2} s, {:.2} s vs {:.2} s; medians of 5)",
+            journal.events_file_s / journal.none_s,
+            journal.tables_s / journal.none_s,
+            journal.events_file_s,
+            journal.tables_s,
+            journal.none_s
         );
         println!("tugsim check (read, build, 10 s pre-run), slowest shipped scenario: {check_s:.3} s");
         println!(

@@ -19,6 +19,7 @@ pub mod exercise;
 pub mod files;
 pub mod headless;
 pub mod in_memory;
+pub mod json_outline;
 pub mod loads_cli;
 pub mod nmea;
 pub mod output;

@@ -146,26 +146,55 @@ impl RunRecord {
     }
 }
 
+/// A [`RunRecord`] to be written, borrowing its journal from the world (10⁵ commands are not
+/// copied to be written): the same fields, the same JSON.
+#[derive(Serialize)]
+pub struct RunRecordView<'a> {
+    format: &'a str,
+    scenario: &'a str,
+    scenario_text: &'a str,
+    journal: &'a [StampedCommand],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    stop_step: Option<u64>,
+    inputs: &'a [crate::provenance::InputFile],
+    closed: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    branch_of: Option<&'a crate::exercise::assessment::BranchOf>,
+}
+
+impl RunRecord {
+    /// The record with `journal` in place of its own and `closed` as given, for writing.
+    pub fn view<'a>(&'a self, journal: &'a [StampedCommand], closed: bool) -> RunRecordView<'a> {
+        // Every field named: a field added to the record and not here does not compile.
+        let RunRecord { format, scenario, scenario_text, journal: _, stop_step, inputs, closed: _, branch_of } = self;
+        RunRecordView { format, scenario, scenario_text, journal, stop_step: *stop_step, inputs, closed, branch_of: branch_of.as_ref() }
+    }
+}
+
 /// The command journal appended line by line (`journal.jsonl`, one stamped command per line).
 pub struct JournalLog {
     path: std::path::PathBuf,
     out: BufWriter<File>,
+    line: Vec<u8>,
 }
 
 impl JournalLog {
     /// Creates the file.
     pub fn create(path: &Path) -> Result<Self> {
         let f = File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
-        Ok(Self { path: path.to_path_buf(), out: BufWriter::new(f) })
+        Ok(Self { path: path.to_path_buf(), out: BufWriter::new(f), line: Vec::new() })
     }
 
     /// Appends commands (buffered until [`JournalLog::flush`]).
     pub fn append(&mut self, commands: &[StampedCommand]) -> Result<()> {
+        // Serialised into one buffer and written at once (the serialiser's many small writes cost
+        // more through the file's buffer than the serialisation itself).
+        self.line.clear();
         for c in commands {
-            serde_json::to_writer(&mut self.out, c)?;
-            self.out.write_all(b"\n").with_context(|| format!("cannot write {}", self.path.display()))?;
+            serde_json::to_writer(&mut self.line, c)?;
+            self.line.push(b'\n');
         }
-        Ok(())
+        self.out.write_all(&self.line).with_context(|| format!("cannot write {}", self.path.display()))
     }
 
     /// Writes what is buffered.
@@ -204,7 +233,8 @@ impl EventLog {
     /// One event (buffered: written out when the buffer fills, at [`EventLog::flush`] and on
     /// drop; the run folder flushes it with the CSV rows).
     pub fn line(&mut self, t_s: f64, message: &str) -> Result<()> {
-        writeln!(self.out, "{t_s:10.2} s  {message}").with_context(|| format!("cannot write {}", self.path.display()))
+        writeln!(self.out, "{:>10} s  {message}", tugsim_sim::fixed::Fixed(t_s, 2))
+            .with_context(|| format!("cannot write {}", self.path.display()))
     }
 
     /// Writes what is buffered.

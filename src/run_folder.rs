@@ -93,12 +93,10 @@ impl RunFolder {
 
     /// Writes `run.json` whole; the journal in it only when `closing` (it is complete then).
     fn write_record(&mut self, run: &Run, closing: bool) -> Result<()> {
-        self.record.journal.clear();
-        if closing {
-            self.record.journal.extend_from_slice(run.world.journal());
-        }
-        self.record.closed = closing;
-        let text = serde_json::to_string_pretty(&self.record)?;
+        let journal = if closing { run.world.journal() } else { &[] };
+        // Indented to the journal's entries, one entry a line (10⁵ commands stay readable and
+        // about half the size of fully indented JSON).
+        let text = crate::json_outline::to_string_outline(&self.record.view(journal, closing), 2)? + "\n";
         crate::files::write_atomic(&self.out_dir.join("run.json"), text.as_bytes())
     }
 

@@ -8,6 +8,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::fixed::Fixed;
+
 use crate::tanker::ShaftFailureMode;
 
 /// An action of the towing winch (models.md §6.9).
@@ -75,7 +77,7 @@ pub enum Fault {
 
 /// A command to the model.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "type", rename_all = "snake_case")]
+#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
 pub enum Command {
     /// Rudder angle order [deg], positive = trailing edge to starboard (turns to starboard).
     SetRudder {
@@ -322,16 +324,17 @@ impl Command {
     /// Short human description, for event logs. Drive units are named "port" / "starboard".
     pub fn describe(&self) -> String {
         match self {
-            Command::SetRudder { vessel, deg } => format!("{vessel}: rudder {deg:.1}°"),
-            Command::SetPropellerRpm { vessel, rpm } => format!("{vessel}: propeller {rpm:.1} rpm"),
+            // The lever orders, which come by the thousand, through the fast fixed-point writer.
+            Command::SetRudder { vessel, deg } => format!("{vessel}: rudder {}°", Fixed(*deg, 1)),
+            Command::SetPropellerRpm { vessel, rpm } => format!("{vessel}: propeller {} rpm", Fixed(*rpm, 1)),
             Command::SetEngineOrder { vessel, order } => {
                 format!("{vessel}: engine order {order:+.2}")
             }
             Command::SetAzimuth { vessel, unit, deg } => {
-                format!("{vessel}: {} drive azimuth {deg:.0}°", unit_name(*unit))
+                format!("{vessel}: {} drive azimuth {}°", unit_name(*unit), Fixed(*deg, 0))
             }
             Command::SetThrottle { vessel, unit, frac } => {
-                format!("{vessel}: {} drive throttle {:.0} %", unit_name(*unit), frac * 100.0)
+                format!("{vessel}: {} drive throttle {} %", unit_name(*unit), Fixed(frac * 100.0, 0))
             }
             Command::SetClutch { vessel, unit, engaged } => {
                 format!("{vessel}: {} drive clutch {}", unit_name(*unit), if *engaged { "in" } else { "out" })

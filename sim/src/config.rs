@@ -166,6 +166,11 @@ impl Diagnostics {
         self.problems.borrow_mut().extend(p.0);
     }
 
+    /// How many problems were reported so far.
+    pub fn len(&self) -> usize {
+        self.problems.borrow().len()
+    }
+
     /// True when nothing was reported.
     pub fn is_empty(&self) -> bool {
         self.problems.borrow().is_empty()

@@ -17,6 +17,7 @@ pub mod config;
 pub mod contact;
 pub mod current_field;
 pub mod escort;
+pub mod fixed;
 pub mod hydrostatics;
 pub mod integrator;
 pub mod kinematics;

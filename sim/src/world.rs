@@ -992,11 +992,24 @@ impl World {
         std::mem::take(&mut self.events)
     }
 
+    /// Makes room for `n` more scheduled commands (and their journal entries), so that a script
+    /// of 10⁵ commands is not copied as its queue and journal grow.
+    pub fn reserve_commands(&mut self, n: usize) {
+        self.pending.reserve(n);
+        self.journal.reserve(n);
+    }
+
     /// Schedules a command to apply before step `step` (now, if `step` is in the past).
     pub fn submit(&mut self, step: u64, command: Command) {
         let step = step.max(self.step_index);
-        let at = self.pending.partition_point(|c| c.step <= step);
-        self.pending.insert(at, StampedCommand { step, command });
+        let c = StampedCommand { step, command };
+        // A script comes in time order: then the command goes at the back.
+        if self.pending.back().is_none_or(|last| last.step <= step) {
+            self.pending.push_back(c);
+        } else {
+            let at = self.pending.partition_point(|c| c.step <= step);
+            self.pending.insert(at, c);
+        }
     }
 
     /// Applies a command immediately (at the current step boundary) and journals it.

@@ -13,6 +13,7 @@ mod cli_wind;
 mod corpus;
 mod debrief;
 mod escort_report;
+mod events_file;
 mod exercise;
 mod nmea;
 mod records;

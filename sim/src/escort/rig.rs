@@ -113,7 +113,9 @@ impl EscortRig {
     /// sign (the hulls and the tug's pair of drives are symmetric). Its port-side equilibria are
     /// the mirror images of this rig's starboard-side ones.
     pub fn mirrored(&self) -> Self {
-        let flip = |p: DVec3| DVec3::new(p.x, -p.y, p.z);
+        // 0 − y, not −y: a point on the centreline stays at +0, so that the mirror of one
+        // quarter's rig is the other quarter's rig bit for bit (and their capability is shared).
+        let flip = |p: DVec3| DVec3::new(p.x, 0.0 - p.y, p.z);
         Self { ship_towing_point: flip(self.ship_towing_point), tug_towing_point: flip(self.tug_towing_point), ..self.clone() }
     }
 

@@ -260,6 +260,7 @@ impl Scenario {
             let controller = super::escort_driver::build_driver(c, &self.vessels[ship], &self.vessels[tug], &self.towlines[line])?;
             world.add_controller(crate::world::ControllerSlot { tug, ship, line, controller });
         }
+        world.reserve_commands(self.events.len());
         for e in &self.events {
             world.submit(self.step_of(e.t_s), e.command.clone());
         }

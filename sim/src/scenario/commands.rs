@@ -111,7 +111,10 @@ pub fn read_command(t: &Table<'_>) -> Option<Command> {
     })
 }
 
-pub(super) fn check_target(t: &Table<'_>, c: &Command, vessels: &[VesselSpec], lines: &[super::towline::TowlineSpec]) {
+/// Checks that a command's vessel or line exists in the scenario and that the command applies to
+/// it; `report(field, message)` records each problem (a TOML table's field, or a line of an
+/// events file).
+pub(super) fn check_target(report: &dyn Fn(&str, String), c: &Command, vessels: &[VesselSpec], lines: &[super::towline::TowlineSpec]) {
     let name = match c {
         Command::SetRudder { vessel, .. }
         | Command::SetPropellerRpm { vessel, .. }
@@ -125,20 +128,20 @@ pub(super) fn check_target(t: &Table<'_>, c: &Command, vessels: &[VesselSpec], l
         | Command::SetAutopilot { vessel, .. } => vessel,
         Command::Fail { fault } | Command::Restore { fault } => match fault {
             Fault::TankerPropulsion { vessel, .. } | Fault::TankerSteering { vessel } | Fault::TugEngine { vessel, .. } => vessel,
-            Fault::WinchBrake { line } | Fault::TowlineBreak { line } => return check_line(t, line, lines),
+            Fault::WinchBrake { line } | Fault::TowlineBreak { line } => return check_line(report, line, lines),
         },
-        Command::Winch { line, .. } => return check_line(t, line, lines),
+        Command::Winch { line, .. } => return check_line(report, line, lines),
         Command::SetCurrent { .. } | Command::SetWind { .. } | Command::SetWaves { .. } => return,
     };
     let Some(target) = vessels.iter().find(|v| &v.vessel.name == name) else {
-        t.report("vessel", format!("no vessel named \"{name}\" in this scenario"));
+        report("vessel", format!("no vessel named \"{name}\" in this scenario"));
         return;
     };
-    check_applicable(t, c, target);
+    check_applicable(report, c, target);
 }
 
 /// A tanker order to a tug, a drive order to the tanker, or a unit the tug does not have.
-fn check_applicable(t: &Table<'_>, c: &Command, target: &VesselSpec) {
+fn check_applicable(report: &dyn Fn(&str, String), c: &Command, target: &VesselSpec) {
     use crate::vessel::VesselModel;
     let for_tanker = matches!(
         c,
@@ -159,24 +162,24 @@ fn check_applicable(t: &Table<'_>, c: &Command, target: &VesselSpec) {
     let name = &target.vessel.name;
     match &target.vessel.model {
         VesselModel::Tanker(_) if for_tug => {
-            t.report("type", format!("{name} is a tanker: it has no azimuth drives or escort controller ({})", c.describe()))
+            report("type", format!("{name} is a tanker: it has no azimuth drives or escort controller ({})", c.describe()))
         }
         VesselModel::Tug(_) if for_tanker => {
-            t.report("type", format!("{name} is a tug: it has no rudder or main engine order ({})", c.describe()))
+            report("type", format!("{name} is a tug: it has no rudder or main engine order ({})", c.describe()))
         }
         VesselModel::Tug(tug) => {
             if let Some(u) = unit
                 && u >= tug.units.len()
             {
-                t.report("unit", format!("{name} has {} propulsion units (0 … {}), not unit {u}", tug.units.len(), tug.units.len() - 1));
+                report("unit", format!("{name} has {} propulsion units (0 … {}), not unit {u}", tug.units.len(), tug.units.len() - 1));
             }
         }
         VesselModel::Tanker(_) => {}
     }
 }
 
-fn check_line(t: &Table<'_>, name: &str, lines: &[super::towline::TowlineSpec]) {
+fn check_line(report: &dyn Fn(&str, String), name: &str, lines: &[super::towline::TowlineSpec]) {
     if !lines.iter().any(|l| l.name == name) {
-        t.report("line", format!("no towline named \"{name}\" in this scenario"));
+        report("line", format!("no towline named \"{name}\" in this scenario"));
     }
 }

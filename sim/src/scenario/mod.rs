@@ -37,6 +37,7 @@ mod commands;
 pub mod controller;
 pub mod environment;
 mod escort_driver;
+mod events_file;
 pub mod towline;
 
 pub use build::BuildError;
@@ -154,7 +155,7 @@ impl Scenario {
     /// Checks a command read from another file (an exercise's triggers) against this
     /// scenario's vessels and towlines, reporting at `t` what does not apply.
     pub fn check_command(&self, t: &Table<'_>, c: &Command) {
-        check_target(t, c, &self.vessels, &self.towlines);
+        check_target(&|k, m| t.report(k, m), c, &self.vessels, &self.towlines);
     }
 }
 
@@ -196,10 +197,11 @@ pub fn read_environment_file(path: &Path) -> Result<environment::Environment, Pr
 
 fn read(root: &Table<'_>) -> Option<Scenario> {
     let s = root.table("scenario");
-    let (name, duration, dt, out_dt, origin) = match &s {
+    let (name, duration, dt, out_dt, origin, events_file) = match &s {
         Some(s) => {
             s.allow(&["description"]);
             let _ = s.opt_string("description");
+            let events_file = s.opt_string("events_file");
             let name = s.string("name");
             let duration = s.number("duration_s", Check::Positive);
             // Above 0.1 s the tug's azimuth lag (0.5 s) and engine governor are under-resolved by
@@ -222,13 +224,10 @@ fn read(root: &Table<'_>) -> Option<Scenario> {
                     s.report("output_interval_s", format!("{out_dt} s is not a whole number of steps of {dt} s"));
                 }
             }
-            (name, duration, dt, out_dt, read_origin(s))
+            (name, duration, dt, out_dt, read_origin(s), events_file)
         }
-        None => (None, None, None, 1.0, DEFAULT_ORIGIN_DEG),
+        None => (None, None, None, 1.0, DEFAULT_ORIGIN_DEG, None),
     };
-    if let Some(s) = s {
-        s.finish();
-    }
 
     let vessel_tables = root.tables("vessel");
     if vessel_tables.is_empty() && !root.contains("vessel") {
@@ -317,11 +316,29 @@ fn read(root: &Table<'_>) -> Option<Scenario> {
         }
         let ok = c.is_some();
         if let (Some(t_s), Some(command)) = (t, c) {
-            check_target(&et, &command, &vessels, &towlines);
+            check_target(&|k, m| et.report(k, m), &command, &vessels, &towlines);
             events.push(TimedCommand { t_s, command });
         }
         et.finish_if_read(ok);
     }
+    if let Some(file) = events_file {
+        let cx = events_file::Context { vessels: &vessels, lines: &towlines, duration_s: duration, dt_s: dt };
+        match events_file::read_named(&root.document().resolve(file), root.diagnostics(), &cx) {
+            Ok(more) => events.extend(more),
+            Err(p) => {
+                if let Some(s) = &s {
+                    s.report("events_file", p.to_string());
+                }
+            }
+        }
+    }
+    // The [scenario] table is finished last: its `events_file` is reported on when it cannot
+    // be read.
+    if let Some(s) = s {
+        s.finish();
+    }
+    // Stable: at one time the `[[event]]` tables come first, then the events file's lines, each
+    // in the order written.
     events.sort_by(|a, b| a.t_s.total_cmp(&b.t_s));
     let environment = environment::read_environment(root);
 

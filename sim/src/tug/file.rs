@@ -305,7 +305,7 @@ pub fn read_tug(root: &Table<'_>) -> Option<Tug> {
         kb_m: hs.kb_m,
         downflooding: DownfloodingPoint { name: df_name?, position_m: df_pos? },
     };
-    let gz = match GzCurve::compute(&strips_geo, &spec) {
+    let gz = match GzCurve::compute_cached(&strips_geo, &spec) {
         Ok(c) => c,
         Err(err) => {
             root.report("stability", format!("righting-arm curve: {err}"));

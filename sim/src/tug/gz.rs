@@ -294,7 +294,28 @@ fn first_crossing(x: &[f64], gv: &[f64], g: &dyn Fn(f64) -> f64) -> Option<f64> 
 }
 
 impl GzCurve {
-    /// Computes the curve from the strips of the force model.
+    /// [`GzCurve::compute`], once per process for each hull and loading: a scenario with two
+    /// tugs of one file (or a sweep, a debrief, a retake) reads the same curve again, and the
+    /// curve costs about 50 ms. The cache is keyed by every input, written out exactly (`{:?}`
+    /// of f64 round-trips), so a hit returns the very curve a computation would.
+    pub fn compute_cached(strips: &Strips, spec: &SectionSpec) -> Result<Self, GzError> {
+        use std::sync::{Mutex, OnceLock};
+        type Cache = Mutex<Vec<(String, GzCurve)>>;
+        static CACHE: OnceLock<Cache> = OnceLock::new();
+        let key = format!("{strips:?}|{spec:?}");
+        let cache = CACHE.get_or_init(|| Mutex::new(Vec::new()));
+        if let Some(hit) = cache.lock().ok().and_then(|c| c.iter().find(|(k, _)| *k == key).map(|(_, g)| g.clone())) {
+            return Ok(hit);
+        }
+        let curve = Self::compute(strips, spec)?;
+        if let Ok(mut c) = cache.lock() {
+            c.push((key, curve.clone()));
+        }
+        Ok(curve)
+    }
+
+    /// Computes the curve from the strips of the force model: GZ every `GZ_STEP_RAD` from
+    /// upright to upside down, the deck-edge, downflooding and vanishing angles, the largest GZ.
     pub fn compute(strips: &Strips, spec: &SectionSpec) -> Result<Self, GzError> {
         let hull = SectionHull::new(strips, spec)?;
         let p = spec.downflooding.position_m;

@@ -109,6 +109,24 @@ fn a_buoyant_bulwark_adds_righting_arm_only_beyond_the_deck_edge() {
     }
 }
 
+/// The process-wide cache gives the curve a computation gives, for each input its own: a
+/// different loading (the buoyant bulwark) is not served the cached curve of another.
+#[test]
+fn the_cached_curve_is_the_computed_one_and_keyed_by_every_input() {
+    let strips = box_strips();
+    for buoyant in [false, true, false] {
+        let spec = box_spec(buoyant);
+        let computed = GzCurve::compute(&strips, &spec).expect("curve");
+        assert_eq!(GzCurve::compute_cached(&strips, &spec).expect("cached"), computed);
+        assert_eq!(GzCurve::compute_cached(&strips, &spec).expect("cached again"), computed);
+    }
+    let (open, closed) = (
+        GzCurve::compute_cached(&strips, &box_spec(false)).expect("open"),
+        GzCurve::compute_cached(&strips, &box_spec(true)).expect("closed"),
+    );
+    assert_ne!(open, closed, "a buoyant bulwark changes the curve beyond the deck edge");
+}
+
 /// Every shipped tug: the curve's slope at upright is the hydrostatic GM_T, the curve is odd,
 /// positive to the angle of vanishing stability and negative just beyond, and the angles are
 /// in order (deck edge < downflooding; maximum GZ < vanishing).
