@@ -51,18 +51,23 @@ pub fn control_times(assets: &Path) -> Result<ControlTimes> {
     black_box(CapabilityTable::compute(&rig, &spec, &defaults.speeds_kn, margins));
     let capability_build_s = t0.elapsed().as_secs_f64();
     // The two-tug run's stepping, its tables ready (they are computed off the physics thread).
+    // The fastest of three runs, as the other real-time factors (a run is half a second: one
+    // spell of other work on the machine moves a single run by 5-10 %).
     let two = read("escort_two_tugs_10kn.toml")?;
-    let mut run = Run::new(&two).map_err(|e| anyhow!("{e}"))?;
-    for slot in run.world.controllers() {
-        if let EscortDriver::ModelBased(c) = &slot.controller {
-            black_box(c.table());
+    let mut two_tugs_realtime_factor: f64 = 0.0;
+    for _ in 0..3 {
+        let mut run = Run::new(&two).map_err(|e| anyhow!("{e}"))?;
+        for slot in run.world.controllers() {
+            if let EscortDriver::ModelBased(c) = &slot.controller {
+                black_box(c.table());
+            }
         }
+        let t0 = Instant::now();
+        while !run.done() {
+            run.step().map_err(|e| anyhow!("{e}")).context("two-tug scenario")?;
+        }
+        two_tugs_realtime_factor = two_tugs_realtime_factor.max(two.duration_s / t0.elapsed().as_secs_f64());
     }
-    let t0 = Instant::now();
-    while !run.done() {
-        run.step().map_err(|e| anyhow!("{e}")).context("two-tug scenario")?;
-    }
-    let two_tugs_realtime_factor = two.duration_s / t0.elapsed().as_secs_f64();
 
     let failure = read("escort_propulsion_failure_10kn.toml")?;
     let mut run = Run::new(&failure).map_err(|e| anyhow!("{e}"))?;

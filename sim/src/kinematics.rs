@@ -13,9 +13,9 @@ use crate::linalg::Vec6;
 /// Rotation matrix R(Θ) = Rz(ψ)·Ry(θ)·Rx(φ): maps body-frame vectors to the NED frame
 /// (`v_world = world_from_body · v_body`).
 pub fn world_from_body(phi: f64, theta: f64, psi: f64) -> DMat3 {
-    let (sf, cf) = phi.sin_cos();
-    let (st, ct) = theta.sin_cos();
-    let (sp, cp) = psi.sin_cos();
+    let (sf, cf) = crate::trig::sin_cos(phi);
+    let (st, ct) = crate::trig::sin_cos(theta);
+    let (sp, cp) = crate::trig::sin_cos(psi);
     // Columns of R (glam is column-major).
     DMat3::from_cols(
         DVec3::new(cp * ct, sp * ct, -st),
@@ -26,17 +26,17 @@ pub fn world_from_body(phi: f64, theta: f64, psi: f64) -> DMat3 {
 
 /// Euler-angle rate matrix T(Θ): Θ̇ = T(Θ)·[p, q, r].
 pub fn euler_rates(phi: f64, theta: f64, pqr: DVec3) -> DVec3 {
-    let (sf, cf) = phi.sin_cos();
-    let (st, ct) = theta.sin_cos();
+    let (sf, cf) = crate::trig::sin_cos(phi);
+    let (st, ct) = crate::trig::sin_cos(theta);
     let tt = st / ct;
     DVec3::new(pqr.x + sf * tt * pqr.y + cf * tt * pqr.z, cf * pqr.y - sf * pqr.z, (sf * pqr.y + cf * pqr.z) / ct)
 }
 
 /// η̇ = J(Θ)·ν (the trigonometric functions are evaluated once for both blocks).
 pub fn eta_dot(eta: &Vec6, nu: &Vec6) -> Vec6 {
-    let (sf, cf) = eta[3].sin_cos();
-    let (st, ct) = eta[4].sin_cos();
-    let (sp, cp) = eta[5].sin_cos();
+    let (sf, cf) = crate::trig::sin_cos(eta[3]);
+    let (st, ct) = crate::trig::sin_cos(eta[4]);
+    let (sp, cp) = crate::trig::sin_cos(eta[5]);
     let (u, v, w) = (nu[0], nu[1], nu[2]);
     let (p, q, r) = (nu[3], nu[4], nu[5]);
     let tt = st / ct;

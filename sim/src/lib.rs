@@ -31,6 +31,7 @@ pub mod scenario;
 pub mod tanker;
 pub mod towline;
 pub mod trials;
+pub mod trig;
 pub mod tug;
 pub mod units;
 pub mod vessel;

@@ -39,7 +39,7 @@
 use super::error::{PropellerError, Result};
 use super::fourier::{DEFAULT_TABLE_INTERVALS, FourierSet, FourierTable};
 use super::numerics::{HermiteSegment, Polynomial, central_difference, first_root, smoothstep};
-use super::open_water::{FourQuadrantCurves, KT_PER_CT_STAR_AT_J0, SEVEN_TENTHS_PI, beta_from_j, kt_per_ct_star, wrap_beta};
+use super::open_water::{FourQuadrantCurves, KT_PER_CT_STAR_AT_J0, beta_from_j, j_from_beta, kt_per_ct_star, wrap_beta};
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 /// Step \[rad\] of the central differences that give the bridge-end slopes.
@@ -124,9 +124,10 @@ struct Q1Part {
 }
 
 impl Q1Part {
+    /// `X = K(J)/((π/8)(J² + (0.7π)²))` at the advance ratio J of the pitch angle.
     #[inline]
-    fn x_k(&self, beta: f64) -> f64 {
-        x_from_k(&self.k_of_j, beta)
+    fn x_k_at_j(&self, j: f64) -> f64 {
+        self.k_of_j.value(j) / kt_per_ct_star(j)
     }
 }
 
@@ -178,12 +179,13 @@ struct Curve {
 }
 
 impl Curve {
-    /// Value given the unscaled shape value `x_b` at `beta` (only used in the shape region).
+    /// Value given the advance ratio `j` of `beta` (only used in the polynomial region) and the
+    /// unscaled shape value `x_b` at `beta` (only used in the shape region).
     #[inline]
-    fn value(&self, beta: f64, x_b: impl FnOnce() -> f64) -> f64 {
+    fn value(&self, beta: f64, j: impl FnOnce() -> f64, x_b: impl FnOnce() -> f64) -> f64 {
         if let Some(q1) = &self.q1 {
             if beta <= q1.beta0 {
-                return q1.x_k(beta);
+                return q1.x_k_at_j(j());
             }
             if beta < q1.bridge.x1 {
                 return q1.bridge.value(beta);
@@ -216,7 +218,7 @@ pub struct CompositeCurves {
 /// `X(beta) = K(J)/((π/8)(J² + (0.7π)²))` with `J = 0.7π·tan(beta)`.
 #[inline]
 fn x_from_k(k_of_j: &Polynomial, beta: f64) -> f64 {
-    let j = SEVEN_TENTHS_PI * beta.tan();
+    let j = j_from_beta(beta);
     k_of_j.value(j) / kt_per_ct_star(j)
 }
 
@@ -305,26 +307,42 @@ impl CompositeCurves {
     }
 }
 
+impl CompositeCurves {
+    /// `(CT*, CQ*)` at `beta_4q`, with the first quadrant's advance ratio `j` when the caller has
+    /// it (else J = 0.7π tan β, computed once for both curves).
+    #[inline]
+    fn coefficients_at(&self, beta_4q: f64, j: Option<f64>) -> (f64, f64) {
+        let b = wrap_beta(beta_4q);
+        let j_cell = std::cell::OnceCell::new();
+        let j_of = || *j_cell.get_or_init(|| j.unwrap_or_else(|| j_from_beta(b)));
+        if self.ct.needs_shape(b) || self.cq.needs_shape(b) {
+            let (xt, xq) = self.shape_at(b);
+            (self.ct.value(b, j_of, || xt), self.cq.value(b, j_of, || xq))
+        } else {
+            (self.ct.value(b, j_of, || 0.0), self.cq.value(b, j_of, || 0.0))
+        }
+    }
+}
+
 impl FourQuadrantCurves for CompositeCurves {
     fn ct_star(&self, beta_4q: f64) -> f64 {
         let b = wrap_beta(beta_4q);
-        self.ct.value(b, || self.shape_at(b).0)
+        self.ct.value(b, || j_from_beta(b), || self.shape_at(b).0)
     }
 
     fn cq_star(&self, beta_4q: f64) -> f64 {
         let b = wrap_beta(beta_4q);
-        self.cq.value(b, || self.shape_at(b).1)
+        self.cq.value(b, || j_from_beta(b), || self.shape_at(b).1)
     }
 
     #[inline]
     fn coefficients(&self, beta_4q: f64) -> (f64, f64) {
-        let b = wrap_beta(beta_4q);
-        if self.ct.needs_shape(b) || self.cq.needs_shape(b) {
-            let (xt, xq) = self.shape_at(b);
-            (self.ct.value(b, || xt), self.cq.value(b, || xq))
-        } else {
-            (self.ct.value(b, || 0.0), self.cq.value(b, || 0.0))
-        }
+        self.coefficients_at(beta_4q, None)
+    }
+
+    #[inline]
+    fn coefficients_with_j(&self, beta_4q: f64, j: f64) -> (f64, f64) {
+        self.coefficients_at(beta_4q, Some(j))
     }
 }
 

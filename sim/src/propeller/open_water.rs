@@ -56,6 +56,14 @@ pub trait FourQuadrantCurves: Send + Sync + std::fmt::Debug {
     fn coefficients(&self, beta_4q: f64) -> (f64, f64) {
         (self.ct_star(beta_4q), self.cq_star(beta_4q))
     }
+
+    /// `(CT*, CQ*)` at `beta_4q`, given also the advance ratio `j = V_a/(nD)` of the same inflow
+    /// (n ≠ 0). Curves defined in the first quadrant by K_T(J), K_Q(J) use it instead of
+    /// recovering J = 0.7π tan β (a tangent, and its rounding); the others ignore it.
+    fn coefficients_with_j(&self, beta_4q: f64, j: f64) -> (f64, f64) {
+        let _ = j;
+        self.coefficients(beta_4q)
+    }
 }
 
 /// Result of one open-water evaluation.
@@ -82,7 +90,7 @@ pub struct OpenWaterLoads {
 pub fn beta_4q(n_rps: f64, va_m_s: f64, diameter_m: f64) -> f64 {
     let x = positive_zero(SEVEN_TENTHS_PI * n_rps * diameter_m);
     let y = positive_zero(va_m_s);
-    wrap_beta(y.atan2(x))
+    wrap_beta(crate::trig::atan2(y, x))
 }
 
 /// Maps an angle \[rad\] to `[0, 2π)`.
@@ -113,7 +121,7 @@ pub fn kt_per_ct_star(j: f64) -> f64 {
 /// Advance ratio in quadrant 1 from the pitch angle: `J = 0.7π·tan(beta_4q)`.
 #[inline]
 pub fn j_from_beta(beta_4q: f64) -> f64 {
-    SEVEN_TENTHS_PI * beta_4q.tan()
+    SEVEN_TENTHS_PI * crate::trig::tan(beta_4q)
 }
 
 /// Pitch angle in quadrant 1 from the advance ratio: `beta_4q = atan(J/(0.7π))`.
@@ -137,14 +145,17 @@ pub fn beta_from_j(j: f64) -> f64 {
 pub fn open_water<C: FourQuadrantCurves + ?Sized>(curves: &C, n_rps: f64, va_m_s: f64, diameter_m: f64, rho: f64) -> OpenWaterLoads {
     let tip = positive_zero(SEVEN_TENTHS_PI * n_rps * diameter_m);
     let va = positive_zero(va_m_s);
-    let beta = wrap_beta(va.atan2(tip));
+    let beta = wrap_beta(crate::trig::atan2(va, tip));
     let vr2 = va * va + tip * tip;
     let quadrant = quadrant(n_rps, va_m_s);
     let j = if n_rps == 0.0 { None } else { Some(va_m_s / (n_rps * diameter_m)) };
     if vr2 < V_R_MIN_M_S * V_R_MIN_M_S {
         return OpenWaterLoads { thrust_n: 0.0, torque_nm: 0.0, beta_4q_rad: beta, quadrant, j };
     }
-    let (ct, cq) = curves.coefficients(beta);
+    let (ct, cq) = match j {
+        Some(j) => curves.coefficients_with_j(beta, j),
+        None => curves.coefficients(beta),
+    };
     // ½ρV_r²(π/4)D²
     let force_scale = 0.5 * rho * vr2 * (PI / 4.0) * diameter_m * diameter_m;
     OpenWaterLoads { thrust_n: ct * force_scale, torque_nm: cq * force_scale * diameter_m, beta_4q_rad: beta, quadrant, j }

@@ -131,6 +131,11 @@ impl FourQuadrantCurves for Ka470StopGap {
     fn coefficients(&self, beta_4q: f64) -> (f64, f64) {
         self.curves.coefficients(beta_4q)
     }
+
+    #[inline]
+    fn coefficients_with_j(&self, beta_4q: f64, j: f64) -> (f64, f64) {
+        self.curves.coefficients_with_j(beta_4q, j)
+    }
 }
 
 #[cfg(test)]
@@ -180,6 +185,28 @@ mod tests {
         assert!((c.j0_t() - 0.832).abs() < 5e-4);
         assert_eq!(c.label(), "project stop-gap — not Oosterveld data");
         assert_eq!(c.pd(), 1.0);
+    }
+
+    /// Given the advance ratio of the same inflow, the curves give what they give from the
+    /// pitch angle alone (to the tangent's rounding), in the polynomial region and beyond.
+    #[test]
+    fn the_advance_ratio_given_changes_nothing_but_the_rounding() {
+        let c = stopgap(1.0);
+        for i in 0..=400 {
+            let beta = f64::from(i) / 400.0 * 80f64.to_radians();
+            let j = super::super::open_water::SEVEN_TENTHS_PI * beta.tan();
+            let (ct, cq) = c.coefficients(beta);
+            let (ct_j, cq_j) = c.coefficients_with_j(beta, j);
+            assert!((ct - ct_j).abs() <= 1e-13 * ct.abs().max(1e-3), "β {beta}: CT* {ct} against {ct_j}");
+            assert!((cq - cq_j).abs() <= 1e-13 * cq.abs().max(1e-3), "β {beta}: CQ* {cq} against {cq_j}");
+        }
+        // And open water, which passes J = V_a/(nD), gives K_T of the polynomial at that J.
+        let s = c.screw();
+        for j in [0.0, 0.2, 0.5, 0.8] {
+            let l = open_water(&c, 5.0, j * 5.0 * 2.0, 2.0, 1025.0);
+            let kt = l.thrust_n / (1025.0 * 25.0 * 16.0);
+            assert!((kt - s.kt(j)).abs() < 1e-12, "J {j}: K_T {kt} against {}", s.kt(j));
+        }
     }
 
     #[test]

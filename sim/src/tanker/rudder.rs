@@ -92,7 +92,7 @@ impl MmgRudder {
         let u_r = self.epsilon * (self.eta * slip * slip + (1.0 - self.eta) * u_p * u_p).sqrt();
         let inflow2 = u_r * u_r + v_r * v_r;
         let inflow = inflow2.sqrt();
-        let (sd, cd) = delta.sin_cos();
+        let (sd, cd) = crate::trig::sin_cos(delta);
         // sin α_R with α_R = δ − atan2(v_R, u_R), without the arctangent.
         let s = if inflow > 0.0 { sd * (u_r / inflow) - cd * (v_r / inflow) } else { 0.0 };
         let s_max = self.stall_rad.sin();

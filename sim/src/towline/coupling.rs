@@ -230,7 +230,7 @@ impl Towline {
     fn geometry(&self, ends: &EndKinematics) -> (f64, f64, f64) {
         let d = ends.b - ends.a;
         let l = d.x.hypot(d.y);
-        let alpha = if l < 1e-6 { self.alpha_h } else { d.y.atan2(d.x) };
+        let alpha = if l < 1e-6 { self.alpha_h } else { crate::trig::atan2(d.y, d.x) };
         (l, -d.z, alpha)
     }
 

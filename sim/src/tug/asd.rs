@@ -31,7 +31,7 @@ use std::sync::Arc;
 
 use glam::DVec3;
 
-use crate::blend::{cosine_blend, smoothstep};
+use crate::blend::smoothstep;
 use crate::propeller::{FourQuadrantCurves, OpenWaterLoads, open_water};
 use crate::units::wrap_to_pi;
 
@@ -59,8 +59,8 @@ pub struct Interaction {
     pub eta_r: f64,
     /// Flow-straightening coefficients γ_v, γ_r, γ_p.
     pub gamma: [f64; 3],
-    /// Blend start and end of |β_loc| [rad].
-    pub blend_rad: (f64, f64),
+    /// Blend of |β_loc| from its start to its end angle.
+    pub blend: crate::blend::AngleBand,
     /// Local speed below which the straight values hold (bollard) [m/s].
     pub bollard_speed_m_s: f64,
 }
@@ -212,8 +212,6 @@ pub struct UnitLoads {
     pub va_m_s: f64,
     /// Transverse inflow V_t [m/s].
     pub vt_m_s: f64,
-    /// Local hull-flow angle β_loc [rad].
-    pub beta_loc_rad: f64,
     /// Interaction blend s ∈ [0, 1].
     pub blend: f64,
     /// Torque demanded from the shaft Q_D [N·m].
@@ -237,7 +235,6 @@ impl UnitLoads {
             moment_nm: DVec3::ZERO,
             va_m_s: 0.0,
             vt_m_s: 0.0,
-            beta_loc_rad: 0.0,
             blend: 0.0,
             demanded_torque_nm: 0.0,
             nozzle_force_n: 0.0,
@@ -262,8 +259,7 @@ impl AsdUnit {
         let vy = v + r * rp.x - p * rp.z;
         let ia = &self.interaction;
         let speed = (vx * vx + vy * vy).sqrt();
-        let beta_loc = vy.atan2(vx);
-        let s = cosine_blend(beta_loc.abs(), ia.blend_rad.0, ia.blend_rad.1) * smoothstep(speed / ia.bollard_speed_m_s);
+        let s = ia.blend.weight(vx, vy, speed) * smoothstep(speed / ia.bollard_speed_m_s);
         let one_minus_w = Self::blended(1.0 - ia.wake, s);
         let one_minus_t = Self::blended(1.0 - ia.thrust_deduction, s);
         let eta_r = Self::blended(ia.eta_r, s);
@@ -273,7 +269,7 @@ impl AsdUnit {
         let u_s = one_minus_w * vx;
         let v_s = gv * v + gr * r * rp.x - gp * p * rp.z;
         let delta = x[AZIMUTH];
-        let (sd, cd) = delta.sin_cos();
+        let (sd, cd) = crate::trig::sin_cos(delta);
         let va = u_s * cd + v_s * sd;
         let vt = -u_s * sd + v_s * cd;
         let n_rps = x[SHAFT] / TAU;
@@ -298,7 +294,6 @@ impl AsdUnit {
             moment_nm: moment,
             va_m_s: va,
             vt_m_s: vt,
-            beta_loc_rad: beta_loc,
             blend: s,
             demanded_torque_nm: ow.torque_nm / eta_r,
             nozzle_force_n: f_n,

@@ -150,10 +150,15 @@ pub fn read_tug(root: &Table<'_>) -> Option<Tug> {
                 pr.number("gamma_r", Check::Range(0.0, 1.0))?,
                 pr.number("gamma_p", Check::Range(0.0, 1.0))?,
             ],
-            blend_rad: (
-                pr.number("blend_start_deg", Check::Range(0.0, 90.0))?.to_radians(),
-                pr.number("blend_end_deg", Check::Range(0.0, 180.0))?.to_radians(),
-            ),
+            blend: {
+                let (start, end) =
+                    (pr.number("blend_start_deg", Check::Range(0.0, 90.0))?, pr.number("blend_end_deg", Check::Range(0.0, 180.0))?);
+                if end <= start {
+                    pr.report("blend_end_deg", format!("must be greater than blend_start_deg ({start}°), got {end}°"));
+                    return None;
+                }
+                crate::blend::AngleBand::new(start.to_radians(), end.to_radians())
+            },
             bollard_speed_m_s: pr.number_or("bollard_speed_m_s", 0.05, Check::Range(1e-3, 2.0)),
         })
     })();

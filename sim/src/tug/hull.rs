@@ -289,7 +289,7 @@ impl TugHull {
 
     /// Hull forces at surge u, sway v, yaw rate r and heel φ.
     pub fn forces(&self, u: f64, v: f64, r: f64, phi: f64) -> TugHullForces {
-        let c = if self.heel_projection { phi.cos().abs() } else { 1.0 };
+        let c = if self.heel_projection { crate::trig::cos(phi).abs() } else { 1.0 };
         let half_l = 0.5 * self.length_m;
         // Slender-body lift.
         let (x_te, k) = if u >= 0.0 { (-half_l, &self.ahead) } else { (half_l, &self.astern) };
