@@ -81,11 +81,11 @@ mod tests {
             for speed in [1e-3, 1.0, 7.5] {
                 let (x, y) = (speed * beta.cos(), speed * beta.sin());
                 let s = x.hypot(y);
-                let want = cosine_blend(y.atan2(x).abs(), band.lo, band.hi);
+                let want = cosine_blend(crate::trig::atan2(y, x).abs(), band.lo, band.hi);
                 let got = band.weight(x, y, s);
                 assert!((got - want).abs() < 1e-12, "β {beta}, speed {speed}: {got} against {want}");
                 // Inside the band the very same expression is evaluated.
-                let a = y.atan2(x).abs();
+                let a = crate::trig::atan2(y, x).abs();
                 if a > band.lo + 1e-9 && a < band.hi - 1e-9 {
                     assert_eq!(got, want);
                 }
