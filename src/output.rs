@@ -175,26 +175,22 @@ impl RunRecord {
 pub struct JournalLog {
     path: std::path::PathBuf,
     out: BufWriter<File>,
-    line: Vec<u8>,
 }
 
 impl JournalLog {
     /// Creates the file.
     pub fn create(path: &Path) -> Result<Self> {
         let f = File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
-        Ok(Self { path: path.to_path_buf(), out: BufWriter::new(f), line: Vec::new() })
+        Ok(Self { path: path.to_path_buf(), out: BufWriter::new(f) })
     }
 
     /// Appends commands (buffered until [`JournalLog::flush`]).
     pub fn append(&mut self, commands: &[StampedCommand]) -> Result<()> {
-        // Serialised into one buffer and written at once (the serialiser's many small writes cost
-        // more through the file's buffer than the serialisation itself).
-        self.line.clear();
         for c in commands {
-            serde_json::to_writer(&mut self.line, c)?;
-            self.line.push(b'\n');
+            serde_json::to_writer(&mut self.out, c)?;
+            self.out.write_all(b"\n").with_context(|| format!("cannot write {}", self.path.display()))?;
         }
-        self.out.write_all(&self.line).with_context(|| format!("cannot write {}", self.path.display()))
+        Ok(())
     }
 
     /// Writes what is buffered.

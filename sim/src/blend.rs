@@ -49,11 +49,6 @@ impl AngleBand {
         Self { lo, hi, cos_lo: lo.cos(), cos_hi: hi.cos() }
     }
 
-    /// Its start and end [rad].
-    pub fn edges(&self) -> (f64, f64) {
-        (self.lo, self.hi)
-    }
-
     /// The blend at the velocity (x, y), whose magnitude is `speed` (≥ 0): 0 at and below `lo`,
     /// 1 at and beyond `hi`. A zero velocity is at angle 0.
     #[inline]

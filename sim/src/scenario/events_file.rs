@@ -87,7 +87,7 @@ pub(super) fn read_events_file(doc: &Document, diag: &Diagnostics, cx: &Context<
         if let Some(d) = cx.duration_s
             && t_s > d
         {
-            problem(n, 1, "t_s", format!("the event at {t_s} s comes after the end of the run ({d} s): it would never be applied"));
+            problem(n, 1, "t_s", super::after_the_end(t_s, d));
         }
         if let Err(m) = line.command.validate() {
             problem(n, 1, "command", m);

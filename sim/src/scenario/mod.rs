@@ -195,6 +195,11 @@ pub fn read_environment_file(path: &Path) -> Result<environment::Environment, Pr
     diag.finish(env)
 }
 
+/// What is wrong with an event at `t_s` in a run of `duration_s`, when it comes after the end.
+fn after_the_end(t_s: f64, duration_s: f64) -> String {
+    format!("the event at {t_s} s comes after the end of the run ({duration_s} s): it would never be applied")
+}
+
 fn read(root: &Table<'_>) -> Option<Scenario> {
     let s = root.table("scenario");
     let (name, duration, dt, out_dt, origin, events_file) = match &s {
@@ -312,7 +317,7 @@ fn read(root: &Table<'_>) -> Option<Scenario> {
         if let (Some(t_s), Some(d)) = (t, duration)
             && t_s > d
         {
-            et.report("t_s", format!("the event at {t_s} s comes after the end of the run ({d} s): it would never be applied"));
+            et.report("t_s", after_the_end(t_s, d));
         }
         let ok = c.is_some();
         if let (Some(t_s), Some(command)) = (t, c) {
