@@ -43,6 +43,34 @@ struct RunArgs {
     rerun: bool,
     #[command(flatten)]
     nmea: crate::nmea::NmeaArgs,
+    #[command(flatten)]
+    quality: QualityArgs,
+}
+
+/// The trainer's drawing quality (README "Performance check").
+#[derive(clap::Args, Debug, Clone, Copy)]
+struct QualityArgs {
+    /// The 3D view's render scale: `auto` (full, lowered in steps to 0.5 while frames are
+    /// slower than 30 fps) or a fraction 0.25–1 of the view's size (also as a percentage).
+    #[arg(long, value_name = "auto|SCALE", default_value = "auto", value_parser = |s: &str| s.parse::<trainer::quality::RenderScale>())]
+    render_scale: trainer::quality::RenderScale,
+    /// How often the instruments are redrawn [Hz]; 0 = every frame. The 3D view is drawn every
+    /// frame; input redraws the instruments at once.
+    #[arg(long, value_name = "HZ", default_value_t = trainer::quality::DEFAULT_INSTRUMENTS_HZ, value_parser = |s: &str| trainer::quality::parse_instruments_hz(s))]
+    instruments_hz: f64,
+}
+
+impl Default for QualityArgs {
+    fn default() -> Self {
+        let q = trainer::quality::Quality::default();
+        Self { render_scale: q.render_scale, instruments_hz: q.instruments_hz }
+    }
+}
+
+impl From<QualityArgs> for trainer::quality::Quality {
+    fn from(a: QualityArgs) -> Self {
+        Self { render_scale: a.render_scale, instruments_hz: a.instruments_hz }
+    }
 }
 
 #[derive(Subcommand, Debug)]
@@ -254,6 +282,8 @@ enum ExerciseAction {
         /// when the database cannot be).
         #[arg(long, value_name = "PATH", default_value = records::DEFAULT_DB)]
         db: PathBuf,
+        #[command(flatten)]
+        quality: QualityArgs,
     },
 }
 
@@ -575,14 +605,14 @@ pub fn dispatch(cli: Cli) -> Result<ExitCode> {
 
 /// `tugsim run SCENARIO ...` (and the bare `tugsim` on the default scenario).
 fn run_scenario(scenario: &std::path::Path, args: RunArgs) -> Result<ExitCode> {
-    let RunArgs { headless, out, print_peak_memory, bench_frames, record, rerun, nmea } = args;
+    let RunArgs { headless, out, print_peak_memory, bench_frames, record, rerun, nmea, quality } = args;
     nmea.check()?;
     let telemetry = headless::TelemetryOptions { record, viewer: rerun, nmea };
     let code = if headless {
         let out = out.unwrap_or_else(|| default_out(scenario));
         headless::run_scenario(scenario, &out, &telemetry)
     } else {
-        open_or_headless(scenario, out, &telemetry, bench_frames)
+        open_or_headless(scenario, out, &telemetry, bench_frames, quality.into())
     };
     if print_peak_memory {
         println!("peak_rss_kb {}", peak_rss_kb().map_or_else(|| "unknown".to_string(), |k| k.to_string()));
@@ -596,6 +626,7 @@ fn open_or_headless(
     out: Option<PathBuf>,
     telemetry: &headless::TelemetryOptions,
     bench_frames: Option<u32>,
+    quality: trainer::quality::Quality,
 ) -> Result<ExitCode> {
     let out = out.unwrap_or_else(|| default_out(scenario));
     if !trainer::display_available() {
@@ -603,7 +634,7 @@ fn open_or_headless(
         return headless::run_scenario(scenario, &out, telemetry);
     }
     trainer::runtime_dir::ensure()?;
-    trainer::run(scenario, trainer::TrainerOptions { out_dir: out, telemetry: telemetry.clone(), bench_frames })
+    trainer::run(scenario, trainer::TrainerOptions { out_dir: out, telemetry: telemetry.clone(), bench_frames, quality })
 }
 
 /// Peak resident set size of this process [kB], from /proc/self/status (Linux only).
@@ -621,7 +652,7 @@ fn exercise_command(action: ExerciseAction) -> Result<ExitCode> {
             runner::list(&dir).map(|()| ExitCode::SUCCESS)
         }
         ExerciseAction::Brief { file } => runner::brief(&file).map(|()| ExitCode::SUCCESS),
-        ExerciseAction::Run { file, trainee, out, headless, autopilot, db } => {
+        ExerciseAction::Run { file, trainee, out, headless, autopilot, db, quality } => {
             let db = Some(db);
             if !headless {
                 let exercise = runner::load(&file)?;
@@ -630,7 +661,8 @@ fn exercise_command(action: ExerciseAction) -> Result<ExitCode> {
                     bail!("no display found (DISPLAY/WAYLAND_DISPLAY unset): run the exercise with --headless");
                 }
                 let setup = trainer::ExerciseSetup { exercise, trainee, autopilot, db };
-                return trainer::run_exercise(setup, trainer::TrainerOptions { out_dir: out, ..Default::default() });
+                let opts = trainer::TrainerOptions { out_dir: out, quality: quality.into(), ..Default::default() };
+                return trainer::run_exercise(setup, opts);
             }
             let (a, out, code) = runner::run_headless(&file, &runner::ExerciseRunOptions { trainee, out, autopilot, db })?;
             runner::print_verdict(&a, &out);

@@ -31,13 +31,15 @@
 //!
 //! # Use from a UI
 //!
-//! Create a [`SceneRenderer`] on the UI's `wgpu::Device`, register
-//! [`SceneRenderer::color_view`] (plain `Rgba8Unorm`, sRGB-encoded content) as a native texture,
-//! and call [`SceneRenderer::render`] each frame with an encoder that is submitted before the UI
-//! samples the texture.
+//! Create a [`SceneRenderer`] on the UI's `wgpu::Device` and call [`SceneRenderer::render`] each
+//! frame with an encoder that is submitted before the UI draws. Show the target with a
+//! [`SceneBlit`] in the UI's render pass (a paint callback): a plain copy, much cheaper on a
+//! software rasteriser than a UI's textured rectangle. [`SceneRenderer::color_view`] (plain
+//! `Rgba8Unorm`, sRGB-encoded content) can also be registered as a UI texture.
 
 #![warn(missing_docs)]
 
+mod blit;
 pub mod camera;
 mod error;
 pub mod frames;
@@ -49,6 +51,7 @@ mod palette;
 mod renderer;
 pub mod scene;
 
+pub use blit::SceneBlit;
 pub use camera::{NEAR_PLANE_M, PERSPECTIVE_FOV_Y_DEG, project_to_pixel};
 pub use error::RenderError;
 pub use headless::{HeadlessRenderer, render_to_png, render_to_rgba, write_png};

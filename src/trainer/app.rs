@@ -15,19 +15,21 @@
 //!    cameras.
 
 use std::path::PathBuf;
+use std::time::Instant;
 
 use anyhow::Result;
 use egui_wgpu::wgpu;
-use tugsim_render::SceneRenderer;
+use tugsim_render::{SceneBlit, SceneRenderer};
 use tugsim_ui::input::FrameClock;
 use tugsim_ui::input::gamepad::GilrsSource;
 use tugsim_ui::{
     ConsoleView, ControlEvent, Controls, KeyState, LogKind, LogLine, Mapping, UiAction, UiState, console_ui, scene_placeholder_ui,
 };
 
-use super::bench::{BenchReport, FrameBench};
+use super::bench::{BenchQuality, BenchReport, FrameBench};
 use super::debrief_mode::DebriefMode;
 use super::physics::{Pacing, PhysicsConfig, PhysicsHandle, PhysicsReport, When, step_time_scale};
+use super::quality::{AutoScale, Quality, RenderScale};
 use super::scene::{CameraMode, OrbitState, lighting, scene_frame};
 use super::snapshot::Snapshot;
 use super::view::{History, console_view};
@@ -70,6 +72,12 @@ pub struct AppOptions {
     pub debrief: Option<PathBuf>,
     /// The records database for attempts taken from a debrief (none: not recorded).
     pub db: Option<PathBuf>,
+    /// Drawing quality: the 3D view's render scale, the instruments' redraw rate.
+    pub quality: Quality,
+    /// The window is cleared to the console's background before egui draws (eframe does it with
+    /// [`eframe::App::clear_color`]), so the panels need not fill themselves; false where the
+    /// frame is cleared to transparent (egui's test harness).
+    pub clear_background: bool,
 }
 
 impl AppOptions {
@@ -87,6 +95,8 @@ impl AppOptions {
             exercise: None,
             debrief: None,
             db: None,
+            quality: Quality::FULL,
+            clear_background: false,
         }
     }
 }
@@ -107,10 +117,21 @@ pub fn load_mapping(source: &MappingSource) -> (Mapping, Option<String>) {
     }
 }
 
-/// The 3D view's GPU side.
+/// The 3D view's GPU side: the renderer and its target; the [`SceneBlit`] that shows the target
+/// lives in egui's callback resources.
 struct SceneTarget {
     renderer: SceneRenderer,
-    texture: egui::TextureId,
+}
+
+/// Paint callback: copies the 3D view's target into egui's pass over the scene rect.
+struct ScenePaint;
+
+impl egui_wgpu::CallbackTrait for ScenePaint {
+    fn paint(&self, _info: egui::PaintCallbackInfo, pass: &mut wgpu::RenderPass<'static>, resources: &egui_wgpu::CallbackResources) {
+        if let Some(blit) = resources.get::<SceneBlit>() {
+            blit.draw(pass);
+        }
+    }
 }
 
 /// The trainer application.
@@ -140,6 +161,9 @@ pub struct TrainerApp {
     report: Option<PhysicsReport>,
     /// The candidate has pressed Start on the brief (or resumed the exercise).
     exercise_started: bool,
+    /// The automatic render scale, fed with every frame's duration.
+    auto_scale: AutoScale,
+    last_frame: Option<Instant>,
 }
 
 impl std::fmt::Debug for TrainerApp {
@@ -186,7 +210,11 @@ impl TrainerApp {
         if let Some(e) = controls.source.as_ref().and_then(GilrsSource::error) {
             local_events.push(LogLine::new(0.0, LogKind::Info, format!("{e}; keyboard only")));
         }
-        let ui_state = UiState { mapping, ..UiState::default() };
+        let render_scale = match options.quality.render_scale {
+            RenderScale::Auto => None,
+            RenderScale::Fixed(s) => Some(s),
+        };
+        let ui_state = UiState { mapping, background_cleared: options.clear_background, render_scale, ..UiState::default() };
         let view = console_view(&snap, &history, controls.pad_status(), &local_events);
         let bench = options.bench_frames.map(FrameBench::new);
         let time_scale = if debrief.is_some() { options.time_scale } else { snap.pacing.time_scale };
@@ -213,6 +241,8 @@ impl TrainerApp {
             scene_px: (0, 0),
             report: None,
             exercise_started: false,
+            auto_scale: AutoScale::default(),
+            last_frame: None,
         })
     }
 
@@ -273,6 +303,27 @@ impl TrainerApp {
     /// The bench report, once `bench_frames` frames have run.
     pub fn bench_report(&self) -> Option<&BenchReport> {
         self.bench_report.as_ref()
+    }
+
+    /// The 3D view's render scale now: the top bar's choice, or the automatic one.
+    pub fn render_scale(&self) -> f64 {
+        self.ui_state.render_scale.unwrap_or_else(|| self.auto_scale.scale())
+    }
+
+    /// Feeds the automatic render scale with the time since the last frame and sets the top
+    /// bar's note; lowers the rasteriser's threads below the physics thread (once they exist).
+    fn pace_quality(&mut self) {
+        let now = Instant::now();
+        if let Some(last) = self.last_frame.replace(now)
+            && self.ui_state.render_scale.is_none()
+        {
+            self.auto_scale.frame(now.duration_since(last).as_secs_f64() * 1e3);
+        }
+        self.ui_state.quality_note = (self.ui_state.render_scale.is_none() && self.auto_scale.lowered())
+            .then(|| format!("3D AT {:.0} % — FRAMES SLOW", self.auto_scale.scale() * 100.0));
+        if self.frames <= 2 || self.frames % 300 == 0 {
+            super::priority::lower_rasteriser_threads();
+        }
     }
 
     /// Stops the physics thread (closing the run folder) and returns its report.
@@ -428,8 +479,10 @@ impl TrainerApp {
 
     fn render_scene(&mut self, ui: &mut egui::Ui, rect: egui::Rect) {
         let ppp = ui.ctx().pixels_per_point();
-        let w = (rect.width() * ppp).round().max(0.0) as u32;
-        let h = (rect.height() * ppp).round().max(0.0) as u32;
+        let scale = self.render_scale();
+        let w = (rect.width() * ppp * scale as f32).round().max(0.0) as u32;
+        let h = (rect.height() * ppp * scale as f32).round().max(0.0) as u32;
+        let enlarged = scale < 1.0;
         let pal = self.ui_state.pal();
         let (Some(rs), Some(snap)) = (&self.render_state, self.snapshot()) else {
             scene_placeholder_ui(ui, rect, &pal);
@@ -444,27 +497,22 @@ impl TrainerApp {
             Some(t) => {
                 if t.renderer.size() != (w, h) {
                     t.renderer.resize(&rs.device, w, h);
-                    rs.renderer.write().update_egui_texture_from_wgpu_texture(
-                        &rs.device,
-                        t.renderer.color_view(),
-                        wgpu::FilterMode::Linear,
-                        t.texture,
-                    );
+                    bind_blit(rs, &t.renderer, enlarged);
                 }
                 t
             }
             None => {
                 let renderer = SceneRenderer::new(&rs.device, w, h);
-                let texture = rs.renderer.write().register_native_texture(&rs.device, renderer.color_view(), wgpu::FilterMode::Linear);
-                self.scene.insert(SceneTarget { renderer, texture })
+                rs.renderer.write().callback_resources.insert(SceneBlit::new(&rs.device, rs.target_format));
+                bind_blit(rs, &renderer, enlarged);
+                self.scene.insert(SceneTarget { renderer })
             }
         };
         let mut encoder = rs.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("tugsim scene") });
         target.renderer.render(&rs.device, &rs.queue, &mut encoder, &frame);
         rs.queue.submit([encoder.finish()]);
         self.scene_px = target.renderer.size();
-        let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
-        ui.painter().image(target.texture, rect, uv, egui::Color32::WHITE);
+        ui.painter().add(egui_wgpu::Callback::new_paint_callback(rect, ScenePaint));
     }
 
     /// Labels over the 3D view: camera, and big state words (paused, complete, stopped).
@@ -513,6 +561,10 @@ impl TrainerApp {
 }
 
 impl eframe::App for TrainerApp {
+    fn clear_color(&self, _visuals: &egui::Visuals) -> [f32; 4] {
+        self.ui_state.pal().background.to_normalized_gamma_f32()
+    }
+
     fn logic(&mut self, ctx: &egui::Context, _frame: &mut eframe::Frame) {
         let dt = self.frame_clock.tick(ctx.input(|i| i.time));
         if let Some(d) = &mut self.debrief {
@@ -529,6 +581,7 @@ impl eframe::App for TrainerApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         self.frames += 1;
         let mut take_control = false;
+        self.pace_quality();
         let mut out = console_ui(ui, &self.view, &mut self.ui_state);
         if let Some(d) = &mut self.debrief {
             let (scene, bar_rect) = tugsim_ui::split_scene_rect(out.scene_rect);
@@ -586,12 +639,24 @@ impl eframe::App for TrainerApp {
             self.render_scene(ui, rect);
             self.scene_overlay(ui, rect);
         }
-        if let Some(b) = &mut self.bench
-            && b.frame()
+        let bench_done = self.bench.as_mut().is_some_and(FrameBench::frame);
+        if self.bench.as_ref().is_some_and(FrameBench::timing_started)
+            && let Some(p) = &self.physics
+        {
+            // start-up (window, pipelines, capability tables) is not what the bench measures
+            p.restart_pacing_stats();
+        }
+        if bench_done
             && self.bench_report.is_none()
+            && let Some(b) = &self.bench
         {
             let pacing = self.physics.as_ref().map(|p| p.current().pacing).unwrap_or_default();
-            let report = b.report(pacing, self.scene_px);
+            let quality = BenchQuality {
+                render_scale: self.ui_state.render_scale.unwrap_or_else(|| self.auto_scale.scale()),
+                auto: self.ui_state.render_scale.is_none(),
+                instruments_hz: self.options.quality.instruments_hz,
+            };
+            let report = b.report(pacing, self.scene_px, quality);
             println!("{report}");
             self.bench_report = Some(report);
             ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
@@ -606,10 +671,9 @@ impl eframe::App for TrainerApp {
     }
 }
 
-impl Drop for TrainerApp {
-    fn drop(&mut self) {
-        if let (Some(rs), Some(t)) = (&self.render_state, &self.scene) {
-            rs.renderer.write().free_texture(&t.texture);
-        }
+/// Points the blit at the renderer's (new) target.
+fn bind_blit(rs: &egui_wgpu::RenderState, renderer: &SceneRenderer, enlarged: bool) {
+    if let Some(blit) = rs.renderer.write().callback_resources.get_mut::<SceneBlit>() {
+        blit.bind(&rs.device, renderer.color_view(), enlarged);
     }
 }

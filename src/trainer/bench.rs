@@ -49,8 +49,21 @@ pub struct BenchReport {
     pub physics: PacingStats,
     /// Resident memory [kB].
     pub rss_kb: Option<u64>,
-    /// Size of the window's 3D view [px].
+    /// Size of the 3D view's render target [px] (the view's size × the render scale).
     pub scene_px: (u32, u32),
+    /// The drawing quality the frames were drawn at.
+    pub quality: BenchQuality,
+}
+
+/// The drawing quality of a bench run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BenchQuality {
+    /// The 3D view's render scale at the end of the run.
+    pub render_scale: f64,
+    /// The scale was chosen automatically.
+    pub auto: bool,
+    /// Instrument redraws per second (0: every frame).
+    pub instruments_hz: f64,
 }
 
 impl std::fmt::Display for BenchReport {
@@ -59,6 +72,9 @@ impl std::fmt::Display for BenchReport {
         writeln!(f, "fps {:.1}", self.fps)?;
         writeln!(f, "frame_ms p50 {:.2} p99 {:.2}", self.frame_p50_ms, self.frame_p99_ms)?;
         writeln!(f, "scene_px {}x{}", self.scene_px.0, self.scene_px.1)?;
+        let q = &self.quality;
+        let rate = if q.instruments_hz > 0.0 { format!("{} Hz", q.instruments_hz) } else { "every frame".to_string() };
+        writeln!(f, "render_scale {:.2}{} instruments {rate}", q.render_scale, if q.auto { " (auto)" } else { "" })?;
         writeln!(
             f,
             "physics_jitter_ms p50 {:.3} p99 {:.3} ({} wake-ups, speed ratio {:.2}, {} steps dropped)",
@@ -96,12 +112,17 @@ impl FrameBench {
         self.timed() >= self.target
     }
 
+    /// True on the frame the timing starts (the last warm-up frame).
+    pub fn timing_started(&self) -> bool {
+        self.frames == WARM_UP_FRAMES
+    }
+
     fn timed(&self) -> u32 {
         self.frames.saturating_sub(WARM_UP_FRAMES)
     }
 
     /// The report so far.
-    pub fn report(&self, physics: PacingStats, scene_px: (u32, u32)) -> BenchReport {
+    pub fn report(&self, physics: PacingStats, scene_px: (u32, u32), quality: BenchQuality) -> BenchReport {
         let secs = match (self.started, self.last) {
             (Some(a), Some(b)) => b.duration_since(a).as_secs_f64(),
             _ => 0.0,
@@ -116,6 +137,7 @@ impl FrameBench {
             physics,
             rss_kb: rss_kb(),
             scene_px,
+            quality,
         }
     }
 }
@@ -138,10 +160,14 @@ mod tests {
     fn bench_counts_after_warm_up() {
         let mut b = FrameBench::new(3);
         let mut done = false;
+        let mut started = 0;
         for _ in 0..(WARM_UP_FRAMES + 3) {
             done = b.frame();
+            started += usize::from(b.timing_started());
         }
+        assert_eq!(started, 1);
         assert!(done);
-        assert_eq!(b.report(PacingStats::default(), (1, 1)).frames, 3);
+        let quality = BenchQuality { render_scale: 1.0, auto: false, instruments_hz: 0.0 };
+        assert_eq!(b.report(PacingStats::default(), (1, 1), quality).frames, 3);
     }
 }

@@ -25,6 +25,8 @@
 //! * [`debrief_mode`]: a recorded run at a cursor in place of the physics thread
 //!   ([`crate::debrief`]).
 //! * [`bench`]: `--bench-frames` measurements.
+//! * [`quality`]: the 3D view's render scale (fixed or automatic) and the instruments' rate.
+//! * [`priority`]: the software rasteriser's threads below the physics thread.
 //! * [`runtime_dir`]: a private `XDG_RUNTIME_DIR` when the session has none.
 //!
 //! The run folder is the headless runner's, so `tugsim replay RUN_DIR` reproduces a trainer
@@ -37,6 +39,8 @@ pub mod debrief_mode;
 pub mod event_tail;
 pub mod exercise_view;
 pub mod physics;
+pub mod priority;
+pub mod quality;
 pub mod runtime_dir;
 pub mod scene;
 pub mod snapshot;
@@ -63,6 +67,8 @@ pub struct TrainerOptions {
     pub telemetry: crate::headless::TelemetryOptions,
     /// Run this many frames as fast as the window allows, print the bench report and exit.
     pub bench_frames: Option<u32>,
+    /// Drawing quality (`--render-scale`, `--instruments-hz`).
+    pub quality: quality::Quality,
 }
 
 /// True when a window can be opened: `DISPLAY` or `WAYLAND_DISPLAY` is set and not empty.
@@ -125,6 +131,8 @@ fn run_window(
         exercise,
         debrief: debrief.as_ref().map(|(d, _)| d.clone()),
         db: debrief.and_then(|(_, db)| db),
+        quality: opts.quality,
+        clear_background: true,
     };
     eframe::run_native(&title, native, Box::new(move |cc| Ok(Box::new(TrainerApp::new(cc, options)?))))
         .map_err(|e| anyhow!("the trainer window failed: {e}"))?;

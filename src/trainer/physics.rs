@@ -180,6 +180,7 @@ enum Msg {
     SetTimeScale(f64),
     Reset,
     Advance(u64),
+    RestartPacingStats,
     Sync(Sender<()>),
     Shutdown,
 }
@@ -269,6 +270,13 @@ impl PhysicsHandle {
     /// Sets the time scale (clamped to [`TIME_SCALE_RANGE`]).
     pub fn set_time_scale(&self, scale: f64) {
         let _ = self.tx.send(Msg::SetTimeScale(clamp_time_scale(scale)));
+    }
+
+    /// Forgets the wake-up lateness measured so far (the jitter percentiles start again from
+    /// the next wake-up; the achieved speed keeps its window): `--bench-frames` calls it when its
+    /// warm-up ends, so that start-up (window, pipelines, capability tables) is not counted.
+    pub fn restart_pacing_stats(&self) {
+        let _ = self.tx.send(Msg::RestartPacingStats);
     }
 
     /// Closes the current attempt and starts the scenario again (new run folder, empty journal).
@@ -736,6 +744,7 @@ impl PhysicsThread {
                 self.step_n(n)?;
                 self.publish();
             }
+            Msg::RestartPacingStats => self.jitter = Jitter::new(),
             Msg::Sync(reply) => replies.push(reply),
             Msg::Shutdown => return Ok(false),
         }

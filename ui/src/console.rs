@@ -40,8 +40,10 @@ pub struct ConsoleOutput {
     pub actions: Vec<UiAction>,
 }
 
-fn panel_frame(pal: &Palette, margin: Margin) -> Frame {
-    Frame::new().fill(pal.background).inner_margin(margin)
+/// A console panel: filled with the background, unless the window was cleared to it.
+fn panel_frame(pal: &Palette, margin: Margin, cleared: bool) -> Frame {
+    let frame = Frame::new().inner_margin(margin);
+    if cleared { frame } else { frame.fill(pal.background) }
 }
 
 /// An instrument card: exactly `size`, a thin frame, the contents inside a 5-point margin.
@@ -74,7 +76,7 @@ pub fn console_ui(ui: &mut Ui, view: &ConsoleView, state: &mut UiState) -> Conso
         .exact_size(TOP_BAR_HEIGHT)
         .resizable(false)
         .show_separator_line(true)
-        .frame(panel_frame(&pal, Margin::symmetric(8, 4)))
+        .frame(panel_frame(&pal, Margin::symmetric(8, 4), state.background_cleared))
         .show(ui, |ui| {
             ui.horizontal_centered(|ui| {
                 let clock = ClockView {
@@ -87,6 +89,9 @@ pub fn console_ui(ui: &mut Ui, view: &ConsoleView, state: &mut UiState) -> Conso
                     out.actions.push(a);
                 }
                 ui.separator();
+                if let Some(note) = &state.quality_note {
+                    ui.label(RichText::new(note).small().color(pal.caution));
+                }
                 ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
                     if ui.selectable_label(state.show_instructor, "INSTRUCTOR F2").clicked() {
                         state.apply(UiAction::ToggleInstructor);
@@ -95,6 +100,7 @@ pub fn console_ui(ui: &mut Ui, view: &ConsoleView, state: &mut UiState) -> Conso
                         state.apply(UiAction::ToggleHelp);
                     }
                     palette_menu(ui, state);
+                    scale_menu(ui, state);
                     let (text, color) = if view.pad.connected {
                         (format!("PAD {}", view.pad.mode.label()), pal.regular)
                     } else if view.pad.seen {
@@ -112,7 +118,7 @@ pub fn console_ui(ui: &mut Ui, view: &ConsoleView, state: &mut UiState) -> Conso
     egui::Panel::right("tugsim_right_column")
         .exact_size(RIGHT_COLUMN_WIDTH)
         .resizable(false)
-        .frame(panel_frame(&pal, Margin::symmetric(6, 6)))
+        .frame(panel_frame(&pal, Margin::symmetric(6, 6), state.background_cleared))
         .show(ui, |ui| {
             ui.spacing_mut().item_spacing = vec2(4.0, 4.0);
             let w = ui.available_width();
@@ -149,7 +155,7 @@ pub fn console_ui(ui: &mut Ui, view: &ConsoleView, state: &mut UiState) -> Conso
     egui::Panel::bottom("tugsim_console_strip")
         .exact_size(CONSOLE_HEIGHT)
         .resizable(false)
-        .frame(panel_frame(&pal, Margin::symmetric(6, 4)))
+        .frame(panel_frame(&pal, Margin::symmetric(6, 4), state.background_cleared))
         .show(ui, |ui| {
             ui.spacing_mut().item_spacing = vec2(4.0, 0.0);
             let total = ui.available_width() - 5.0 * 4.0 - 2.0 * (8.0 + 4.0) - 1.0;
@@ -185,7 +191,7 @@ pub fn console_ui(ui: &mut Ui, view: &ConsoleView, state: &mut UiState) -> Conso
         egui::Panel::left("tugsim_instructor")
             .exact_size(INSTRUCTOR_WIDTH)
             .resizable(false)
-            .frame(panel_frame(&pal, Margin::symmetric(10, 8)).fill(pal.surface))
+            .frame(panel_frame(&pal, Margin::symmetric(10, 8), state.background_cleared).fill(pal.surface))
             .show(ui, |ui| {
                 let pal = state.pal();
                 // Above the console strip the station is taller than its panel at 720 lines:
@@ -250,6 +256,32 @@ fn palette_menu(ui: &mut Ui, state: &mut UiState) {
         })
         .response;
     let label = ui.label(RichText::new("PALETTE").small());
+    let _ = combo.labelled_by(label.id);
+}
+
+/// The scales the 3D menu offers (`None`: automatic).
+pub const RENDER_SCALES: [Option<f64>; 5] = [None, Some(1.0), Some(0.85), Some(0.7), Some(0.5)];
+
+/// Label of a render-scale choice.
+pub fn render_scale_label(scale: Option<f64>) -> String {
+    match scale {
+        None => "AUTO".to_string(),
+        Some(s) => format!("{:.0} %", s * 100.0),
+    }
+}
+
+/// The 3D view's render-scale chooser (laid out right to left: the combo box, then its label).
+fn scale_menu(ui: &mut Ui, state: &mut UiState) {
+    let combo = egui::ComboBox::from_id_salt("tugsim_render_scale")
+        .selected_text(render_scale_label(state.render_scale))
+        .width(62.0)
+        .show_ui(ui, |ui| {
+            for choice in RENDER_SCALES {
+                ui.selectable_value(&mut state.render_scale, choice, render_scale_label(choice));
+            }
+        })
+        .response;
+    let label = ui.label(RichText::new("3D").small());
     let _ = combo.labelled_by(label.id);
 }
 

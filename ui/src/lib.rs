@@ -33,7 +33,7 @@ pub mod state;
 pub mod view;
 
 pub use alerts::derive_alerts;
-pub use console::{ConsoleOutput, console_ui, scene_placeholder_ui};
+pub use console::{ConsoleOutput, RENDER_SCALES, console_ui, render_scale_label, scene_placeholder_ui};
 pub use debrief::{DebriefOutput, DebriefView, Marker, MarkerKind, debrief_ui, split_scene_rect};
 pub use exercise::{CriterionState, CriterionView, ExerciseAction, ExerciseView, exercise_window};
 pub use gamepad_diagram::gamepad_diagram_ui;

@@ -120,6 +120,15 @@ pub struct UiState {
     pub instructor: InstructorState,
     /// The input mapping (the help overlay lists it).
     pub mapping: Mapping,
+    /// The window is cleared to the palette's background before the console is drawn (the
+    /// trainer's clear colour), so the panels do not paint it again: on a software rasteriser a
+    /// filled panel costs as much per pixel as any other drawing, a clear next to nothing.
+    pub background_cleared: bool,
+    /// The 3D view's render scale chosen in the top bar's 3D menu: `None` automatic (full
+    /// scale, lowered while frames are slow), else the fraction of the view's size.
+    pub render_scale: Option<f64>,
+    /// The trainer's note when it has lowered its quality automatically (shown in the top bar).
+    pub quality_note: Option<String>,
 }
 
 impl Default for UiState {
@@ -131,6 +140,9 @@ impl Default for UiState {
             map_north_up: true,
             instructor: InstructorState::default(),
             mapping: Mapping::default(),
+            background_cleared: false,
+            render_scale: None,
+            quality_note: None,
         }
     }
 }

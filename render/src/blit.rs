@@ -1,0 +1,121 @@
+//! [`SceneBlit`]: draws a [`crate::SceneRenderer`]'s colour target into someone else's render
+//! pass (a UI's), over the pass's current viewport.
+//!
+//! A UI that shows the scene as one of its own textured rectangles pays its general-purpose
+//! pipeline for every pixel of it (texture filtering with derivatives, vertex colour, dithering,
+//! blending). On a software rasteriser that is as dear as drawing the scene: at 980×454 px on a
+//! 2-core machine with lavapipe it cost 13–15 ms a frame. This pipeline does only what a copy
+//! needs: one full-viewport triangle, one texture read per pixel (nearest when the target has
+//! the viewport's size, bilinear when it is drawn at a lower render scale and enlarged), no
+//! blending, no depth.
+//!
+//! The pipeline matches a pass with one colour attachment of `target_format`, one sample per
+//! pixel and no depth attachment (eframe with `multisampling: 1, depth_buffer: 0`; egui's
+//! offscreen test harness). For an sRGB target the shader decodes the stored bytes first, so the
+//! target's encoding writes the same bytes back.
+
+/// Copies the scene's colour target into a render pass.
+#[derive(Debug)]
+pub struct SceneBlit {
+    pipeline: wgpu::RenderPipeline,
+    layout: wgpu::BindGroupLayout,
+    nearest: wgpu::Sampler,
+    bilinear: wgpu::Sampler,
+    bind_group: Option<wgpu::BindGroup>,
+}
+
+impl SceneBlit {
+    /// The pipeline for a pass drawing into `target_format`.
+    pub fn new(device: &wgpu::Device, target_format: wgpu::TextureFormat) -> Self {
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("tugsim scene blit"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("blit.wgsl").into()),
+        });
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("tugsim scene blit"),
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                    count: None,
+                },
+            ],
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("tugsim scene blit"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let fragment = if target_format.is_srgb() { "fs_blit_to_srgb" } else { "fs_blit" };
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("tugsim scene blit"),
+            layout: Some(&pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &shader,
+                entry_point: Some("vs_blit"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                buffers: &[],
+            },
+            fragment: Some(wgpu::FragmentState {
+                module: &shader,
+                entry_point: Some(fragment),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                targets: &[Some(wgpu::ColorTargetState { format: target_format, blend: None, write_mask: wgpu::ColorWrites::ALL })],
+            }),
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: None,
+            multisample: wgpu::MultisampleState::default(),
+            multiview_mask: None,
+            cache: None,
+        });
+        let sampler = |filter: wgpu::FilterMode, label: &'static str| {
+            device.create_sampler(&wgpu::SamplerDescriptor {
+                label: Some(label),
+                mag_filter: filter,
+                min_filter: filter,
+                ..Default::default()
+            })
+        };
+        Self {
+            pipeline,
+            layout,
+            nearest: sampler(wgpu::FilterMode::Nearest, "tugsim scene blit nearest"),
+            bilinear: sampler(wgpu::FilterMode::Linear, "tugsim scene blit bilinear"),
+            bind_group: None,
+        }
+    }
+
+    /// Reads from `view` (a [`crate::SceneRenderer::color_view`]) from now on; `enlarged`: the
+    /// target is smaller than the viewport it is drawn over (bilinear), else nearest. Call it
+    /// again after the renderer is resized.
+    pub fn bind(&mut self, device: &wgpu::Device, view: &wgpu::TextureView, enlarged: bool) {
+        let sampler = if enlarged { &self.bilinear } else { &self.nearest };
+        self.bind_group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("tugsim scene blit"),
+            layout: &self.layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(view) },
+                wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(sampler) },
+            ],
+        }));
+    }
+
+    /// Draws the bound target over the pass's viewport (nothing before [`SceneBlit::bind`]).
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+        let Some(group) = &self.bind_group else { return };
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(0, group, &[]);
+        pass.draw(0..3, 0..1);
+    }
+}
