@@ -9,6 +9,9 @@
 //! the viewport's size, bilinear when it is drawn at a lower render scale and enlarged), no
 //! blending, no depth.
 //!
+//! [`SceneBlit::draw_regions`] shows parts of a window-sized texture pixel for pixel, copied or
+//! composited over the pass (a UI layer drawn offscreen at a lower rate).
+//!
 //! The pipeline matches a pass with one colour attachment of `target_format`, one sample per
 //! pixel and no depth attachment (eframe with `multisampling: 1, depth_buffer: 0`; egui's
 //! offscreen test harness). For an sRGB target the shader decodes the stored bytes first, so the
@@ -18,6 +21,9 @@
 #[derive(Debug)]
 pub struct SceneBlit {
     pipeline: wgpu::RenderPipeline,
+    /// The same copy composited "over" what is there (premultiplied alpha), for a texture with
+    /// transparent parts (a UI layer drawn offscreen).
+    over: wgpu::RenderPipeline,
     layout: wgpu::BindGroupLayout,
     nearest: wgpu::Sampler,
     bilinear: wgpu::Sampler,
@@ -58,27 +64,31 @@ impl SceneBlit {
             immediate_size: 0,
         });
         let fragment = if target_format.is_srgb() { "fs_blit_to_srgb" } else { "fs_blit" };
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("tugsim scene blit"),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: &shader,
-                entry_point: Some("vs_blit"),
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-                buffers: &[],
-            },
-            fragment: Some(wgpu::FragmentState {
-                module: &shader,
-                entry_point: Some(fragment),
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-                targets: &[Some(wgpu::ColorTargetState { format: target_format, blend: None, write_mask: wgpu::ColorWrites::ALL })],
-            }),
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState::default(),
-            multiview_mask: None,
-            cache: None,
-        });
+        let pipeline = |blend: Option<wgpu::BlendState>, fragment: &str| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some("tugsim scene blit"),
+                layout: Some(&pipeline_layout),
+                vertex: wgpu::VertexState {
+                    module: &shader,
+                    entry_point: Some("vs_blit"),
+                    compilation_options: wgpu::PipelineCompilationOptions::default(),
+                    buffers: &[],
+                },
+                fragment: Some(wgpu::FragmentState {
+                    module: &shader,
+                    entry_point: Some(fragment),
+                    compilation_options: wgpu::PipelineCompilationOptions::default(),
+                    targets: &[Some(wgpu::ColorTargetState { format: target_format, blend, write_mask: wgpu::ColorWrites::ALL })],
+                }),
+                primitive: wgpu::PrimitiveState::default(),
+                depth_stencil: None,
+                multisample: wgpu::MultisampleState::default(),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let over_fragment = if target_format.is_srgb() { "fs_over_to_srgb" } else { "fs_over" };
+        let (pipeline, over) = (pipeline(None, fragment), pipeline(Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING), over_fragment));
         let sampler = |filter: wgpu::FilterMode, label: &'static str| {
             device.create_sampler(&wgpu::SamplerDescriptor {
                 label: Some(label),
@@ -89,6 +99,7 @@ impl SceneBlit {
         };
         Self {
             pipeline,
+            over,
             layout,
             nearest: sampler(wgpu::FilterMode::Nearest, "tugsim scene blit nearest"),
             bilinear: sampler(wgpu::FilterMode::Linear, "tugsim scene blit bilinear"),
@@ -117,5 +128,91 @@ impl SceneBlit {
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, group, &[]);
         pass.draw(0..3, 0..1);
+    }
+
+    /// Draws parts of a bound target of the window's size `screen_px`, pixel for pixel: the
+    /// `opaque` rectangles copied, the `over` ones composited over what is there (premultiplied
+    /// alpha). Rectangles are `[x, y, width, height]` in pixels, clipped to the window. Leaves
+    /// the pass's viewport at the whole window and its scissor at the last rectangle.
+    pub fn draw_regions(&self, pass: &mut wgpu::RenderPass<'_>, screen_px: [u32; 2], opaque: &[[u32; 4]], over: &[[u32; 4]]) {
+        let Some(group) = &self.bind_group else { return };
+        let [sw, sh] = screen_px;
+        if sw == 0 || sh == 0 {
+            return;
+        }
+        pass.set_viewport(0.0, 0.0, sw as f32, sh as f32, 0.0, 1.0);
+        pass.set_bind_group(0, group, &[]);
+        for (pipeline, rects) in [(&self.pipeline, opaque), (&self.over, over)] {
+            pass.set_pipeline(pipeline);
+            for &[x, y, w, h] in rects {
+                let (x, y) = (x.min(sw), y.min(sh));
+                let (w, h) = (w.min(sw - x), h.min(sh - y));
+                if w > 0 && h > 0 {
+                    pass.set_scissor_rect(x, y, w, h);
+                    pass.draw(0..3, 0..1);
+                }
+            }
+        }
+    }
+}
+
+/// Clears rectangles of a render pass's colour attachment to transparent (a pipeline that
+/// writes (0, 0, 0, 0) without blending): the hole a UI layer leaves for the 3D view after
+/// the attachment was cleared to the UI's opaque background, far cheaper on a software
+/// rasteriser than filling the rest with the background colour.
+#[derive(Debug)]
+pub struct RegionClear {
+    pipeline: wgpu::RenderPipeline,
+}
+
+impl RegionClear {
+    /// The pipeline for a pass drawing into `target_format` (one sample, no depth).
+    pub fn new(device: &wgpu::Device, target_format: wgpu::TextureFormat) -> Self {
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("tugsim region clear"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("blit.wgsl").into()),
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("tugsim region clear"),
+            bind_group_layouts: &[],
+            immediate_size: 0,
+        });
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("tugsim region clear"),
+            layout: Some(&layout),
+            vertex: wgpu::VertexState {
+                module: &shader,
+                entry_point: Some("vs_blit"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                buffers: &[],
+            },
+            fragment: Some(wgpu::FragmentState {
+                module: &shader,
+                entry_point: Some("fs_transparent"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                targets: &[Some(wgpu::ColorTargetState { format: target_format, blend: None, write_mask: wgpu::ColorWrites::ALL })],
+            }),
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: None,
+            multisample: wgpu::MultisampleState::default(),
+            multiview_mask: None,
+            cache: None,
+        });
+        Self { pipeline }
+    }
+
+    /// Clears each rectangle `[x, y, width, height]` (pixels, clipped to `screen_px`) to
+    /// transparent. Leaves the scissor at the last rectangle.
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, screen_px: [u32; 2], rects: &[[u32; 4]]) {
+        let [sw, sh] = screen_px;
+        pass.set_pipeline(&self.pipeline);
+        for &[x, y, w, h] in rects {
+            let (x, y) = (x.min(sw), y.min(sh));
+            let (w, h) = (w.min(sw - x), h.min(sh - y));
+            if w > 0 && h > 0 {
+                pass.set_scissor_rect(x, y, w, h);
+                pass.draw(0..3, 0..1);
+            }
+        }
     }
 }

@@ -34,3 +34,29 @@ fn fs_blit_to_srgb(in: BlitOut) -> @location(0) vec4<f32> {
     let higher = pow((c + vec3<f32>(0.055)) / 1.055, vec3<f32>(2.4));
     return vec4<f32>(select(higher, lower, c <= vec3<f32>(0.04045)), 1.0);
 }
+
+// A layer with transparent parts (premultiplied alpha), composited by the pipeline's blending.
+@fragment
+fn fs_over(in: BlitOut) -> @location(0) vec4<f32> {
+    return textureSampleLevel(scene, scene_sampler, in.uv, 0.0);
+}
+
+// The same for an sRGB target: the colour decoded (un-premultiplied first, so that the decoded
+// value is that of the colour, then premultiplied again).
+@fragment
+fn fs_over_to_srgb(in: BlitOut) -> @location(0) vec4<f32> {
+    let c = textureSampleLevel(scene, scene_sampler, in.uv, 0.0);
+    if (c.a <= 0.0) {
+        return vec4<f32>(0.0);
+    }
+    let g = c.rgb / c.a;
+    let lower = g / 12.92;
+    let higher = pow((g + vec3<f32>(0.055)) / 1.055, vec3<f32>(2.4));
+    return vec4<f32>(select(higher, lower, g <= vec3<f32>(0.04045)) * c.a, c.a);
+}
+
+// Transparent, for clearing parts of an attachment (no bindings read).
+@fragment
+fn fs_transparent() -> @location(0) vec4<f32> {
+    return vec4<f32>(0.0);
+}

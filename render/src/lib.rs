@@ -51,7 +51,7 @@ mod palette;
 mod renderer;
 pub mod scene;
 
-pub use blit::SceneBlit;
+pub use blit::{RegionClear, SceneBlit};
 pub use camera::{NEAR_PLANE_M, PERSPECTIVE_FOV_Y_DEG, project_to_pixel};
 pub use error::RenderError;
 pub use headless::{HeadlessRenderer, render_to_png, render_to_rgba, write_png};

@@ -28,6 +28,7 @@ use tugsim_ui::{
 
 use super::bench::{BenchQuality, BenchReport, FrameBench};
 use super::debrief_mode::DebriefMode;
+use super::instrument_layer::InstrumentLayer;
 use super::physics::{Pacing, PhysicsConfig, PhysicsHandle, PhysicsReport, When, step_time_scale};
 use super::quality::{AutoScale, Quality, RenderScale};
 use super::scene::{CameraMode, OrbitState, lighting, scene_frame};
@@ -164,6 +165,9 @@ pub struct TrainerApp {
     /// The automatic render scale, fed with every frame's duration.
     auto_scale: AutoScale,
     last_frame: Option<Instant>,
+    /// The console drawn offscreen at its own rate (when `instruments_hz` > 0 and there is a
+    /// GPU device).
+    instruments: Option<InstrumentLayer>,
 }
 
 impl std::fmt::Debug for TrainerApp {
@@ -243,6 +247,7 @@ impl TrainerApp {
             exercise_started: false,
             auto_scale: AutoScale::default(),
             last_frame: None,
+            instruments: None,
         })
     }
 
@@ -303,6 +308,17 @@ impl TrainerApp {
     /// The bench report, once `bench_frames` frames have run.
     pub fn bench_report(&self) -> Option<&BenchReport> {
         self.bench_report.as_ref()
+    }
+
+    /// Instrument redraws so far when the console is drawn at its own rate (None: every frame,
+    /// in the window's own pass).
+    pub fn instrument_redraws(&self) -> Option<u64> {
+        self.instruments.as_ref().map(InstrumentLayer::redraws)
+    }
+
+    /// Size of the 3D view's render target [px] at the last frame (its rect × the render scale).
+    pub fn scene_target_px(&self) -> (u32, u32) {
+        self.scene_px
     }
 
     /// The 3D view's render scale now: the top bar's choice, or the automatic one.
@@ -571,7 +587,11 @@ impl eframe::App for TrainerApp {
             d.tick(dt);
         }
         self.refresh();
-        let keys = KeyState::from_ctx(ctx);
+        let keys = if self.instruments.as_ref().is_some_and(InstrumentLayer::wants_keyboard) {
+            KeyState::default()
+        } else {
+            KeyState::from_ctx(ctx)
+        };
         self.controls.levers.frozen = self.view.paused || self.debrief.is_some();
         let events = self.controls.update(&keys, dt as f32);
         self.handle_events(events);
@@ -582,7 +602,14 @@ impl eframe::App for TrainerApp {
         self.frames += 1;
         let mut take_control = false;
         self.pace_quality();
-        let mut out = console_ui(ui, &self.view, &mut self.ui_state);
+        let hz = self.options.quality.instruments_hz;
+        let mut out = match &self.render_state {
+            Some(rs) if hz > 0.0 => {
+                let layer = self.instruments.get_or_insert_with(|| InstrumentLayer::new(rs));
+                layer.frame(ui.ctx(), rs, &self.view, &mut self.ui_state, hz)
+            }
+            _ => console_ui(ui, &self.view, &mut self.ui_state),
+        };
         if let Some(d) = &mut self.debrief {
             let (scene, bar_rect) = tugsim_ui::split_scene_rect(out.scene_rect);
             out.scene_rect = scene;
@@ -637,6 +664,9 @@ impl eframe::App for TrainerApp {
                 }
             }
             self.render_scene(ui, rect);
+            if let Some(layer) = &self.instruments {
+                layer.paint(ui.painter(), ui.ctx().content_rect());
+            }
             self.scene_overlay(ui, rect);
         }
         let bench_done = self.bench.as_mut().is_some_and(FrameBench::frame);

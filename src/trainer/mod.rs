@@ -25,6 +25,7 @@
 //! * [`debrief_mode`]: a recorded run at a cursor in place of the physics thread
 //!   ([`crate::debrief`]).
 //! * [`bench`]: `--bench-frames` measurements.
+//! * [`instrument_layer`]: the console drawn offscreen at its own rate, copied into each frame.
 //! * [`quality`]: the 3D view's render scale (fixed or automatic) and the instruments' rate.
 //! * [`priority`]: the software rasteriser's threads below the physics thread.
 //! * [`runtime_dir`]: a private `XDG_RUNTIME_DIR` when the session has none.
@@ -38,6 +39,7 @@ pub mod bench;
 pub mod debrief_mode;
 pub mod event_tail;
 pub mod exercise_view;
+pub mod instrument_layer;
 pub mod physics;
 pub mod priority;
 pub mod quality;
