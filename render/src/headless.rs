@@ -6,6 +6,7 @@
 
 use std::path::Path;
 
+use crate::blit::SceneBlit;
 use crate::error::RenderError;
 use crate::renderer::SceneRenderer;
 use crate::scene::SceneFrame;
@@ -18,6 +19,17 @@ pub struct HeadlessRenderer {
     adapter: wgpu::AdapterInfo,
     renderer: SceneRenderer,
     readback: Option<(wgpu::Buffer, u64)>,
+    /// For [`HeadlessRenderer::render_rgba_at_scale`]: the scene drawn smaller, the blit and
+    /// the full-size image it is enlarged into.
+    scaled: Option<Scaled>,
+}
+
+/// The lower-resolution path of a UI: a smaller scene target enlarged by [`SceneBlit`].
+#[derive(Debug)]
+struct Scaled {
+    renderer: SceneRenderer,
+    blit: SceneBlit,
+    image: wgpu::Texture,
 }
 
 fn gpu_error(error: Option<wgpu::Error>) -> Result<(), RenderError> {
@@ -49,7 +61,7 @@ impl HeadlessRenderer {
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let renderer = SceneRenderer::new(&device, width, height);
         gpu_error(pollster::block_on(scope.pop()))?;
-        Ok(Self { device, queue, adapter: info, renderer, readback: None })
+        Ok(Self { device, queue, adapter: info, renderer, readback: None, scaled: None })
     }
 
     /// The adapter in use (name, backend, device type).
@@ -88,7 +100,74 @@ impl HeadlessRenderer {
     /// Renders `frame` and returns the image as tightly packed RGBA8 rows, top row first,
     /// sRGB-encoded.
     pub fn render_rgba(&mut self, frame: &SceneFrame) -> Result<Vec<u8>, RenderError> {
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let mut encoder = self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("tugsim headless frame") });
+        self.renderer.render(&self.device, &self.queue, &mut encoder, frame);
+        gpu_error(pollster::block_on(scope.pop()))?;
+        let (texture, size) = (self.renderer.color_texture().clone(), self.renderer.size());
+        self.read_back(encoder, &texture, size)
+    }
+
+    /// Renders `frame` as a UI shows it at render scale `scale` (0 < scale <= 1): drawn into a
+    /// target of `scale ×` this renderer's size (rounded, at least 1 px) and enlarged to the full
+    /// size by [`SceneBlit`] (bilinear); returns the full-size image like
+    /// [`HeadlessRenderer::render_rgba`].
+    pub fn render_rgba_at_scale(&mut self, frame: &SceneFrame, scale: f64) -> Result<Vec<u8>, RenderError> {
         let (width, height) = self.renderer.size();
+        let scaled_size = |n: u32| ((f64::from(n) * scale.clamp(0.0, 1.0)).round() as u32).max(1);
+        let (sw, sh) = (scaled_size(width), scaled_size(height));
+        let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let fits =
+            self.scaled.as_ref().is_some_and(|s| s.renderer.size() == (sw, sh) && s.image.width() == width && s.image.height() == height);
+        if !fits {
+            let renderer = SceneRenderer::new(&self.device, sw, sh);
+            let mut blit = SceneBlit::new(&self.device, crate::renderer::COLOR_FORMAT);
+            blit.bind(&self.device, renderer.color_view(), (sw, sh) != (width, height));
+            let image = self.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("tugsim headless enlarged"),
+                size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: crate::renderer::COLOR_FORMAT,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+                view_formats: &[],
+            });
+            self.scaled = Some(Scaled { renderer, blit, image });
+        }
+        let Some(scaled) = &mut self.scaled else { return Err(RenderError::Gpu("no scaled target".to_string())) };
+        let mut encoder = self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("tugsim headless scaled") });
+        scaled.renderer.render(&self.device, &self.queue, &mut encoder, frame);
+        let view = scaled.image.create_view(&wgpu::TextureViewDescriptor::default());
+        {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("tugsim headless enlarge"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::BLACK), store: wgpu::StoreOp::Store },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            scaled.blit.draw(&mut pass);
+        }
+        gpu_error(pollster::block_on(scope.pop()))?;
+        let texture = scaled.image.clone();
+        self.read_back(encoder, &texture, (width, height))
+    }
+
+    /// Submits `encoder` with a copy of `texture` (RGBA8, `width` × `height`) into the readback
+    /// buffer appended, and returns its rows.
+    fn read_back(
+        &mut self,
+        mut encoder: wgpu::CommandEncoder,
+        texture: &wgpu::Texture,
+        (width, height): (u32, u32),
+    ) -> Result<Vec<u8>, RenderError> {
         let unpadded = width as usize * 4;
         let padded = (width * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
         let size = u64::from(padded) * u64::from(height);
@@ -102,15 +181,8 @@ impl HeadlessRenderer {
             }),
         };
         let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let mut encoder = self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("tugsim headless frame") });
-        self.renderer.render(&self.device, &self.queue, &mut encoder, frame);
         encoder.copy_texture_to_buffer(
-            wgpu::TexelCopyTextureInfo {
-                texture: self.renderer.color_texture(),
-                mip_level: 0,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
+            wgpu::TexelCopyTextureInfo { texture, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
             wgpu::TexelCopyBufferInfo {
                 buffer: &buffer,
                 layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(padded), rows_per_image: Some(height) },

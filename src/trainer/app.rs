@@ -30,7 +30,7 @@ use super::bench::{BenchQuality, BenchReport, FrameBench};
 use super::debrief_mode::DebriefMode;
 use super::instrument_layer::InstrumentLayer;
 use super::physics::{Pacing, PhysicsConfig, PhysicsHandle, PhysicsReport, When, step_time_scale};
-use super::quality::{AutoScale, Quality, RenderScale};
+use super::quality::{AutoScale, Quality, RenderScale, quality_note};
 use super::scene::{CameraMode, OrbitState, lighting, scene_frame};
 use super::snapshot::Snapshot;
 use super::view::{History, console_view};
@@ -159,6 +159,7 @@ pub struct TrainerApp {
     bench: Option<FrameBench>,
     bench_report: Option<BenchReport>,
     scene_px: (u32, u32),
+    scene_view_px: (u32, u32),
     report: Option<PhysicsReport>,
     /// The candidate has pressed Start on the brief (or resumed the exercise).
     exercise_started: bool,
@@ -243,6 +244,7 @@ impl TrainerApp {
             bench,
             bench_report: None,
             scene_px: (0, 0),
+            scene_view_px: (0, 0),
             report: None,
             exercise_started: false,
             auto_scale: AutoScale::default(),
@@ -321,6 +323,11 @@ impl TrainerApp {
         self.scene_px
     }
 
+    /// Size of the 3D view on screen [px] at the last frame.
+    pub fn scene_view_px(&self) -> (u32, u32) {
+        self.scene_view_px
+    }
+
     /// The 3D view's render scale now: the top bar's choice, or the automatic one.
     pub fn render_scale(&self) -> f64 {
         self.ui_state.render_scale.unwrap_or_else(|| self.auto_scale.scale())
@@ -335,8 +342,7 @@ impl TrainerApp {
         {
             self.auto_scale.frame(now.duration_since(last).as_secs_f64() * 1e3);
         }
-        self.ui_state.quality_note = (self.ui_state.render_scale.is_none() && self.auto_scale.lowered())
-            .then(|| format!("3D AT {:.0} % — FRAMES SLOW", self.auto_scale.scale() * 100.0));
+        self.ui_state.quality_note = quality_note(self.ui_state.render_scale, &self.auto_scale);
         if self.frames <= 2 || self.frames % 300 == 0 {
             super::priority::lower_rasteriser_threads();
         }
@@ -495,6 +501,7 @@ impl TrainerApp {
 
     fn render_scene(&mut self, ui: &mut egui::Ui, rect: egui::Rect) {
         let ppp = ui.ctx().pixels_per_point();
+        self.scene_view_px = ((rect.width() * ppp).round().max(0.0) as u32, (rect.height() * ppp).round().max(0.0) as u32);
         let scale = self.render_scale();
         let w = (rect.width() * ppp * scale as f32).round().max(0.0) as u32;
         let h = (rect.height() * ppp * scale as f32).round().max(0.0) as u32;

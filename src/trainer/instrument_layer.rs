@@ -121,6 +121,7 @@ impl InstrumentLayer {
             return idle;
         }
         raw.events = std::mem::take(&mut self.pending);
+        raw.time = Some(main.input(|i| i.time));
         let ppp = main.pixels_per_point();
         let screen = main.content_rect();
         let mut out = None;

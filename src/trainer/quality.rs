@@ -178,6 +178,12 @@ impl AutoScale {
     }
 }
 
+/// The top bar's note while the automatic scale has lowered the 3D view (`choice` is the top
+/// bar's render-scale choice, `None` automatic); none otherwise.
+pub fn quality_note(choice: Option<f64>, auto: &AutoScale) -> Option<String> {
+    (choice.is_none() && auto.lowered()).then(|| format!("3D AT {:.0} % — FRAMES SLOW", auto.scale() * 100.0))
+}
+
 /// Which frames redraw the instruments (module docs).
 #[derive(Clone, Debug, Default)]
 pub struct InstrumentClock {
@@ -276,6 +282,16 @@ mod tests {
         }
         assert!(changes.is_empty(), "{changes:?}");
         assert_eq!(auto.frame(f64::NAN), None);
+    }
+
+    #[test]
+    fn the_note_shows_only_an_automatic_lowering() {
+        let mut auto = AutoScale::default();
+        assert_eq!(quality_note(None, &auto), None);
+        run(&mut auto, 60.0, AutoScale::WINDOW);
+        assert_eq!(quality_note(None, &auto).as_deref(), Some("3D AT 85 % — FRAMES SLOW"));
+        // a scale chosen by hand is not a lowering
+        assert_eq!(quality_note(Some(0.5), &auto), None);
     }
 
     #[test]

@@ -11,6 +11,7 @@ use std::time::Duration;
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
+use tugsim::trainer::quality::{Quality, RenderScale};
 use tugsim::trainer::scene::CameraMode;
 use tugsim::trainer::{AppOptions, MappingSource, Pacing, PhysicsConfig, PhysicsHandle, TrainerApp, When};
 use tugsim_sim::command::Command;
@@ -673,4 +674,107 @@ fn the_console_reads_true_and_apparent_wind_and_the_current() {
     assert!((drift - 1.0).abs() < 1e-9 && set.abs() < 1e-9, "set {set}, drift {drift}");
     assert!((e.tug_speed_through_water_kn - 10.0).abs() < 0.1, "log {:.2} kn", e.tug_speed_through_water_kn);
     p.shutdown().unwrap();
+}
+
+/// A harness at 1280×720 drawing at `quality`, `step_dt` seconds a frame.
+fn quality_harness(scenario: &Path, out: &Path, quality: Quality, step_dt: f32) -> Harness<'static, TrainerApp> {
+    let options =
+        AppOptions { pacing: Pacing::Manual, mapping: MappingSource::Builtin, gamepad: false, quality, ..AppOptions::new(scenario, out) };
+    Harness::builder()
+        .with_size(egui::vec2(1280.0, 720.0))
+        .with_step_dt(step_dt)
+        .with_render_cursor(false)
+        .wgpu()
+        .build_eframe(move |cc| TrainerApp::new(cc, options).expect("trainer app"))
+}
+
+#[test]
+fn the_3d_target_has_the_render_scale_s_size() {
+    let dir = support::scratch("trainer-render-scale");
+    let scenario = standby(&dir, 60.0);
+    let quality = Quality { render_scale: RenderScale::Fixed(0.5), instruments_hz: 0.0 };
+    let mut h = quality_harness(&scenario, &dir.join("run"), quality, 1.0 / 20.0);
+    advance(&mut h, 5);
+    h.step();
+    let (vw, vh) = h.state().scene_view_px();
+    assert!(vw > 500 && vh > 300, "3D view {vw}×{vh}");
+    let half = |n: u32| (f64::from(n) * 0.5).round() as u32;
+    assert_eq!(h.state().scene_target_px(), (half(vw), half(vh)));
+    // enlarged into the whole view: its centre is a picture, not a flat fill
+    let img = h.render().expect("render");
+    let w = img.width();
+    let rgba = img.as_raw();
+    let mut centre = Vec::new();
+    for y in 200..300 {
+        for x in 300..700 {
+            let i = ((y * w + x) * 4) as usize;
+            centre.extend_from_slice(&rgba[i..i + 4]);
+        }
+    }
+    assert!(distinct_colours(&centre) > 50, "enlarged 3D view looks empty");
+    // the top bar's 3D menu: full scale
+    h.state_mut().ui_state_mut().render_scale = Some(1.0);
+    h.step();
+    h.step();
+    assert_eq!(h.state().scene_target_px(), h.state().scene_view_px());
+    h.state_mut().shutdown();
+}
+
+#[test]
+fn instruments_redraw_at_their_rate_and_at_once_on_a_click() {
+    let dir = support::scratch("trainer-instrument-rate");
+    let scenario = standby(&dir, 60.0);
+    let quality = Quality { render_scale: RenderScale::Fixed(1.0), instruments_hz: 10.0 };
+    // 60 frames a second
+    let mut h = quality_harness(&scenario, &dir.join("run"), quality, 1.0 / 60.0);
+    advance(&mut h, 5);
+    let before = h.state().instrument_redraws().expect("the console is drawn at its own rate");
+    for _ in 0..120 {
+        h.step();
+    }
+    let redraws = h.state().instrument_redraws().unwrap() - before;
+    assert!((19..=21).contains(&redraws), "{redraws} redraws in 2 s at 10 Hz");
+
+    // The window shows the layer: the panels' instruments and the 3D view between them.
+    let img = h.render().expect("render");
+    let (w, hgt) = (img.width(), img.height());
+    let rgba = img.as_raw().clone();
+    let region = |x0: u32, x1: u32, y0: u32, y1: u32| {
+        let mut v = Vec::new();
+        for y in y0..y1 {
+            for x in x0..x1 {
+                let i = ((y * w + x) * 4) as usize;
+                v.extend_from_slice(&rgba[i..i + 4]);
+            }
+        }
+        v
+    };
+    assert_eq!((w, hgt), (1280, 720));
+    assert!(distinct_colours(&region(0, 980, 500, 720)) > 100, "the console strip is missing");
+    assert!(distinct_colours(&region(990, 1270, 40, 700)) > 100, "the right column is missing");
+    assert!(distinct_colours(&region(300, 700, 100, 300)) > 50, "the 3D view is covered or empty");
+    let docs = Path::new(env!("CARGO_TARGET_TMPDIR")).join("screenshots");
+    std::fs::create_dir_all(&docs).unwrap();
+    save_png(&docs.join("trainer_instrument_layer.png"), w, hgt, &rgba);
+
+    // A click on the top bar's INSTRUCTOR button redraws at once and opens the station.
+    assert!(!h.state_mut().ui_state_mut().show_instructor);
+    let at = egui::pos2(1217.0, 16.0);
+    h.event(egui::Event::PointerMoved(at));
+    // right after a redraw by the clock, so that the next one is the click's
+    loop {
+        let n = h.state().instrument_redraws().unwrap();
+        h.step();
+        if h.state().instrument_redraws().unwrap() > n {
+            break;
+        }
+    }
+    let n0 = h.state().instrument_redraws().unwrap();
+    h.event(egui::Event::PointerButton { pos: at, button: egui::PointerButton::Primary, pressed: true, modifiers: egui::Modifiers::NONE });
+    h.event(egui::Event::PointerButton { pos: at, button: egui::PointerButton::Primary, pressed: false, modifiers: egui::Modifiers::NONE });
+    h.step();
+    let n1 = h.state().instrument_redraws().unwrap();
+    assert!(n1 > n0, "a click redraws the instruments in its frame ({n0} → {n1})");
+    assert!(h.state_mut().ui_state_mut().show_instructor, "the click reached the console's button");
+    h.state_mut().shutdown();
 }

@@ -28,6 +28,15 @@ const LINE_LENGTH_M: f64 = 80.0;
 const TANKER_COLOUR: [f32; 3] = [0.13, 0.14, 0.16];
 const TUG_COLOUR: [f32; 3] = [0.92, 0.4, 0.08];
 
+/// The render scales the pixel checks run at: full, and the floor of the trainer's automatic
+/// scale (drawn at half size and enlarged by the blit the trainer shows the scene with).
+const SCALES: [f64; 2] = [1.0, 0.5];
+
+/// `frame` as the trainer shows it at render `scale`.
+fn render_at(r: &mut HeadlessRenderer, frame: &SceneFrame, scale: f64) -> Vec<u8> {
+    if scale >= 1.0 { r.render_rgba(frame).unwrap() } else { r.render_rgba_at_scale(frame, scale).unwrap() }
+}
+
 fn lock() -> std::sync::MutexGuard<'static, ()> {
     GPU.lock().unwrap_or_else(|e| e.into_inner())
 }
@@ -156,12 +165,18 @@ fn top_down_hulls_and_towline_are_where_the_projection_says() {
     let _g = lock();
     let (w, h) = (640u32, 480u32);
     let Some(mut r) = headless(w, h) else { return };
-    let tug = tug_position();
     let centre = [TANKER_POS[0] - 120.0, TANKER_POS[1], 0.0];
     let span = 480.0;
     let frame = escort_frame(top_down(centre, span), 0.0);
-    let image = r.render_rgba(&frame).unwrap();
-    let sea = r.render_rgba(&sea_only(&frame)).unwrap();
+    for scale in SCALES {
+        println!("render scale {scale}");
+        top_down_checks(&render_at(&mut r, &frame, scale), &render_at(&mut r, &sea_only(&frame), scale), &frame, (w, h), centre, span);
+    }
+}
+
+/// The checks of [`top_down_hulls_and_towline_are_where_the_projection_says`] on one image.
+fn top_down_checks(image: &[u8], sea: &[u8], frame: &SceneFrame, (w, h): (u32, u32), centre: [f64; 3], span: f64) {
+    let tug = tug_position();
 
     // north-up plan view: 1 m per pixel here (480 m over 480 px), east to the right
     let expected = |p: [f64; 3]| {
@@ -242,10 +257,18 @@ fn sea_hides_the_hull_below_the_waterline() {
     let _g = lock();
     let (w, h) = (480u32, 360u32);
     let Some(mut r) = headless(w, h) else { return };
+    for scale in SCALES {
+        println!("render scale {scale}");
+        waterline_checks(&mut r, (w, h), scale);
+    }
+}
+
+/// The checks of [`sea_hides_the_hull_below_the_waterline`] at one render scale.
+fn waterline_checks(r: &mut HeadlessRenderer, (w, h): (u32, u32), scale: f64) {
     let blue = [0.1, 0.3, 0.8];
     let upright = beam_view(0.0, blue);
-    let image = r.render_rgba(&upright).unwrap();
-    let sea = r.render_rgba(&sea_only(&upright)).unwrap();
+    let image = render_at(r, &upright, scale);
+    let sea = render_at(r, &sea_only(&upright), scale);
     let half_beam = 0.5 * 12.8 * 0.96;
     let cam = &upright.camera;
     // topsides 0.5 m above the waterline, amidships on the port side: the tug, not the sea
@@ -264,7 +287,7 @@ fn sea_hides_the_hull_below_the_waterline() {
 
     // heeled 25° to starboard, the port bilge comes out of the water: antifouling red shows
     let heeled = beam_view(25f64.to_radians(), blue);
-    let image = r.render_rgba(&heeled).unwrap();
+    let image = render_at(r, &heeled, scale);
     // a port-side point 0.6 m below the design waterline, now lifted above the sea
     let rot = |p: [f64; 3]| {
         let (s, c) = 25f64.to_radians().sin_cos();
@@ -285,20 +308,26 @@ fn tug_deck_is_in_front_of_the_sea_in_a_chase_view() {
     let tug = tug_position();
     let frame =
         escort_frame(Camera::Chase { target_ned_m: add(tug, [10.0, 0.0, 0.0]), heading_rad: 0.0, distance_m: 70.0, height_m: 25.0 }, 0.8);
-    let image = r.render_rgba(&frame).unwrap();
-    let sea = r.render_rgba(&sea_only(&frame)).unwrap();
+    for scale in SCALES {
+        println!("render scale {scale}");
+        chase_checks(&render_at(&mut r, &frame, scale), &render_at(&mut r, &sea_only(&frame), scale), &frame, (w, h), tug);
+    }
+}
+
+/// The checks of [`tug_deck_is_in_front_of_the_sea_in_a_chase_view`] on one image.
+fn chase_checks(image: &[u8], sea: &[u8], frame: &SceneFrame, (w, h): (u32, u32), tug: [f64; 3]) {
     // aft main deck of the tug, starboard of the centreline, away from the arrows
     let deck = project_to_pixel(&frame.camera, w, h, add(tug, [-6.0, 4.0, -1.45])).unwrap();
-    let c = pixel(&image, w, deck);
-    assert!(diff(c, pixel(&sea, w, deck)) > 40, "tug deck shows sea: {c:?}");
+    let c = pixel(image, w, deck);
+    assert!(diff(c, pixel(sea, w, deck)) > 40, "tug deck shows sea: {c:?}");
     // upper rows are sky, brighter than the sea at the bottom
-    let sky = pixel(&sea, w, [320.0, 5.0]);
-    let water = pixel(&sea, w, [320.0, 355.0]);
+    let sky = pixel(sea, w, [320.0, 5.0]);
+    let water = pixel(sea, w, [320.0, 355.0]);
     assert!(sky.iter().sum::<i32>() > water.iter().sum::<i32>() + 150, "sky {sky:?} vs sea {water:?}");
     assert!(sky[2] > sky[0], "sky is blue: {sky:?}");
     // the tanker's accommodation block rises above the horizon line ahead
     let bridge = project_to_pixel(&frame.camera, w, h, add(TANKER_POS, [-140.0, 0.0, -20.0])).unwrap();
-    assert!(diff(pixel(&image, w, bridge), pixel(&sea, w, bridge)) > 40, "tanker accommodation missing");
+    assert!(diff(pixel(image, w, bridge), pixel(sea, w, bridge)) > 40, "tanker accommodation missing");
 }
 
 #[test]
