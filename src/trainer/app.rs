@@ -334,7 +334,8 @@ impl TrainerApp {
     }
 
     /// Feeds the automatic render scale with the time since the last frame and sets the top
-    /// bar's note; lowers the rasteriser's threads below the physics thread (once they exist).
+    /// bar's note; lowers the background threads (rasteriser, capability tables) below the physics
+    /// thread as they appear.
     fn pace_quality(&mut self) {
         let now = Instant::now();
         if let Some(last) = self.last_frame.replace(now)
@@ -343,8 +344,8 @@ impl TrainerApp {
             self.auto_scale.frame(now.duration_since(last).as_secs_f64() * 1e3);
         }
         self.ui_state.quality_note = quality_note(self.ui_state.render_scale, &self.auto_scale);
-        if self.frames <= 2 || self.frames % 300 == 0 {
-            super::priority::lower_rasteriser_threads();
+        if self.frames <= 2 || self.frames.is_multiple_of(30) {
+            super::priority::lower_background_threads();
         }
     }
 

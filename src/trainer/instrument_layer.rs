@@ -11,7 +11,9 @@
 //!
 //! The layer's context gets the window's input: every event since its last redraw, delivered
 //! at the redraw, so a click is never lost and its button reacts within one redraw. Keys go on
-//! driving the levers unless one of the console's text fields has the focus.
+//! driving the levers unless one of the console's text fields has the focus. A new window size
+//! redraws at once; the console's cursor and its platform commands (copied text) are passed on
+//! to the window.
 
 use egui_wgpu::wgpu;
 use tugsim_render::{RegionClear, SceneBlit};
@@ -33,7 +35,12 @@ struct LayerPaint {
 }
 
 impl egui_wgpu::CallbackTrait for LayerPaint {
-    fn paint(&self, _info: egui::PaintCallbackInfo, pass: &mut wgpu::RenderPass<'static>, resources: &egui_wgpu::CallbackResources) {
+    fn paint(&self, info: egui::PaintCallbackInfo, pass: &mut wgpu::RenderPass<'static>, resources: &egui_wgpu::CallbackResources) {
+        // While the window is being resized the layer may be of the old size for a frame (it
+        // redraws at once): not drawn then.
+        if info.screen_size_px != self.screen_px {
+            return;
+        }
         if let Some(LayerBlit(blit)) = resources.get::<LayerBlit>() {
             blit.draw_regions(pass, self.screen_px, &self.opaque, &self.over);
         }
@@ -65,6 +72,9 @@ pub struct InstrumentLayer {
     clock: InstrumentClock,
     pending: Vec<egui::Event>,
     drawn: Drawn,
+    /// The cursor the console asked for at its last redraw (a text field's I-beam, a button's
+    /// hand), kept on the frames between.
+    cursor: egui::CursorIcon,
 }
 
 impl std::fmt::Debug for InstrumentLayer {
@@ -88,6 +98,7 @@ impl InstrumentLayer {
             clock: InstrumentClock::default(),
             pending: Vec::new(),
             drawn: Drawn::default(),
+            cursor: egui::CursorIcon::Default,
         }
     }
 
@@ -117,21 +128,29 @@ impl InstrumentLayer {
         let input = raw.events.iter().any(|e| !matches!(e, egui::Event::PointerMoved(_) | egui::Event::MouseMoved(_)));
         self.pending.append(&mut raw.events);
         let idle = ConsoleOutput { scene_rect: self.drawn.scene_rect, commands: Vec::new(), cancels: Vec::new(), actions: Vec::new() };
-        if !self.clock.due(main.input(|i| i.time), hz, input) {
+        let ppp = main.pixels_per_point();
+        let screen = main.content_rect();
+        let screen_px = [(screen.width() * ppp).round() as u32, (screen.height() * ppp).round() as u32];
+        // a new window size redraws at once (the layer is the window's size)
+        let resized = screen_px != self.drawn.screen_px;
+        main.set_cursor_icon(self.cursor);
+        if !self.clock.due(main.input(|i| i.time), hz, input || resized) {
             return idle;
         }
         raw.events = std::mem::take(&mut self.pending);
         raw.time = Some(main.input(|i| i.time));
-        let ppp = main.pixels_per_point();
-        let screen = main.content_rect();
         let mut out = None;
         // the layer is cleared to the background, the 3D view's hole cut to transparent: the
         // panels need not paint their background
         let cleared = std::mem::replace(&mut state.background_cleared, true);
-        let full = self.ctx.run_ui(raw, |ui| out = Some(console_ui(ui, view, state)));
+        let mut full = self.ctx.run_ui(raw, |ui| out = Some(console_ui(ui, view, state)));
         state.background_cleared = cleared;
         let Some(out) = out else { return idle };
-        let screen_px = [(screen.width() * ppp).round() as u32, (screen.height() * ppp).round() as u32];
+        // the console's requests to the platform: copied text, links; its cursor
+        let platform = std::mem::take(&mut full.platform_output);
+        self.cursor = platform.cursor_icon;
+        main.set_cursor_icon(self.cursor);
+        main.output_mut(|o| o.commands.extend(platform.commands));
         let background = state.pal().background;
         self.draw(rs, full, screen_px, ppp, background, to_px_inside(out.scene_rect, ppp));
         self.drawn = Drawn {
@@ -259,23 +278,26 @@ fn clear_colour(c: egui::Color32) -> wgpu::Color {
     wgpu::Color { r, g, b, a }
 }
 
-/// A rect in points as `[x, y, width, height]` in the whole pixels inside it (the 3D view's
-/// hole never reaches into a panel's pixels).
-fn to_px_inside(r: egui::Rect, ppp: f32) -> [u32; 4] {
-    let x0 = (r.min.x * ppp).ceil().max(0.0);
-    let y0 = (r.min.y * ppp).ceil().max(0.0);
-    let x1 = (r.max.x * ppp).floor().max(x0);
-    let y1 = (r.max.y * ppp).floor().max(y0);
+/// A rect in points as `[x, y, width, height]` in whole pixels: those inside it when `inside`
+/// (the 3D view's hole never reaches into a panel's pixels), else those covering it.
+fn px_rect(r: egui::Rect, ppp: f32, inside: bool) -> [u32; 4] {
+    type Round = fn(f32) -> f32;
+    let (lo, hi): (Round, Round) = if inside { (f32::ceil, f32::floor) } else { (f32::floor, f32::ceil) };
+    let x0 = lo(r.min.x * ppp).max(0.0);
+    let y0 = lo(r.min.y * ppp).max(0.0);
+    let x1 = hi(r.max.x * ppp).max(x0);
+    let y1 = hi(r.max.y * ppp).max(y0);
     [x0 as u32, y0 as u32, (x1 - x0) as u32, (y1 - y0) as u32]
 }
 
-/// A rect in points as `[x, y, width, height]` in whole pixels covering it.
+/// The pixels covering `r`.
 fn to_px(r: egui::Rect, ppp: f32) -> [u32; 4] {
-    let x0 = (r.min.x * ppp).floor().max(0.0);
-    let y0 = (r.min.y * ppp).floor().max(0.0);
-    let x1 = (r.max.x * ppp).ceil().max(x0);
-    let y1 = (r.max.y * ppp).ceil().max(y0);
-    [x0 as u32, y0 as u32, (x1 - x0) as u32, (y1 - y0) as u32]
+    px_rect(r, ppp, false)
+}
+
+/// The pixels inside `r`.
+fn to_px_inside(r: egui::Rect, ppp: f32) -> [u32; 4] {
+    px_rect(r, ppp, true)
 }
 
 #[cfg(test)]

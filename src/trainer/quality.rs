@@ -9,11 +9,14 @@
 //! scale is below 1.
 //!
 //! `auto` starts at full scale. Each [`AutoScale::WINDOW`] frames it compares the median frame
-//! time with the budget of [`TARGET_FPS`] and steps through [`AutoScale::LEVELS`]: one step down
-//! when the median exceeds the budget, one step up when it has stayed below
-//! [`AutoScale::RAISE_FRACTION`] of the budget for [`AutoScale::RAISE_WINDOWS`] windows in a row
-//! (the hysteresis keeps a frame rate near the budget from flickering between two scales). The
-//! window after a change is not judged: it still holds frames of the old size.
+//! time with the budget of [`TARGET_FPS`], and the 90th percentile with [`SLOW_FRAME_MS`] (the
+//! frames that also redraw the instruments are the slow ones, a third to a half of them), and
+//! steps through [`AutoScale::LEVELS`]: one step down when either exceeds its limit (two when
+//! it exceeds it by half again), one step up
+//! when both have stayed below [`AutoScale::RAISE_FRACTION`] of theirs for
+//! [`AutoScale::RAISE_WINDOWS`] windows in a row (the hysteresis keeps a frame rate near the
+//! budget from flickering between two scales). The window after a change is not judged: it
+//! still holds frames of the old size.
 //!
 //! # Instruments
 //!
@@ -24,24 +27,21 @@
 
 /// Frame rate the automatic render scale keeps to.
 pub const TARGET_FPS: f64 = 30.0;
+/// Longest frame the automatic scale accepts at its 90th percentile [ms].
+pub const SLOW_FRAME_MS: f64 = 45.0;
 /// Lowest render scale accepted (on the command line, and by the automatic scale).
 pub const MIN_RENDER_SCALE: f64 = 0.25;
 /// Default instrument redraw rate [Hz].
 pub const DEFAULT_INSTRUMENTS_HZ: f64 = 15.0;
 
 /// How the 3D view's render scale is chosen.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub enum RenderScale {
     /// Full scale while frames keep to the budget, lowered in steps while they do not.
+    #[default]
     Auto,
     /// This fraction of the view's size (MIN_RENDER_SCALE … 1).
     Fixed(f64),
-}
-
-impl Default for RenderScale {
-    fn default() -> Self {
-        Self::Auto
-    }
 }
 
 impl std::str::FromStr for RenderScale {
@@ -153,16 +153,19 @@ impl AutoScale {
         }
         self.window.sort_by(f64::total_cmp);
         let median = self.window[Self::WINDOW / 2];
+        let p90 = self.window[Self::WINDOW * 9 / 10 - 1];
         self.window.clear();
         if std::mem::take(&mut self.settling) {
             return None;
         }
         let budget = 1000.0 / TARGET_FPS;
         let before = self.level;
-        if median > budget {
+        if median > budget || p90 > SLOW_FRAME_MS {
             self.fast_windows = 0;
-            self.level = (self.level + 1).min(Self::LEVELS.len() - 1);
-        } else if median < Self::RAISE_FRACTION * budget && self.level > 0 {
+            // far too slow (half as slow again as allowed): two steps at once
+            let steps = if median > 1.5 * budget || p90 > 1.5 * SLOW_FRAME_MS { 2 } else { 1 };
+            self.level = (self.level + steps).min(Self::LEVELS.len() - 1);
+        } else if median < Self::RAISE_FRACTION * budget && p90 < Self::RAISE_FRACTION * SLOW_FRAME_MS && self.level > 0 {
             self.fast_windows += 1;
             if self.fast_windows >= Self::RAISE_WINDOWS {
                 self.fast_windows = 0;
@@ -241,9 +244,13 @@ mod tests {
     fn slow_frames_lower_the_scale_step_by_step_to_its_floor() {
         let mut auto = AutoScale::default();
         assert_eq!(auto.scale(), 1.0);
-        // 60 ms frames: one step every other window (the window after a change settles)
-        let changes = run(&mut auto, 60.0, AutoScale::WINDOW * 20);
+        // 40 ms frames: one step every other window (the window after a change settles)
+        let changes = run(&mut auto, 40.0, AutoScale::WINDOW * 20);
         assert_eq!(changes, AutoScale::LEVELS[1..].to_vec());
+        assert_eq!(auto.scale(), 0.5);
+        // far too slow: two steps at a time
+        let mut fast = AutoScale::default();
+        assert_eq!(run(&mut fast, 60.0, AutoScale::WINDOW * 20), vec![0.7, 0.5]);
         assert_eq!(auto.scale(), 0.5);
         assert!(auto.lowered());
     }
@@ -273,6 +280,14 @@ mod tests {
     }
 
     #[test]
+    fn slow_instrument_frames_lower_the_scale_too() {
+        // median 20 ms (inside the budget) but every third frame 50 ms: the 90th percentile
+        let mut auto = AutoScale::default();
+        let changes: Vec<f64> = (0..AutoScale::WINDOW * 2).filter_map(|i| auto.frame(if i % 3 == 0 { 50.0 } else { 20.0 })).collect();
+        assert_eq!(changes, vec![0.85]);
+    }
+
+    #[test]
     fn a_median_ignores_single_slow_frames() {
         let mut auto = AutoScale::default();
         let mut changes = Vec::new();
@@ -288,7 +303,7 @@ mod tests {
     fn the_note_shows_only_an_automatic_lowering() {
         let mut auto = AutoScale::default();
         assert_eq!(quality_note(None, &auto), None);
-        run(&mut auto, 60.0, AutoScale::WINDOW);
+        run(&mut auto, 40.0, AutoScale::WINDOW);
         assert_eq!(quality_note(None, &auto).as_deref(), Some("3D AT 85 % — FRAMES SLOW"));
         // a scale chosen by hand is not a lowering
         assert_eq!(quality_note(Some(0.5), &auto), None);

@@ -233,6 +233,18 @@ fn advance(h: &mut Harness<'static, TrainerApp>, steps: u64) {
     h.step();
 }
 
+/// The RGBA bytes of the pixels `xs` × `ys` of a `w`-wide image.
+fn region(rgba: &[u8], w: u32, xs: std::ops::Range<u32>, ys: std::ops::Range<u32>) -> Vec<u8> {
+    let mut v = Vec::new();
+    for y in ys {
+        for x in xs.clone() {
+            let i = ((y * w + x) * 4) as usize;
+            v.extend_from_slice(&rgba[i..i + 4]);
+        }
+    }
+    v
+}
+
 fn distinct_colours(img: &[u8]) -> usize {
     let mut set = std::collections::HashSet::new();
     for px in img.chunks_exact(4) {
@@ -324,14 +336,7 @@ fn app_runs_headless_throttle_and_instructor_fault() {
     save_png(&docs.join("trainer_instructor.png"), w, hgt, rgba);
     assert!(colours > 1000, "only {colours} distinct colours");
     // The 3D view's centre region is a picture, not a flat fill.
-    let mut centre = Vec::new();
-    for y in 200..300 {
-        for x in 600..800 {
-            let i = ((y * w + x) * 4) as usize;
-            centre.extend_from_slice(&rgba[i..i + 4]);
-        }
-    }
-    assert!(distinct_colours(&centre) > 50, "3D view looks empty");
+    assert!(distinct_colours(&region(rgba, w, 600..800, 200..300)) > 50, "3D view looks empty");
 
     // Without the instructor, in the default chase camera, then each camera by C.
     h.key_press(egui::Key::F2);
@@ -702,16 +707,7 @@ fn the_3d_target_has_the_render_scale_s_size() {
     assert_eq!(h.state().scene_target_px(), (half(vw), half(vh)));
     // enlarged into the whole view: its centre is a picture, not a flat fill
     let img = h.render().expect("render");
-    let w = img.width();
-    let rgba = img.as_raw();
-    let mut centre = Vec::new();
-    for y in 200..300 {
-        for x in 300..700 {
-            let i = ((y * w + x) * 4) as usize;
-            centre.extend_from_slice(&rgba[i..i + 4]);
-        }
-    }
-    assert!(distinct_colours(&centre) > 50, "enlarged 3D view looks empty");
+    assert!(distinct_colours(&region(img.as_raw(), img.width(), 300..700, 200..300)) > 50, "enlarged 3D view looks empty");
     // the top bar's 3D menu: full scale
     h.state_mut().ui_state_mut().render_scale = Some(1.0);
     h.step();
@@ -739,20 +735,10 @@ fn instruments_redraw_at_their_rate_and_at_once_on_a_click() {
     let img = h.render().expect("render");
     let (w, hgt) = (img.width(), img.height());
     let rgba = img.as_raw().clone();
-    let region = |x0: u32, x1: u32, y0: u32, y1: u32| {
-        let mut v = Vec::new();
-        for y in y0..y1 {
-            for x in x0..x1 {
-                let i = ((y * w + x) * 4) as usize;
-                v.extend_from_slice(&rgba[i..i + 4]);
-            }
-        }
-        v
-    };
     assert_eq!((w, hgt), (1280, 720));
-    assert!(distinct_colours(&region(0, 980, 500, 720)) > 100, "the console strip is missing");
-    assert!(distinct_colours(&region(990, 1270, 40, 700)) > 100, "the right column is missing");
-    assert!(distinct_colours(&region(300, 700, 100, 300)) > 50, "the 3D view is covered or empty");
+    assert!(distinct_colours(&region(&rgba, w, 0..980, 500..720)) > 100, "the console strip is missing");
+    assert!(distinct_colours(&region(&rgba, w, 990..1270, 40..700)) > 100, "the right column is missing");
+    assert!(distinct_colours(&region(&rgba, w, 300..700, 100..300)) > 50, "the 3D view is covered or empty");
     let docs = Path::new(env!("CARGO_TARGET_TMPDIR")).join("screenshots");
     std::fs::create_dir_all(&docs).unwrap();
     save_png(&docs.join("trainer_instrument_layer.png"), w, hgt, &rgba);

@@ -193,26 +193,26 @@ fn top_down_checks(image: &[u8], sea: &[u8], frame: &SceneFrame, (w, h): (u32, u
     // tanker: deck points across the parallel midbody differ from the sea
     for (x, y) in [(-60.0, 12.0), (0.0, -20.0), (60.0, 0.0)] {
         let p = check_projection([TANKER_POS[0] + x, TANKER_POS[1] + y, -9.2]);
-        let d = diff(pixel(&image, w, p), pixel(&sea, w, p));
+        let d = diff(pixel(image, w, p), pixel(sea, w, p));
         assert!(d > 40, "tanker deck at ({x}, {y}) looks like sea (diff {d})");
     }
     // tanker beam edge: 1.5 beams off the centreline is sea again
     let p = check_projection([TANKER_POS[0], TANKER_POS[1] + 45.0, 0.0]);
-    assert_eq!(pixel(&image, w, p), pixel(&sea, w, p), "sea beside the tanker");
+    assert_eq!(pixel(image, w, p), pixel(sea, w, p), "sea beside the tanker");
     // tug: aft deck and forecastle
     for x in [-9.0, 8.0] {
         let p = check_projection([tug[0] + x, tug[1] + 3.5, -2.0]);
-        let d = diff(pixel(&image, w, p), pixel(&sea, w, p));
+        let d = diff(pixel(image, w, p), pixel(sea, w, p));
         assert!(d > 40, "tug deck at x = {x} looks like sea (diff {d})");
     }
     // ... and the water 20 m abeam of the tug is untouched
     let p = check_projection([tug[0], tug[1] - 20.0, 0.0]);
-    assert_eq!(pixel(&image, w, p), pixel(&sea, w, p), "sea beside the tug");
+    assert_eq!(pixel(image, w, p), pixel(sea, w, p), "sea beside the tug");
     // towline midpoint: green (slack) line over the sea
     let mid = [(tug[0] + STAPLE[0] + TANKER_POS[0] + FAIRLEAD[0]) / 2.0, TANKER_POS[1], 0.0];
     let p = check_projection(mid);
-    let c = pixel(&image, w, p);
-    assert!(diff(c, pixel(&sea, w, p)) > 60, "towline not drawn: {c:?}");
+    let c = pixel(image, w, p);
+    assert!(diff(c, pixel(sea, w, p)) > 60, "towline not drawn: {c:?}");
     assert!(c[1] > c[0] && c[1] > c[2], "slack line should be green: {c:?}");
 }
 
