@@ -121,14 +121,7 @@ impl SceneBlit {
         pass.set_bind_group(0, group, &[]);
         for (pipeline, rects) in [(&self.pipeline, opaque), (&self.over, over)] {
             pass.set_pipeline(pipeline);
-            for &[x, y, w, h] in rects {
-                let (x, y) = (x.min(sw), y.min(sh));
-                let (w, h) = (w.min(sw - x), h.min(sh - y));
-                if w > 0 && h > 0 {
-                    pass.set_scissor_rect(x, y, w, h);
-                    pass.draw(0..3, 0..1);
-                }
-            }
+            draw_in_rects(pass, screen_px, rects);
         }
     }
 }
@@ -158,16 +151,8 @@ impl RegionClear {
     /// Clears each rectangle `[x, y, width, height]` (pixels, clipped to `screen_px`) to
     /// transparent. Leaves the scissor at the last rectangle.
     pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, screen_px: [u32; 2], rects: &[[u32; 4]]) {
-        let [sw, sh] = screen_px;
         pass.set_pipeline(&self.pipeline);
-        for &[x, y, w, h] in rects {
-            let (x, y) = (x.min(sw), y.min(sh));
-            let (w, h) = (w.min(sw - x), h.min(sh - y));
-            if w > 0 && h > 0 {
-                pass.set_scissor_rect(x, y, w, h);
-                pass.draw(0..3, 0..1);
-            }
-        }
+        draw_in_rects(pass, screen_px, rects);
     }
 }
 
@@ -211,4 +196,17 @@ fn viewport_pipeline(
         multiview_mask: None,
         cache: None,
     })
+}
+
+/// Draws the bound pipeline's one triangle once per rectangle `[x, y, width, height]`
+/// (pixels, clipped to `screen_px`), scissored to it.
+fn draw_in_rects(pass: &mut wgpu::RenderPass<'_>, [sw, sh]: [u32; 2], rects: &[[u32; 4]]) {
+    for &[x, y, w, h] in rects {
+        let (x, y) = (x.min(sw), y.min(sh));
+        let (w, h) = (w.min(sw - x), h.min(sh - y));
+        if w > 0 && h > 0 {
+            pass.set_scissor_rect(x, y, w, h);
+            pass.draw(0..3, 0..1);
+        }
+    }
 }
