@@ -247,7 +247,10 @@ impl TrainerApp {
             scene_view_px: (0, 0),
             report: None,
             exercise_started: false,
-            auto_scale: AutoScale::default(),
+            // a software rasteriser starts at the lowest scale (see quality)
+            auto_scale: AutoScale::starting_low(
+                cc.wgpu_render_state.as_ref().is_some_and(|rs| rs.adapter.get_info().device_type == wgpu::DeviceType::Cpu),
+            ),
             last_frame: None,
             instruments: None,
         })

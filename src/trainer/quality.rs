@@ -8,7 +8,9 @@
 //! markers keep a minimum width in the target's pixels, so they look a little bolder when the
 //! scale is below 1.
 //!
-//! `auto` starts at full scale. Each [`AutoScale::WINDOW`] frames it compares the median frame
+//! `auto` starts at full scale on a GPU and at the lowest level on a software rasteriser (an
+//! adapter of type CPU: there the steady state is the lowest level at 1280×720, and starting
+//! from full scale would spend the first seconds in slow frames). Each [`AutoScale::WINDOW`] frames it compares the median frame
 //! time with the budget of [`TARGET_FPS`], and the 90th percentile with [`SLOW_FRAME_MS`] (the
 //! frames that also redraw the instruments are the slow ones, a third to a half of them), and
 //! steps through [`AutoScale::LEVELS`]: one step down when either exceeds its limit (two when
@@ -123,6 +125,11 @@ impl Default for AutoScale {
 }
 
 impl AutoScale {
+    /// Starting at the lowest level (a software rasteriser), else at full scale.
+    pub fn starting_low(low: bool) -> Self {
+        Self { level: if low { Self::LEVELS.len() - 1 } else { 0 }, ..Self::default() }
+    }
+
     /// The scales it steps through.
     pub const LEVELS: [f64; 5] = [1.0, 0.85, 0.7, 0.6, 0.5];
     /// Frames per judgement.
@@ -184,7 +191,7 @@ impl AutoScale {
 /// The top bar's note while the automatic scale has lowered the 3D view (`choice` is the top
 /// bar's render-scale choice, `None` automatic); none otherwise.
 pub fn quality_note(choice: Option<f64>, auto: &AutoScale) -> Option<String> {
-    (choice.is_none() && auto.lowered()).then(|| format!("3D AT {:.0} % — FRAMES SLOW", auto.scale() * 100.0))
+    (choice.is_none() && auto.lowered()).then(|| format!("3D AT {:.0} % — LOWERED FOR FRAME RATE", auto.scale() * 100.0))
 }
 
 /// Which frames redraw the instruments (module docs).
@@ -269,6 +276,17 @@ mod tests {
     }
 
     #[test]
+    fn a_low_start_is_raised_by_fast_frames_and_held_by_slow_ones() {
+        let mut low = AutoScale::starting_low(true);
+        assert_eq!(low.scale(), 0.5);
+        assert!(low.lowered());
+        assert!(run(&mut low, 40.0, AutoScale::WINDOW * 10).is_empty(), "the floor holds");
+        let changes = run(&mut low, 5.0, AutoScale::WINDOW * 40);
+        assert_eq!(changes.last(), Some(&1.0));
+        assert_eq!(AutoScale::starting_low(false).scale(), 1.0);
+    }
+
+    #[test]
     fn a_frame_rate_between_the_thresholds_holds_the_scale() {
         let mut auto = AutoScale::default();
         run(&mut auto, 40.0, AutoScale::WINDOW * 2);
@@ -304,7 +322,7 @@ mod tests {
         let mut auto = AutoScale::default();
         assert_eq!(quality_note(None, &auto), None);
         run(&mut auto, 40.0, AutoScale::WINDOW);
-        assert_eq!(quality_note(None, &auto).as_deref(), Some("3D AT 85 % — FRAMES SLOW"));
+        assert_eq!(quality_note(None, &auto).as_deref(), Some("3D AT 85 % — LOWERED FOR FRAME RATE"));
         // a scale chosen by hand is not a lowering
         assert_eq!(quality_note(Some(0.5), &auto), None);
     }
