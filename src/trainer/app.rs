@@ -693,7 +693,7 @@ impl eframe::App for TrainerApp {
         {
             let pacing = self.physics.as_ref().map(|p| p.current().pacing).unwrap_or_default();
             let quality = BenchQuality {
-                render_scale: self.ui_state.render_scale.unwrap_or_else(|| self.auto_scale.scale()),
+                render_scale: self.render_scale(),
                 auto: self.ui_state.render_scale.is_none(),
                 instruments_hz: self.options.quality.instruments_hz,
             };

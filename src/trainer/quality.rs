@@ -69,15 +69,6 @@ impl std::str::FromStr for RenderScale {
     }
 }
 
-impl std::fmt::Display for RenderScale {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Self::Auto => write!(f, "auto"),
-            Self::Fixed(v) => write!(f, "{v}"),
-        }
-    }
-}
-
 /// Parses `--instruments-hz`: a rate in [0, 240] Hz, 0 = every frame.
 pub fn parse_instruments_hz(s: &str) -> Result<f64, String> {
     let v: f64 = s.trim().parse().map_err(|_| format!("expected a rate in Hz (0 = every frame), got `{s}`"))?;
