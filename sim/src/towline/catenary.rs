@@ -78,8 +78,9 @@
 //!   10:805-813) guess of models.md 6.4, from the same two limits:
 //!   * slack (L > chord): the inextensible catenary through the ends, sinh(lambda)/lambda = q =
 //!     sqrt(L^2 - h^2)/l with lambda = |W| l/(2 H). lambda = sqrt(t (6 + 1.2 t)), t = ln q (the
-//!     series 6u - 1.8u^2 of lambda^2 at small u = q - 1, and within 0.2 % up to q = 300), then one
-//!     Newton step on sinh(lambda) - q lambda when lambda > 0.5 (1e-5). Near taut (u < 0.1) H0 is
+//!     series 6u - 1.8u^2 of lambda^2 at small u = q - 1, and within 0.2 % up to q = 300; refining
+//!     it by a Newton step on sinh(lambda) - q lambda saved 0.2 % of an iteration per solve and cost
+//!     more time than that, measured on the random set). Near taut (u < 0.1) H0 is
 //!     capped by the tension that takes up the slack by sag alone, T_c l/chord, T_c^3 = EA (W_perp L)^2/24,
 //!     W_perp = |W| l/chord. V0 = (|W|/2) h coth(lambda) + W L/2 (exact for the inextensible line;
 //!     Peyrot-Goulois's V0 with this lambda);
@@ -188,22 +189,25 @@ pub struct CatenaryInput {
 
 impl CatenaryInput {
     /// Chord length sqrt(l^2 + h^2), m.
+    #[inline]
     pub fn chord(&self) -> f64 {
         (self.span * self.span + self.height * self.height).sqrt()
     }
 
     /// Convergence tolerance on max(|F1|, |F2|), m.
+    #[inline]
     pub fn tolerance(&self) -> f64 {
-        TOLERANCE_REL * self.length.max(1.0)
+        TOLERANCE_REL * max2(self.length, 1.0)
     }
 
     /// Checks the domain: all finite, l >= 0, L > 0, EA > 0.
     #[inline]
     pub fn validate(&self) -> Result<(), CatenaryError> {
         // fast path: straight-line checks, the details only on failure
-        let finite =
-            self.span.is_finite() && self.height.is_finite() && self.length.is_finite() && self.weight.is_finite() && self.ea.is_finite();
-        if finite && self.span >= 0.0 && self.length > 0.0 && self.ea > 0.0 {
+        // one test for all five: the sum of the magnitudes is finite (it is NaN or infinite
+        // otherwise; a sum above the range of f64 goes the detailed way, which accepts it)
+        let size = self.span.abs() + self.height.abs() + self.length.abs() + self.weight.abs() + self.ea.abs();
+        if finite(size) && self.span >= 0.0 && self.length > 0.0 && self.ea > 0.0 {
             return Ok(());
         }
         self.domain_error()
@@ -301,6 +305,8 @@ pub struct CatenarySolution {
     pub residual: f64,
     /// Jacobian (dF1/dH, dF1/dV, dF2/dV) at the solution, m/N (Newton branches; zero otherwise).
     jacobian: [f64; 3],
+    /// Its inverse, the in-plane stiffness K_B = J^-1 as (K_ll, K_lh, K_hh), N/m (Newton branches).
+    stiffness: [f64; 3],
 }
 
 /// Tangent stiffness of the line at B (models.md 6.3).
@@ -370,19 +376,54 @@ impl Line {
     }
 }
 
+/// max(a, b) as one `maxsd` (no NaN handling: `a` when b is NaN, NaN when a is; the callers test
+/// for NaN where it matters).
+#[inline(always)]
+fn max2(a: f64, b: f64) -> f64 {
+    if b > a { b } else { a }
+}
+
+/// min(a, b) as one `minsd`: `a` when b is NaN.
+#[inline(always)]
+fn min2(a: f64, b: f64) -> f64 {
+    if b < a { b } else { a }
+}
+
+/// True when x is finite, by one comparison (false for NaN).
+#[inline(always)]
+fn finite(x: f64) -> bool {
+    x.abs() < f64::INFINITY
+}
+
 /// ln(1 + y) for y >= 0 with one `ln` and no division: w = 1 + y rounds, and the rounding error
 /// c = y - (w - 1) (exact for w < 2) enters as c/w, approximated by c (2 - w) (relative error
 /// (w-1)^2 on a term of one ulp; dropped for w >= 2, where c/w is below half an ulp of ln w).
 #[inline(always)]
 fn ln_1p_pos(y: f64) -> f64 {
     let w = 1.0 + y;
-    w.ln() + (y - (w - 1.0)) * (2.0 - w).max(0.0)
+    w.ln() + (y - (w - 1.0)) * max2(2.0 - w, 0.0)
 }
 
-/// p(u) = u + sqrt(1+u^2) = exp(asinh u) as a ratio n/d without cancellation; `s` = sqrt(1+u^2).
+/// p(u) = u + sqrt(1+u^2) = exp(asinh u) as a ratio n/d without cancellation; `s` = sqrt(1+u^2):
+/// (s + |u|, 1) for u >= 0, (1, s + |u|) for u < 0. Selected by the sign bit, without a branch
+/// (the sign of u is as random as the lines are).
 #[inline(always)]
 fn p_ratio(u: f64, s: f64) -> (f64, f64) {
-    if u >= 0.0 { (u + s, 1.0) } else { (1.0, s - u) }
+    let t = s + u.abs();
+    let neg = sign_mask(u);
+    (pick(neg, t, 1.0), pick(neg, 1.0, t))
+}
+
+/// All ones when x has its sign bit set (x < 0 or -0), zero otherwise.
+#[inline(always)]
+fn sign_mask(x: f64) -> u64 {
+    ((x.to_bits() as i64) >> 63) as u64
+}
+
+/// `if_pos` or `if_neg` by a [`sign_mask`], without a branch.
+#[inline(always)]
+fn pick(neg: u64, if_pos: f64, if_neg: f64) -> f64 {
+    f64::from_bits((if_pos.to_bits() & !neg) | (if_neg.to_bits() & neg))
 }
 
 /// Residuals (F1, F2) and the analytic Jacobian at (H, V), H > 0, with `r` = 1/H.
@@ -414,8 +455,12 @@ fn eval_r(p: &Line, hh: f64, r: f64, v: f64) -> Eval {
     let inv3 = 1.0 / (sab * sum);
     let d_over_delta = 0.5 * nsum * nsum / (da * db * na * nb * sab * sum);
     // p_a/p_b - 1 = delta (p_a + p_b)/((S_a + S_b) p_b) and p_b/p_a - 1 = -delta (p_a + p_b)/((S_a + S_b) p_a)
-    let asinh_diff = if delta >= 0.0 { ln_1p_pos(delta * nsum / (da * sum * nb)) } else { -ln_1p_pos(-delta * nsum / (db * sum * na)) };
-    if !d_over_delta.is_finite() {
+    // both signs of W in one expression (the sign is as random as the lines): y = |delta| (p_a + p_b)
+    // d_a d_b / ((S_a + S_b) * (d_a n_b for W > 0, d_b n_a for W < 0)), asinh(a) - asinh(b) = sgn(W) ln_1p(y)
+    // (weighted by the sign bit as 0 or 1: a select here is compiled to a branch)
+    let den = if delta >= 0.0 { da * nb } else { db * na };
+    let asinh_diff = ln_1p_pos(delta.abs() * nsum / (den * sum)).copysign(delta);
+    if !finite(d_over_delta) {
         return eval_wide(p, hh, r, v, delta, lr, base1, base2);
     }
     let cat1 = hh * asinh_diff * p.inv_w;
@@ -556,11 +601,13 @@ struct Attempt {
     series: bool,
     /// (dF1/dH, dF1/dV, dF2/dV) at (hh, v).
     jac: [f64; 3],
+    /// 1/det of `jac`.
+    idet: f64,
 }
 
 #[inline(always)]
 fn fmax(e: &Eval) -> f64 {
-    e.f1.abs().max(e.f2.abs())
+    max2(e.f1.abs(), e.f2.abs())
 }
 
 /// Curvature factors of the Newton step d from the current iterate (Kantorovich): the error after
@@ -574,8 +621,8 @@ fn curvature(e: &Eval, last_jac: &[f64; 3], last_move: f64, idet: f64) -> (f64, 
     let m1 = (e.j22 * a - e.j12 * b).abs() + (e.j22 * b - e.j12 * c).abs();
     let m2 = (e.j11 * b - e.j12 * a).abs() + (e.j11 * c - e.j12 * b).abs();
     let half = 0.5 / last_move;
-    let kt = m1.max(m2) * idet * half;
-    let kf = (a.abs() + b.abs()).max(b.abs() + c.abs()) * half;
+    let kt = max2(m1, m2) * idet * half;
+    let kf = max2(a.abs() + b.abs(), b.abs() + c.abs()) * half;
     if kt.is_nan() || kf.is_nan() { (f64::INFINITY, f64::INFINITY) } else { (kt, kf) }
 }
 
@@ -598,9 +645,9 @@ fn newton_from(p: &Line, mut hh: f64, mut v: f64, mut last_jac: [f64; 3], mut la
     let mut last_step = f64::INFINITY;
     loop {
         let det = e.j11 * e.j22 - e.j12 * e.j12;
-        if det.is_nan() || det <= 0.0 || !fm.is_finite() {
+        if !(det > 0.0 && finite(e.f1 + e.f2)) {
             let converged = fm < p.tol;
-            return Attempt { hh, v, iterations, converged, residual: fm, series: e.series, jac: [e.j11, e.j12, e.j22] };
+            return Attempt { hh, v, iterations, converged, residual: fm, series: e.series, jac: [e.j11, e.j12, e.j22], idet: 1.0 / det };
         }
         // Newton step d = (num_h, num_v)/det; the full step gives H_new = dd/det with dd = H det + num_h,
         // and one division 1/(det dd) yields both 1/det and 1/H_new.
@@ -614,16 +661,17 @@ fn newton_from(p: &Line, mut hh: f64, mut v: f64, mut last_jac: [f64; 3], mut la
         } else {
             (1.0 / det, f64::NAN)
         };
-        let step = num_h.abs().max(num_v.abs()) * idet;
+        let step = max2(num_h.abs(), num_v.abs()) * idet;
         // T_p >= max(T_A, T_B) >= T_p/sqrt(2)
-        let tp = hh + v.abs().max((v - p.wl).abs());
+        let tp = hh + max2(v.abs(), (v - p.wl).abs());
         let (kt, kf) = curvature(&e, &last_jac, last_move, idet);
         let (t_after, f_after) = (kt * step * step, kf * step * step);
-        let tension_ok = step <= STEP_REL * tp || t_after <= STEP_REL * tp || (step > 0.5 * last_step && step <= FLOOR_REL * tp);
+        // `|` and `&`, not `||` and `&&`: one test instead of a chain of unpredictable branches
+        let tension_ok = (step <= STEP_REL * tp) | (t_after <= STEP_REL * tp) | ((step > 0.5 * last_step) & (step <= FLOOR_REL * tp));
         let hn = hh + num_h * idet;
         if tension_ok && hn > 0.0 && (fm < p.tol || (f_after < p.tol && t_after <= STEP_REL * tp)) {
             // the final correction, not evaluated: its error is second order in `step`
-            let residual = fm.min(f_after);
+            let residual = min2(fm, f_after);
             return Attempt {
                 hh: hn,
                 v: v + num_v * idet,
@@ -632,13 +680,14 @@ fn newton_from(p: &Line, mut hh: f64, mut v: f64, mut last_jac: [f64; 3], mut la
                 residual,
                 series: e.series,
                 jac: [e.j11, e.j12, e.j22],
+                idet,
             };
         }
         if iterations >= MAX_ITERATIONS {
             // the position residual is met but the tension step stalls above 1e-10 of the
             // tension: the round-off floor of f64 for this line (reported as converged)
             let converged = fm < p.tol;
-            return Attempt { hh, v, iterations, converged, residual: fm, series: e.series, jac: [e.j11, e.j12, e.j22] };
+            return Attempt { hh, v, iterations, converged, residual: fm, series: e.series, jac: [e.j11, e.j12, e.j22], idet: 1.0 / det };
         }
         iterations += 1;
         // Keep H_new >= 0.1 H.
@@ -663,7 +712,7 @@ fn newton_from(p: &Line, mut hh: f64, mut v: f64, mut last_jac: [f64; 3], mut la
             if accept {
                 last_step = step;
                 last_jac = [e.j11, e.j12, e.j22];
-                last_move = (ht - hh).abs().max((vt - v).abs());
+                last_move = max2((ht - hh).abs(), (vt - v).abs());
                 hh = ht;
                 v = vt;
                 e = et;
@@ -674,7 +723,16 @@ fn newton_from(p: &Line, mut hh: f64, mut v: f64, mut last_jac: [f64; 3], mut la
             if s < MIN_STEP {
                 // no descent left: converged if the position residual is met (round-off floor)
                 let converged = fm < p.tol;
-                return Attempt { hh, v, iterations, converged, residual: fm, series: e.series, jac: [e.j11, e.j12, e.j22] };
+                return Attempt {
+                    hh,
+                    v,
+                    iterations,
+                    converged,
+                    residual: fm,
+                    series: e.series,
+                    jac: [e.j11, e.j12, e.j22],
+                    idet: 1.0 / det,
+                };
             }
         }
     }
@@ -682,6 +740,7 @@ fn newton_from(p: &Line, mut hh: f64, mut v: f64, mut last_jac: [f64; 3], mut la
 
 /// Cold seed (module docs): the inextensible catenary through the ends for a slack line (capped
 /// by the tension at chord = L near taut), the straight bar with its sag correction for a taut one.
+#[inline]
 fn seed(p: &Line) -> (f64, f64) {
     let chord = (p.l * p.l + p.h * p.h).sqrt();
     let aw = p.w.abs();
@@ -694,7 +753,8 @@ fn seed(p: &Line) -> (f64, f64) {
     if p.len <= chord {
         let t0 = p.ea * (chord / p.len - 1.0);
         let t3 = tc3();
-        let t = t0 + t3 / (t0 * t0 + t3.cbrt().powi(2));
+        let tc = cbrt_seed(t3);
+        let t = t0 + t3 / (t0 * t0 + tc * tc);
         let t = if t.is_finite() && t > 0.0 { t } else { t0.max(floor) };
         return ((t * p.l / chord).max(floor), t * p.h / chord + 0.5 * p.wl);
     }
@@ -703,20 +763,16 @@ fn seed(p: &Line) -> (f64, f64) {
     let u = (p.len - chord) * (p.len + chord) / (p.l * (sq + p.l));
     let q = 1.0 + u;
     let t = ln_1p_pos(u);
-    let mut lambda = (t * (6.0 + 1.2 * t)).sqrt();
-    if lambda > 0.5 && lambda < 30.0 {
-        // one Newton step on sinh(lambda) - q lambda
-        let ex = lambda.exp();
-        let iex = 1.0 / ex;
-        lambda -= (0.5 * (ex - iex) - q * lambda) / (0.5 * (ex + iex) - q);
-    }
+    // no refinement: a Newton step on sinh(lambda) - q lambda (an exp and a division) cost more
+    // time than the 0.2 % of an iteration per solve it saved on the random set (module docs)
+    let lambda = (t * (6.0 + 1.2 * t)).sqrt();
     if !(lambda > 0.0 && lambda.is_finite()) {
         return (floor.max(f64::MIN_POSITIVE), 0.5 * p.wl);
     }
     let h0 = aw * p.l / (2.0 * lambda);
     if u < 0.1 {
         // near taut the elastic stretch takes over: T <= T_c
-        let hc = tc3().cbrt() * p.l / chord;
+        let hc = cbrt_seed(tc3()) * p.l / chord;
         if hc < h0 || h0 < floor {
             let h0 = hc.min(h0).max(floor);
             let lam = aw * p.l / (2.0 * h0);
@@ -730,6 +786,22 @@ fn seed(p: &Line) -> (f64, f64) {
     // (h H0/l) lambda coth(lambda) = h (|W|/2) sqrt(1 + (q lambda)^2)/(q lambda)
     let ql = q * lambda;
     (h0, 0.5 * p.wl + 0.5 * aw * p.h * (1.0 + ql * ql).sqrt() / ql)
+}
+
+/// Cube root to about 1e-6 relative, for the seeds: Kahan's bit-level first guess (the exponent
+/// divided by three, within 1/32; fdlibm `s_cbrt.c`) and two Newton steps (the error squares at
+/// each): two divisions, against some 36 ns for the exact `f64::cbrt` (a software routine).
+/// Non-positive and non-normal x go to `f64::cbrt`.
+#[inline(always)]
+fn cbrt_seed(x: f64) -> f64 {
+    if !(x.is_normal() && x > 0.0) {
+        return x.cbrt();
+    }
+    let mut y = f64::from_bits(x.to_bits() / 3 + 0x2A9F_7893_0000_0000);
+    for _ in 0..2 {
+        y = (2.0 * y + x / (y * y)) * (1.0 / 3.0);
+    }
+    y
 }
 
 /// lambda coth(lambda) for lambda >= 0, to about 1e-6 relative (a seed only): series below 0.5,
@@ -747,6 +819,7 @@ fn lambda_coth(lambda: f64) -> f64 {
 }
 
 /// Builds a solution from (H, V) with zero iterations, converged, not re-seeded, zero residual.
+#[inline(always)]
 fn make_solution(input: &CatenaryInput, hh: f64, v: f64, branch: CatenaryBranch) -> CatenarySolution {
     let va = v - input.weight * input.length;
     CatenarySolution {
@@ -762,11 +835,13 @@ fn make_solution(input: &CatenaryInput, hh: f64, v: f64, branch: CatenaryBranch)
         branch,
         residual: 0.0,
         jacobian: [0.0; 3],
+        stiffness: [0.0; 3],
     }
 }
 
 /// Straight elastic bar along the chord, T = EA max(chord/L - 1, 0); the weight, if any, is split
 /// equally between the ends. Returns (H, V).
+#[inline]
 fn straight_bar(input: &CatenaryInput) -> (f64, f64) {
     let chord = input.chord();
     let wl2 = 0.5 * input.weight * input.length;
@@ -808,7 +883,7 @@ fn weightless(input: &CatenaryInput) -> bool {
     }
     // with t_l = T L = EA (chord - L): (W L)^2 max(T, EA) <= 1e-12 T^3, times L^3
     let tl = input.ea * (input.chord() - len);
-    tl > 0.0 && wl * wl * (tl * len * len).max(input.ea * len * len * len) <= WEIGHTLESS_REL * tl * tl * tl
+    tl > 0.0 && wl * wl * max2(tl * len * len, input.ea * len * len * len) <= WEIGHTLESS_REL * tl * tl * tl
 }
 
 /// Solves the elastic catenary.
@@ -882,11 +957,11 @@ pub fn solve_next(input: &CatenaryInput, previous: &CatenarySolution) -> Result<
     let Some((h0, v0)) = previous.predict_warm_start(input) else {
         return solve(input, None);
     };
-    if !(h0 > 0.0 && h0.is_finite() && v0.is_finite()) {
+    if !(h0 > 0.0 && finite(h0 + v0)) {
         return solve(input, previous.warm_start());
     }
     let p = Line::new(input);
-    let moved = (h0 - previous.horizontal_tension).abs().max((v0 - previous.vertical_tension_b).abs());
+    let moved = max2((h0 - previous.horizontal_tension).abs(), (v0 - previous.vertical_tension_b).abs());
     let first = newton_from(&p, h0, v0, previous.jacobian, moved);
     if first.converged {
         return Ok(finish(input, &first, false));
@@ -898,6 +973,7 @@ pub fn solve_next(input: &CatenaryInput, previous: &CatenarySolution) -> Result<
     })
 }
 
+#[inline(always)]
 fn finish(input: &CatenaryInput, a: &Attempt, reseeded: bool) -> CatenarySolution {
     let branch = if a.series { CatenaryBranch::Series } else { CatenaryBranch::General };
     let mut sol = make_solution(input, a.hh, a.v, branch);
@@ -905,6 +981,8 @@ fn finish(input: &CatenaryInput, a: &Attempt, reseeded: bool) -> CatenarySolutio
     sol.reseeded = reseeded;
     sol.residual = a.residual;
     sol.jacobian = a.jac;
+    let [j11, j12, j22] = a.jac;
+    sol.stiffness = [j22 * a.idet, -j12 * a.idet, j11 * a.idet];
     sol
 }
 
@@ -937,6 +1015,7 @@ impl CatenarySolution {
     }
 
     /// (H, V) to warm-start the next solve, N, when this solution came from Newton.
+    #[inline]
     pub fn warm_start(&self) -> Option<(f64, f64)> {
         match self.branch {
             CatenaryBranch::General | CatenaryBranch::Series => Some((self.horizontal_tension, self.vertical_tension_b)),
@@ -1002,6 +1081,7 @@ impl CatenarySolution {
     }
 
     /// Jacobian at the solution (kept from the last Newton evaluation), for the Newton branches.
+    #[inline]
     fn newton_jacobian(&self) -> Option<Eval> {
         match self.branch {
             CatenaryBranch::General | CatenaryBranch::Series => {
@@ -1018,23 +1098,29 @@ impl CatenarySolution {
     /// Newton typically needs one step less than from the plain previous (H, V). Falls back to
     /// [`CatenarySolution::warm_start`] when W or EA changed, and returns None for the analytic
     /// branches. H is kept >= 0.1 of its previous value.
+    #[inline]
     pub fn predict_warm_start(&self, next: &CatenaryInput) -> Option<(f64, f64)> {
-        let e = self.newton_jacobian()?;
+        self.newton_jacobian()?;
         let (hh, v) = (self.horizontal_tension, self.vertical_tension_b);
         let inp = &self.input;
         if next.weight != inp.weight || next.ea != inp.ea {
             return Some((hh, v));
         }
-        let b = self.vertical_force_a / hh;
-        let isb = 1.0 / (1.0 + b * b).sqrt();
-        let dlen = next.length - inp.length;
-        let r1 = next.span - inp.span - (hh / inp.ea + isb) * dlen;
-        let r2 = next.height - inp.height - (self.vertical_force_a / inp.ea + b * isb) * dlen;
-        let idet = 1.0 / (e.j11 * e.j22 - e.j12 * e.j12);
-        let dh = (e.j22 * r1 - e.j12 * r2) * idet;
-        let dv = (e.j11 * r2 - e.j12 * r1) * idet;
+        let dlen = (next.length - inp.length) * self.length_rate();
+        let r1 = next.span - inp.span - hh * dlen;
+        let r2 = next.height - inp.height - self.vertical_force_a * dlen;
+        let [k11, k12, k22] = self.stiffness;
+        let dh = k11 * r1 + k12 * r2;
+        let dv = k12 * r1 + k22 * r2;
         let pred = (hh + dh).max(0.1 * hh);
         if pred.is_finite() && dv.is_finite() { Some((pred, v + dv)) } else { Some((hh, v)) }
+    }
+
+    /// 1/EA + 1/T_A, 1/N, of a Newton solution: dF/dL = (H, V_A) times this (models.md 6.3: with
+    /// S_b = T_A/H, dF1/dL = H/EA + 1/S_b and dF2/dL = V_A/EA + b/S_b).
+    #[inline]
+    fn length_rate(&self) -> f64 {
+        1.0 / self.input.ea + 1.0 / self.tension_a
     }
 
     /// Tangent stiffness at B (models.md 6.3): K_B = J^-1 in plane, k_t = H/l laterally.
@@ -1044,11 +1130,10 @@ impl CatenarySolution {
     /// (pendulum string, zero when slack), k_hh = EA/L (taut) or |W|/(2 (1 + |W| L/(2 EA))) (slack).
     pub fn tangent_stiffness(&self) -> TangentStiffness {
         let inp = &self.input;
-        if let Some(e) = self.newton_jacobian() {
-            let det = e.j11 * e.j22 - e.j12 * e.j12;
-            let idet = 1.0 / det;
+        if self.newton_jacobian().is_some() {
+            let [k11, k12, k22] = self.stiffness;
             let lateral = if inp.span > 0.0 { self.horizontal_tension / inp.span } else { 0.0 };
-            return TangentStiffness { in_plane: [[e.j22 * idet, -e.j12 * idet], [-e.j12 * idet, e.j11 * idet]], lateral };
+            return TangentStiffness { in_plane: [[k11, k12], [k12, k22]], lateral };
         }
         match self.branch {
             CatenaryBranch::VerticalTaut => {
@@ -1094,15 +1179,12 @@ impl CatenarySolution {
     pub fn length_sensitivity(&self) -> [f64; 2] {
         let inp = &self.input;
         let (len, w, ea) = (inp.length, inp.weight, inp.ea);
-        if let Some(e) = self.newton_jacobian() {
-            let hh = self.horizontal_tension;
-            let va = self.vertical_force_a;
-            let b = va / hh;
-            let isb = 1.0 / (1.0 + b * b).sqrt();
-            let g1 = hh / ea + isb;
-            let g2 = va / ea + b * isb;
-            let det = e.j11 * e.j22 - e.j12 * e.j12;
-            return [-(e.j22 * g1 - e.j12 * g2) / det, -(e.j11 * g2 - e.j12 * g1) / det];
+        if self.newton_jacobian().is_some() {
+            // dF/dL = (H/EA + 1/S_b, V_A/EA + b/S_b) = (H, V_A) (1/EA + 1/T_A)
+            let g1 = self.horizontal_tension * self.length_rate();
+            let g2 = self.vertical_force_a * self.length_rate();
+            let [k11, k12, k22] = self.stiffness;
+            return [-(k11 * g1 + k12 * g2), -(k12 * g1 + k22 * g2)];
         }
         match self.branch {
             CatenaryBranch::VerticalTaut => {
@@ -1745,5 +1827,17 @@ mod tests {
         // a taut line whose weight is negligible against its tension is the straight bar
         let s = solve_ok(&inp(80.0, 1.0, 80.0, 1e-9, 1e20));
         assert_eq!(s.branch, CatenaryBranch::WeightlessTaut);
+    }
+
+    #[test]
+    fn seed_cube_root_is_within_two_millionths() {
+        let mut rng = Rng(0xC0BE);
+        for _ in 0..100_000 {
+            let x = rng.log_range(1e-300, 1e300);
+            let (fast, exact) = (cbrt_seed(x), x.cbrt());
+            assert!((fast / exact - 1.0).abs() < 2e-6, "cbrt({x:e}) = {fast:e}, exact {exact:e}");
+        }
+        assert_eq!(cbrt_seed(0.0), 0.0);
+        assert_eq!(cbrt_seed(-8.0), -2.0);
     }
 }
