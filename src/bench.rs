@@ -163,7 +163,7 @@ fn recording_times(path: &Path) -> Result<(f64, f64)> {
     Ok((times[0], times[1]))
 }
 
-/// Catenary timings: ns per solve (median over passes) and mean Newton iterations per solve.
+/// Catenary timings: ns per solve (fastest of the passes) and mean Newton iterations per solve.
 struct CatenaryTimes {
     cold_ns: f64,
     warm_ns: f64,
@@ -191,17 +191,19 @@ fn solve_next_all(cases: &[CatenaryInput], prev: &[CatenarySolution]) {
     }
 }
 
-/// Median over passes of the time per solve, s.
-fn time_per_solve(cases: &[CatenaryInput], seeds: &[Option<(f64, f64)>]) -> f64 {
-    let mut t: Vec<f64> = (0..21)
+/// Passes of each catenary timing; the fastest is kept (on a shared machine the others measure
+/// its neighbours).
+const CATENARY_PASSES: usize = 101;
+
+/// Fastest over [`CATENARY_PASSES`] passes of `pass`, s per solve of `n` solves.
+fn fastest_per_solve(n: usize, mut pass: impl FnMut()) -> f64 {
+    (0..CATENARY_PASSES)
         .map(|_| {
             let t0 = Instant::now();
-            solve_all(cases, seeds);
-            t0.elapsed().as_secs_f64() / cases.len() as f64
+            pass();
+            t0.elapsed().as_secs_f64() / n as f64
         })
-        .collect();
-    t.sort_by(f64::total_cmp);
-    t[t.len() / 2]
+        .fold(f64::INFINITY, f64::min)
 }
 
 fn catenary_times() -> CatenaryTimes {
@@ -233,18 +235,11 @@ fn catenary_times() -> CatenaryTimes {
     let cold_iterations = count(moved.iter().zip(&cold).map(|(c, w)| solve(c, *w)).collect());
     let warm_iterations = count(moved.iter().zip(&warm).map(|(c, w)| solve(c, *w)).collect());
     let predicted_iterations = count(moved.iter().zip(&previous_solutions).map(|(c, p)| solve_next(c, p)).collect());
-    let mut predicted_t: Vec<f64> = (0..21)
-        .map(|_| {
-            let t0 = Instant::now();
-            solve_next_all(&moved, &previous_solutions);
-            t0.elapsed().as_secs_f64() / moved.len() as f64
-        })
-        .collect();
-    predicted_t.sort_by(f64::total_cmp);
+    let n = moved.len();
     CatenaryTimes {
-        cold_ns: time_per_solve(&moved, &cold) * 1e9,
-        warm_ns: time_per_solve(&moved, &warm) * 1e9,
-        predicted_ns: predicted_t[predicted_t.len() / 2] * 1e9,
+        cold_ns: fastest_per_solve(n, || solve_all(&moved, &cold)) * 1e9,
+        warm_ns: fastest_per_solve(n, || solve_all(&moved, &warm)) * 1e9,
+        predicted_ns: fastest_per_solve(n, || solve_next_all(&moved, &previous_solutions)) * 1e9,
         cold_iterations,
         warm_iterations,
         predicted_iterations,

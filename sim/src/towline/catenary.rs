@@ -73,8 +73,8 @@
 //! # Solver (models.md 6.4)
 //!
 //! * Seed: the previous (H, V) when given (warm start; [`CatenarySolution::predict_warm_start`]
-//!   adds the first-order change J^-1 [(dl, dh) - dF/dL dL] from the Jacobian kept with the previous
-//!   solution). Otherwise (cold) a seed closer than the Peyrot & Goulois (1979, Computers & Structures
+//!   adds the first-order change J^-1 [(dl, dh) - dF/dL dL] from the inverse Jacobian K_B = J^-1 kept
+//!   with the previous solution: multiplications only). Otherwise (cold) a seed closer than the Peyrot & Goulois (1979, Computers & Structures
 //!   10:805-813) guess of models.md 6.4, from the same two limits:
 //!   * slack (L > chord): the inextensible catenary through the ends, sinh(lambda)/lambda = q =
 //!     sqrt(L^2 - h^2)/l with lambda = |W| l/(2 H). lambda = sqrt(t (6 + 1.2 t)), t = ln q (the
@@ -370,7 +370,7 @@ impl Line {
             wl: w * len,
             len_ea,
             inv_w,
-            c2: -0.5 * w * len * len / input.ea - input.height,
+            c2: -0.5 * w * len * len_ea - input.height,
             tol: input.tolerance(),
         }
     }
@@ -1093,7 +1093,7 @@ impl CatenarySolution {
     }
 
     /// First-order prediction of (H, V) for a nearby input, N, to warm-start its solve:
-    /// (H, V) + J^-1 [(dl, dh) - dF/dL dL] with the Jacobian kept from this solve (no evaluation
+    /// (H, V) + J^-1 [(dl, dh) - dF/dL dL] with the J^-1 kept from this solve (no evaluation
     /// of the catenary). The prediction error is second order in the change of geometry, so
     /// Newton typically needs one step less than from the plain previous (H, V). Falls back to
     /// [`CatenarySolution::warm_start`] when W or EA changed, and returns None for the analytic
