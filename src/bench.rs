@@ -23,7 +23,7 @@ use tugsim_sim::escort::marching::{MarchOptions, marching_polar};
 use tugsim_sim::escort::polar::{PolarSpec, direct_polar};
 use tugsim_sim::run::Run;
 use tugsim_sim::scenario::read_scenario;
-use tugsim_sim::towline::catenary::{CatenaryInput, CatenarySolution, solve, solve_next};
+use tugsim_sim::towline::catenary::{CatenaryInput, CatenarySolution, chained_newton_steps, solve, solve_next};
 use tugsim_sim::towline::random_cases::{SplitMix64, property_case};
 
 use crate::headless::{TelemetryOptions, run_scenario_quietly};
@@ -172,6 +172,8 @@ struct CatenaryTimes {
     warm_iterations: f64,
     predicted_iterations: f64,
     not_converged: usize,
+    /// Latency of one Newton evaluation and step (each waiting for the last), ns.
+    evaluation_ns: f64,
 }
 
 /// The timed loop: the solves alone (inputs and seeds prepared before), each result consumed by
@@ -244,7 +246,25 @@ fn catenary_times() -> CatenaryTimes {
         warm_iterations,
         predicted_iterations,
         not_converged,
+        evaluation_ns: evaluation_latency_ns(),
     }
+}
+
+/// Latency of one Newton evaluation and step of the catenary, ns: a chain of 10^6 of them at the
+/// default escort line's solution (80 m of the 80 mm HMPE line in air, B 6.6 m below A at 79 m),
+/// each waiting for the last ([`chained_newton_steps`]); the fastest of 5 chains. What a solve's
+/// time is made of: cold solves need two evaluations after the seed, warm ones two, predicted ones one.
+fn evaluation_latency_ns() -> f64 {
+    let line = CatenaryInput { span: 79.0, height: -6.6, length: 80.0, weight: 31.13, ea: 2.265e8 };
+    let Ok(sol) = solve(&line, None) else { return f64::NAN };
+    let n = 1_000_000;
+    (0..5)
+        .map(|_| {
+            let t0 = Instant::now();
+            let _ = black_box(chained_newton_steps(black_box(&line), sol.horizontal_tension, sol.vertical_tension_b, n));
+            t0.elapsed().as_secs_f64() / n as f64 * 1e9
+        })
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// Runs the benchmarks; prints text or one JSON object.
@@ -306,7 +326,7 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
     let marching_s = t0.elapsed().as_secs_f64();
     let deb = crate::debrief::bench::debrief_times(assets).context("debrief and assessment")?;
     let ctl = crate::control_bench::control_times(assets).context("escort control")?;
-    let value = json!({
+    let mut value = json!({
         "assessment_30min_ms": deb.assess_s * 1e3,
         "debrief_open_s": deb.open_s,
         "debrief_seek_ms_max": deb.seek_max_s * 1e3,
@@ -349,6 +369,8 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
         "polar_direct_equilibria": direct.iter().filter(|p| p.converged).count(),
         "polar_marching_converged": marching.iter().filter(|p| p.converged).count(),
     });
+    // (beyond the json! macro's recursion limit)
+    value["catenary_evaluation_ns"] = json!(cat.evaluation_ns);
     if json_out {
         println!("{value}");
     } else {
@@ -389,14 +411,15 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
             tug_wall / 30_000.0 * 1e6
         );
         println!(
-            "catenary solve alone, 20 000 random cases: {:.0} ns cold ({:.2} iterations), {:.0} ns warm-started ({:.2}), {:.0} ns from the prediction ({:.2}), {} not converged",
+            "catenary solve alone, 20 000 random cases: {:.0} ns cold ({:.2} iterations), {:.0} ns warm-started ({:.2}), {:.0} ns from the prediction ({:.2}), {} not converged; one evaluation and step {:.0} ns (latency)",
             cat.cold_ns,
             cat.cold_iterations,
             cat.warm_ns,
             cat.warm_iterations,
             cat.predicted_ns,
             cat.predicted_iterations,
-            cat.not_converged
+            cat.not_converged,
+            cat.evaluation_ns
         );
         println!(
             "escort polar 36 x 8 at 10 kn: direct {direct_s:.2} s, marching {marching_s:.1} s: direct solver {:.0}x faster",

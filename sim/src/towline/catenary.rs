@@ -986,6 +986,35 @@ fn finish(input: &CatenaryInput, a: &Attempt, reseeded: bool) -> CatenarySolutio
     sol
 }
 
+/// `n` Newton evaluations and steps at one point (H, V), H > 0, each made to wait for the last (its
+/// result times zero is added to the point: two dependent operations more): the latency of one
+/// evaluation and step, the unit a solve's time is made of, for `tugsim bench`
+/// (`catenary_evaluation_ns`). Returns the last step's (H, V). Errors as [`solve`], and for H <= 0.
+pub fn chained_newton_steps(input: &CatenaryInput, hh: f64, v: f64, n: usize) -> Result<(f64, f64), CatenaryError> {
+    input.validate()?;
+    if !(hh > 0.0 && finite(hh + v)) {
+        return Err(CatenaryError::OutOfRange { field: "H", value: hh, expected: "finite and > 0 N, with a finite V" });
+    }
+    let p = Line::new(input);
+    let (h0, r0, v0) = (hh, 1.0 / hh, v);
+    let zero = std::hint::black_box(0.0);
+    let (mut h, mut r, mut vv) = (h0, r0, v0);
+    let mut last = (hh, v);
+    for _ in 0..n {
+        let e = eval_r(&p, h, r, vv);
+        // the step of `newton_from`: one division for 1/det and 1/H_new
+        let det = e.j11 * e.j22 - e.j12 * e.j12;
+        let dd = h * det + (e.j12 * e.f2 - e.j22 * e.f1);
+        let q = 1.0 / (det * dd);
+        let idet = dd * q;
+        last = (dd * idet, vv + (e.j12 * e.f1 - e.j11 * e.f2) * idet);
+        h = h0 + last.0 * zero;
+        r = r0 + det * det * q * zero;
+        vv = v0 + last.1 * zero;
+    }
+    Ok(last)
+}
+
 /// Catenary parts of x(s) and z(s) for a (sub-)line of length `s` leaving A with vertical component
 /// `va`: ((H/W)[asinh(V_s/H) - asinh(V_A/H)], (H/W)[sqrt(1+(V_s/H)^2) - sqrt(1+(V_A/H)^2)]), m.
 fn catenary_parts(hh: f64, va: f64, w: f64, s: f64) -> (f64, f64) {
@@ -1839,5 +1868,20 @@ mod tests {
         }
         assert_eq!(cbrt_seed(0.0), 0.0);
         assert_eq!(cbrt_seed(-8.0), -2.0);
+    }
+
+    #[test]
+    fn chained_newton_steps_at_a_solution_stay_there() {
+        let input = CatenaryInput { span: 79.0, height: -6.6, length: 80.0, weight: 31.13, ea: 2.265e8 };
+        let sol = solve(&input, None).unwrap();
+        let (hh, v) = (sol.horizontal_tension, sol.vertical_tension_b);
+        let (h1, v1) = chained_newton_steps(&input, hh, v, 1000).unwrap();
+        assert!((h1 - hh).abs() <= 1e-12 * hh && (v1 - v).abs() <= 1e-12 * hh, "({h1}, {v1}) against ({hh}, {v})");
+        // from 1 % off, one step: the quadratic error of Newton's method
+        let (h2, _) = chained_newton_steps(&input, 1.01 * hh, v, 1).unwrap();
+        assert!((h2 - hh).abs() < 1e-3 * hh && (h2 - hh).abs() > 0.0);
+        assert_eq!(chained_newton_steps(&input, hh, v, 0).unwrap(), (hh, v));
+        assert!(chained_newton_steps(&input, 0.0, v, 1).is_err());
+        assert!(chained_newton_steps(&CatenaryInput { length: 0.0, ..input }, hh, v, 1).is_err());
     }
 }
