@@ -326,6 +326,13 @@ struct Eval {
     j11: f64,
     j12: f64,
     j22: f64,
+    /// The part of F1 and dF1/dH that waits for the `ln`: F1 = `f1_base` + H beta and
+    /// dF1/dH = `j11_base` + beta, beta = (asinh a - asinh b)/W (zero in the series forms). The
+    /// Newton step's numerator H det + num_h = H (j11_base j22 - j12^2) + j12 F2 - j22 `f1_base`
+    /// does not contain beta, so it is ready before the `ln` is.
+    f1_base: f64,
+    j11_base: f64,
+    beta: f64,
     series: bool,
 }
 
@@ -457,19 +464,23 @@ fn eval_r(p: &Line, hh: f64, r: f64, v: f64) -> Eval {
     // p_a/p_b - 1 = delta (p_a + p_b)/((S_a + S_b) p_b) and p_b/p_a - 1 = -delta (p_a + p_b)/((S_a + S_b) p_a)
     // both signs of W in one expression (the sign is as random as the lines): y = |delta| (p_a + p_b)
     // d_a d_b / ((S_a + S_b) * (d_a n_b for W > 0, d_b n_a for W < 0)), asinh(a) - asinh(b) = sgn(W) ln_1p(y)
-    // (weighted by the sign bit as 0 or 1: a select here is compiled to a branch)
+    // (a branch: weighting the two by the sign bit as 0 or 1 measured slower)
     let den = if delta >= 0.0 { da * nb } else { db * na };
     let asinh_diff = ln_1p_pos(delta.abs() * nsum / (den * sum)).copysign(delta);
     if !finite(d_over_delta) {
         return eval_wide(p, hh, r, v, delta, lr, base1, base2);
     }
-    let cat1 = hh * asinh_diff * p.inv_w;
+    let beta = asinh_diff * p.inv_w;
+    let j11_base = p.len_ea - lr * d_over_delta;
     Eval {
-        f1: base1 + cat1,
+        f1: base1 + hh * beta,
         f2: base2 + p.len * (a + b) * sab * inv3,
-        j11: p.len_ea + cat1 * r - lr * d_over_delta,
+        j11: j11_base + beta,
         j12: -lr * (a + b) * inv3,
         j22: p.len_ea + lr * d_over_delta,
+        f1_base: base1,
+        j11_base,
+        beta,
         series: false,
     }
 }
@@ -487,12 +498,17 @@ fn eval_series(p: &Line, _hh: f64, r: f64, v: f64, delta: f64, lr: f64, base1: f
     let is5 = is3 * is2;
     let is7 = is5 * is2;
     let e = delta * delta * (1.0 / 24.0);
+    let f1 = base1 + p.len * (is + e * (2.0 * m2 - 1.0) * is5);
+    let j11 = p.len_ea + lr * (m2 * is3 + e * (2.0 + m2 * (2.0 * m2 - 11.0)) * is7);
     Eval {
-        f1: base1 + p.len * (is + e * (2.0 * m2 - 1.0) * is5),
+        f1,
         f2: base2 + p.len * m * (is - 3.0 * e * is5),
-        j11: p.len_ea + lr * (m2 * is3 + e * (2.0 + m2 * (2.0 * m2 - 11.0)) * is7),
+        j11,
         j12: -lr * m * (is3 + e * (6.0 * m2 - 9.0) * is7),
         j22: p.len_ea + lr * (is3 + e * (12.0 * m2 - 3.0) * is7),
+        f1_base: f1,
+        j11_base: j11,
+        beta: 0.0,
         series: true,
     }
 }
@@ -518,12 +534,16 @@ fn eval_wide(p: &Line, hh: f64, r: f64, v: f64, delta: f64, lr: f64, base1: f64,
     let inv3 = 1.0 / (sa * sb * sum);
     let d_over_delta = 0.5 * ((pa + pb) / pa) * ((pa + pb) / pb) * inv3;
     let cat1 = hh * asinh_diff * p.inv_w;
+    let (f1, j11) = (base1 + cat1, p.len_ea + cat1 * r - lr * d_over_delta);
     Eval {
-        f1: base1 + cat1,
+        f1,
         f2: base2 + p.len * (a + b) / sum,
-        j11: p.len_ea + cat1 * r - lr * d_over_delta,
+        j11,
         j12: -lr * (a + b) * inv3,
         j22: p.len_ea + lr * d_over_delta,
+        f1_base: f1,
+        j11_base: j11,
+        beta: 0.0,
         series: false,
     }
 }
@@ -644,17 +664,20 @@ fn newton_from(p: &Line, mut hh: f64, mut v: f64, mut last_jac: [f64; 3], mut la
     // before the last move, `last_move` its size
     let mut last_step = f64::INFINITY;
     loop {
-        let det = e.j11 * e.j22 - e.j12 * e.j12;
+        // det J with the `ln`'s part added last (see `Eval`)
+        let det_base = e.j11_base * e.j22 - e.j12 * e.j12;
+        let det = det_base + e.beta * e.j22;
         if !(det > 0.0 && finite(e.f1 + e.f2)) {
             let converged = fm < p.tol;
             return Attempt { hh, v, iterations, converged, residual: fm, series: e.series, jac: [e.j11, e.j12, e.j22], idet: 1.0 / det };
         }
-        // Newton step d = (num_h, num_v)/det; the full step gives H_new = dd/det with dd = H det + num_h,
-        // and one division 1/(det dd) yields both 1/det and 1/H_new.
+        // Newton step d = (num_h, num_v)/det; the full step gives H_new = dd/det with dd = H det + num_h
+        // (formed without the `ln`'s part, which cancels in it: see `Eval`), and one division
+        // 1/(det dd) yields both 1/det and 1/H_new.
         let num_h = e.j12 * e.f2 - e.j22 * e.f1;
         let num_v = e.j12 * e.f1 - e.j11 * e.f2;
         let hdet = hh * det;
-        let dd_full = hdet + num_h;
+        let dd_full = hh * det_base + (e.j12 * e.f2 - e.j22 * e.f1_base);
         let (idet, r_full) = if dd_full > 0.1 * hdet {
             let q = 1.0 / (det * dd_full);
             (dd_full * q, det * det * q)
@@ -1003,8 +1026,9 @@ pub fn chained_newton_steps(input: &CatenaryInput, hh: f64, v: f64, n: usize) ->
     for _ in 0..n {
         let e = eval_r(&p, h, r, vv);
         // the step of `newton_from`: one division for 1/det and 1/H_new
-        let det = e.j11 * e.j22 - e.j12 * e.j12;
-        let dd = h * det + (e.j12 * e.f2 - e.j22 * e.f1);
+        let det_base = e.j11_base * e.j22 - e.j12 * e.j12;
+        let det = det_base + e.beta * e.j22;
+        let dd = h * det_base + (e.j12 * e.f2 - e.j22 * e.f1_base);
         let q = 1.0 / (det * dd);
         let idet = dd * q;
         last = (dd * idet, vv + (e.j12 * e.f1 - e.j11 * e.f2) * idet);
@@ -1115,7 +1139,8 @@ impl CatenarySolution {
         match self.branch {
             CatenaryBranch::General | CatenaryBranch::Series => {
                 let [j11, j12, j22] = self.jacobian;
-                Some(Eval { f1: 0.0, f2: 0.0, j11, j12, j22, series: self.branch == CatenaryBranch::Series })
+                let series = self.branch == CatenaryBranch::Series;
+                Some(Eval { f1: 0.0, f2: 0.0, j11, j12, j22, f1_base: 0.0, j11_base: j11, beta: 0.0, series })
             }
             _ => None,
         }
