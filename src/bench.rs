@@ -177,11 +177,11 @@ struct CatenaryTimes {
 }
 
 /// The timed loop: the solves alone (inputs and seeds prepared before), each result consumed by
-/// `black_box` and dropped.
+/// `black_box` of a reference to it (written once to memory, not copied again) and dropped.
 #[inline(never)]
 fn solve_all(cases: &[CatenaryInput], seeds: &[Option<(f64, f64)>]) {
     for (c, w) in cases.iter().zip(seeds) {
-        let _ = black_box(solve(black_box(c), black_box(*w)));
+        black_box(&solve(black_box(c), black_box(*w)));
     }
 }
 
@@ -189,7 +189,7 @@ fn solve_all(cases: &[CatenaryInput], seeds: &[Option<(f64, f64)>]) {
 #[inline(never)]
 fn solve_next_all(cases: &[CatenaryInput], prev: &[CatenarySolution]) {
     for (c, p) in cases.iter().zip(prev) {
-        let _ = black_box(solve_next(black_box(c), black_box(p)));
+        black_box(&solve_next(black_box(c), black_box(p)));
     }
 }
 

@@ -3,8 +3,8 @@
 //! span, height and length), and `predicted`: `solve_next` from the previous step's solution (its
 //! first-order prediction, and the curvature from its Jacobian for the convergence test; both
 //! inside the timing), over two fixed seeded sets. Seeds and previous solutions are prepared
-//! before the timed loop, which holds the solves alone (each result consumed by `black_box`, not
-//! stored):
+//! before the timed loop, which holds the solves alone (each result consumed by `black_box` of
+//! a reference to it: written once to memory, not copied again, not stored):
 //!
 //! * `random`: the property-test ranges (L 10-300 m, chord 0.1-1.2 L, h within +-0.5 L and |h| <= chord,
 //!   |W| 5-500 N/m log-uniform with random sign, EA 1e6-1e10 N log-uniform);
@@ -86,12 +86,12 @@ fn solve_all(cases: &[CatenaryInput], prepared: &Prepared) {
     match prepared {
         Prepared::Seeds(seeds) => {
             for (c, w) in cases.iter().zip(seeds) {
-                let _ = black_box(solve(black_box(c), black_box(*w)));
+                black_box(&solve(black_box(c), black_box(*w)));
             }
         }
         Prepared::Next(prev) => {
             for (c, p) in cases.iter().zip(prev) {
-                let _ = black_box(solve_next(black_box(c), black_box(p)));
+                black_box(&solve_next(black_box(c), black_box(p)));
             }
         }
     }

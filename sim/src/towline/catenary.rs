@@ -633,7 +633,7 @@ fn fmax(e: &Eval) -> f64 {
 /// Curvature factors of the Newton step d from the current iterate (Kantorovich): the error after
 /// the step, |e| <= k_t |d|^2 (N), and the residual after it, |F| <= k_f |d|^2 (m), with
 /// k_t = ||J^-1 (J - J_prev)||_inf / (2 |x - x_prev|), k_f = ||J - J_prev||_inf / (2 |x - x_prev|)
-/// from the Jacobians at the current and the previous iterate. Infinite (never accepting) before
+/// from the Jacobians at the current and the previous iterate. NaN (never accepting) before
 /// the first step.
 #[inline(always)]
 fn curvature(e: &Eval, last_jac: &[f64; 3], last_move: f64, idet: f64) -> (f64, f64) {
@@ -643,7 +643,9 @@ fn curvature(e: &Eval, last_jac: &[f64; 3], last_move: f64, idet: f64) -> (f64, 
     let half = 0.5 / last_move;
     let kt = max2(m1, m2) * idet * half;
     let kf = max2(a.abs() + b.abs(), b.abs() + c.abs()) * half;
-    if kt.is_nan() || kf.is_nan() { (f64::INFINITY, f64::INFINITY) } else { (kt, kf) }
+    // NaN (no previous iterate, or no move) is never accepted: every test on these is a
+    // comparison that NaN fails, as infinity does
+    (kt, kf)
 }
 
 /// Damped Newton from (H, V), H > 0 (module docs: convergence on the position residual and on the
@@ -972,15 +974,16 @@ pub fn solve(input: &CatenaryInput, warm: Option<(f64, f64)>) -> Result<Catenary
 /// solution. Same errors and guarantees as [`solve`].
 #[inline]
 pub fn solve_next(input: &CatenaryInput, previous: &CatenarySolution) -> Result<CatenarySolution, CatenaryError> {
-    let same_line = input.weight == previous.input.weight && input.ea == previous.input.ea;
+    // the same line: W and EA bit for bit (one integer test each; +0 against -0 only takes the
+    // general way)
+    let same_line = (input.weight.to_bits() == previous.input.weight.to_bits()) & (input.ea.to_bits() == previous.input.ea.to_bits());
     let newton_prev = matches!(previous.branch, CatenaryBranch::General | CatenaryBranch::Series);
     if !(same_line && newton_prev) || input.validate().is_err() || weightless(input) || input.span <= VERTICAL_RATIO * input.height.abs() {
         return solve(input, previous.warm_start());
     }
-    let Some((h0, v0)) = previous.predict_warm_start(input) else {
-        return solve(input, None);
-    };
-    if !(h0 > 0.0 && finite(h0 + v0)) {
+    // H0 >= 0.1 H > 0 when finite
+    let (h0, v0) = previous.first_order_prediction(input);
+    if !finite(h0 + v0) {
         return solve(input, previous.warm_start());
     }
     let p = Line::new(input);
@@ -1160,14 +1163,25 @@ impl CatenarySolution {
         if next.weight != inp.weight || next.ea != inp.ea {
             return Some((hh, v));
         }
+        let (pred, pv) = self.first_order_prediction(next);
+        if pred.is_finite() && pv.is_finite() { Some((pred, pv)) } else { Some((hh, v)) }
+    }
+
+    /// The prediction of [`CatenarySolution::predict_warm_start`] for the same line (W and EA
+    /// unchanged), of a Newton solution, without its checks: H is kept >= 0.1 of its previous
+    /// value; non-finite (NaN or infinite) when the change overflows.
+    #[inline(always)]
+    fn first_order_prediction(&self, next: &CatenaryInput) -> (f64, f64) {
+        let (hh, v) = (self.horizontal_tension, self.vertical_tension_b);
+        let inp = &self.input;
         let dlen = (next.length - inp.length) * self.length_rate();
         let r1 = next.span - inp.span - hh * dlen;
         let r2 = next.height - inp.height - self.vertical_force_a * dlen;
         let [k11, k12, k22] = self.stiffness;
         let dh = k11 * r1 + k12 * r2;
         let dv = k12 * r1 + k22 * r2;
-        let pred = (hh + dh).max(0.1 * hh);
-        if pred.is_finite() && dv.is_finite() { Some((pred, v + dv)) } else { Some((hh, v)) }
+        // NaN stays NaN (max2 returns its first argument then)
+        (max2(hh + dh, 0.1 * hh), v + dv)
     }
 
     /// 1/EA + 1/T_A, 1/N, of a Newton solution: dF/dL = (H, V_A) times this (models.md 6.3: with
