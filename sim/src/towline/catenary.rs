@@ -307,6 +307,10 @@ pub struct CatenarySolution {
     jacobian: [f64; 3],
     /// Its inverse, the in-plane stiffness K_B = J^-1 as (K_ll, K_lh, K_hh), N/m (Newton branches).
     stiffness: [f64; 3],
+    /// 1/EA + 1/T_A, 1/N (Newton branches; zero otherwise): dF/dL = (H, V_A) times this (models.md
+    /// 6.3: with S_b = T_A/H, dF1/dL = H/EA + 1/S_b and dF2/dL = V_A/EA + b/S_b). Kept so that the
+    /// next solve's prediction waits for no division.
+    length_rate: f64,
 }
 
 /// Tangent stiffness of the line at B (models.md 6.3).
@@ -326,12 +330,13 @@ struct Eval {
     j11: f64,
     j12: f64,
     j22: f64,
-    /// The part of F1 and dF1/dH that waits for the `ln`: F1 = `f1_base` + H beta and
-    /// dF1/dH = `j11_base` + beta, beta = (asinh a - asinh b)/W (zero in the series forms). The
-    /// Newton step's numerator H det + num_h = H (j11_base j22 - j12^2) + j12 F2 - j22 `f1_base`
-    /// does not contain beta, so it is ready before the `ln` is.
-    f1_base: f64,
-    j11_base: f64,
+    /// The part of F1 and dF1/dH that waits for the `ln`: F1 = F1_base + H beta and dF1/dH =
+    /// J11_base + beta, beta = (asinh a - asinh b)/W = ln_1p(y)/|W| (zero in the series forms).
+    /// The full Newton step's numerator `dd` = H det + num_h = H `det_base` + j12 F2 - j22 F1_base,
+    /// with `det_base` = J11_base j22 - j12^2, does not contain beta ([`newton_base`]), so it is
+    /// ready before the `ln` is; det J = `det_base` + beta j22 waits for it.
+    det_base: f64,
+    dd: f64,
     beta: f64,
     series: bool,
 }
@@ -350,6 +355,8 @@ struct Line {
     len_ea: f64,
     /// 1/W (unused when W = 0: the series branch is taken).
     inv_w: f64,
+    /// 1/|W|.
+    inv_aw: f64,
     /// -W L^2/(2 EA) - h, m.
     c2: f64,
     /// Convergence tolerance, m.
@@ -377,6 +384,7 @@ impl Line {
             wl: w * len,
             len_ea,
             inv_w,
+            inv_aw: inv_w.abs(),
             c2: -0.5 * w * len * len_ea - input.height,
             tol: input.tolerance(),
         }
@@ -466,29 +474,37 @@ fn eval_r(p: &Line, hh: f64, r: f64, v: f64) -> Eval {
     // d_a d_b / ((S_a + S_b) * (d_a n_b for W > 0, d_b n_a for W < 0)), asinh(a) - asinh(b) = sgn(W) ln_1p(y)
     // (a branch: weighting the two by the sign bit as 0 or 1 measured slower)
     let den = if delta >= 0.0 { da * nb } else { db * na };
-    let asinh_diff = ln_1p_pos(delta.abs() * nsum / (den * sum)).copysign(delta);
+    let y = delta.abs() * nsum / (den * sum);
+    let f2 = base2 + p.len * (a + b) * sab * inv3;
+    let j12 = -lr * (a + b) * inv3;
+    let j22 = p.len_ea + lr * d_over_delta;
+    let j11_base = p.len_ea - lr * d_over_delta;
+    // Pinned before the `ln` call by `black_box` (it costs the store and load that keeping them
+    // across the call costs anyway): left alone, the compiler computes them, and the division in
+    // them, after the call, where they lengthen the chain to the Newton step by some 10 ns.
+    let (det_base, dd) = std::hint::black_box(newton_base(hh, base1, f2, j11_base, j12, j22));
+    let ln_1p = ln_1p_pos(y);
     if !finite(d_over_delta) {
         return eval_wide(p, hh, r, v, delta, lr, base1, base2);
     }
-    let beta = asinh_diff * p.inv_w;
-    let j11_base = p.len_ea - lr * d_over_delta;
-    Eval {
-        f1: base1 + hh * beta,
-        f2: base2 + p.len * (a + b) * sab * inv3,
-        j11: j11_base + beta,
-        j12: -lr * (a + b) * inv3,
-        j22: p.len_ea + lr * d_over_delta,
-        f1_base: base1,
-        j11_base,
-        beta,
-        series: false,
-    }
+    // delta has the sign of W: (asinh a - asinh b)/W = ln_1p(y)/|W|
+    let beta = ln_1p * p.inv_aw;
+    Eval { f1: base1 + hh * beta, f2, j11: j11_base + beta, j12, j22, det_base, dd, beta, series: false }
+}
+
+/// (det_base, H det + num_h) from the parts of F and J that do not wait for the `ln`:
+/// det_base = `j11_base` j22 - j12^2 and H det + num_h = H det_base + j12 F2 - j22 `f1_base` (the
+/// `ln`'s part cancels from it; see [`Eval`]).
+#[inline(always)]
+fn newton_base(hh: f64, f1_base: f64, f2: f64, j11_base: f64, j12: f64, j22: f64) -> (f64, f64) {
+    let det_base = j11_base * j22 - j12 * j12;
+    (det_base, hh * det_base + (j12 * f2 - j22 * f1_base))
 }
 
 /// Series branch of [`eval_r`] (|delta| < 1e-4, module docs).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn eval_series(p: &Line, _hh: f64, r: f64, v: f64, delta: f64, lr: f64, base1: f64, base2: f64) -> Eval {
+fn eval_series(p: &Line, hh: f64, r: f64, v: f64, delta: f64, lr: f64, base1: f64, base2: f64) -> Eval {
     let m = (v - 0.5 * p.wl) * r;
     let m2 = m * m;
     let sm = (1.0 + m2).sqrt();
@@ -500,17 +516,11 @@ fn eval_series(p: &Line, _hh: f64, r: f64, v: f64, delta: f64, lr: f64, base1: f
     let e = delta * delta * (1.0 / 24.0);
     let f1 = base1 + p.len * (is + e * (2.0 * m2 - 1.0) * is5);
     let j11 = p.len_ea + lr * (m2 * is3 + e * (2.0 + m2 * (2.0 * m2 - 11.0)) * is7);
-    Eval {
-        f1,
-        f2: base2 + p.len * m * (is - 3.0 * e * is5),
-        j11,
-        j12: -lr * m * (is3 + e * (6.0 * m2 - 9.0) * is7),
-        j22: p.len_ea + lr * (is3 + e * (12.0 * m2 - 3.0) * is7),
-        f1_base: f1,
-        j11_base: j11,
-        beta: 0.0,
-        series: true,
-    }
+    let f2 = base2 + p.len * m * (is - 3.0 * e * is5);
+    let j12 = -lr * m * (is3 + e * (6.0 * m2 - 9.0) * is7);
+    let j22 = p.len_ea + lr * (is3 + e * (12.0 * m2 - 3.0) * is7);
+    let (det_base, dd) = newton_base(hh, f1, f2, j11, j12, j22);
+    Eval { f1, f2, j11, j12, j22, det_base, dd, beta: 0.0, series: true }
 }
 
 /// Direct branch of [`eval_r`] with separate divisions, for |V/H| so large that the product of
@@ -535,17 +545,11 @@ fn eval_wide(p: &Line, hh: f64, r: f64, v: f64, delta: f64, lr: f64, base1: f64,
     let d_over_delta = 0.5 * ((pa + pb) / pa) * ((pa + pb) / pb) * inv3;
     let cat1 = hh * asinh_diff * p.inv_w;
     let (f1, j11) = (base1 + cat1, p.len_ea + cat1 * r - lr * d_over_delta);
-    Eval {
-        f1,
-        f2: base2 + p.len * (a + b) / sum,
-        j11,
-        j12: -lr * (a + b) * inv3,
-        j22: p.len_ea + lr * d_over_delta,
-        f1_base: f1,
-        j11_base: j11,
-        beta: 0.0,
-        series: false,
-    }
+    let f2 = base2 + p.len * (a + b) / sum;
+    let j12 = -lr * (a + b) * inv3;
+    let j22 = p.len_ea + lr * d_over_delta;
+    let (det_base, dd) = newton_base(hh, f1, f2, j11, j12, j22);
+    Eval { f1, f2, j11, j12, j22, det_base, dd, beta: 0.0, series: false }
 }
 
 /// Residuals (F1, F2) and the analytic Jacobian at (H, V), H > 0.
@@ -667,8 +671,7 @@ fn newton_from(p: &Line, mut hh: f64, mut v: f64, mut last_jac: [f64; 3], mut la
     let mut last_step = f64::INFINITY;
     loop {
         // det J with the `ln`'s part added last (see `Eval`)
-        let det_base = e.j11_base * e.j22 - e.j12 * e.j12;
-        let det = det_base + e.beta * e.j22;
+        let det = e.det_base + e.beta * e.j22;
         if !(det > 0.0 && finite(e.f1 + e.f2)) {
             let converged = fm < p.tol;
             return Attempt { hh, v, iterations, converged, residual: fm, series: e.series, jac: [e.j11, e.j12, e.j22], idet: 1.0 / det };
@@ -679,7 +682,7 @@ fn newton_from(p: &Line, mut hh: f64, mut v: f64, mut last_jac: [f64; 3], mut la
         let num_h = e.j12 * e.f2 - e.j22 * e.f1;
         let num_v = e.j12 * e.f1 - e.j11 * e.f2;
         let hdet = hh * det;
-        let dd_full = hh * det_base + (e.j12 * e.f2 - e.j22 * e.f1_base);
+        let dd_full = e.dd;
         let (idet, r_full) = if dd_full > 0.1 * hdet {
             let q = 1.0 / (det * dd_full);
             (dd_full * q, det * det * q)
@@ -694,7 +697,10 @@ fn newton_from(p: &Line, mut hh: f64, mut v: f64, mut last_jac: [f64; 3], mut la
         // `|` and `&`, not `||` and `&&`: one test instead of a chain of unpredictable branches
         let tension_ok = (step <= STEP_REL * tp) | (t_after <= STEP_REL * tp) | ((step > 0.5 * last_step) & (step <= FLOOR_REL * tp));
         let hn = hh + num_h * idet;
-        if tension_ok && hn > 0.0 && (fm < p.tol || (f_after < p.tol && t_after <= STEP_REL * tp)) {
+        // one branch (it is taken on most first iterates of a prediction; a chain of
+        // short-circuit branches on the same data is predicted worse)
+        let position_ok = (fm < p.tol) | ((f_after < p.tol) & (t_after <= STEP_REL * tp));
+        if tension_ok & (hn > 0.0) & position_ok {
             // the final correction, not evaluated: its error is second order in `step`
             let residual = min2(fm, f_after);
             return Attempt {
@@ -861,6 +867,7 @@ fn make_solution(input: &CatenaryInput, hh: f64, v: f64, branch: CatenaryBranch)
         residual: 0.0,
         jacobian: [0.0; 3],
         stiffness: [0.0; 3],
+        length_rate: 0.0,
     }
 }
 
@@ -1009,6 +1016,7 @@ fn finish(input: &CatenaryInput, a: &Attempt, reseeded: bool) -> CatenarySolutio
     sol.jacobian = a.jac;
     let [j11, j12, j22] = a.jac;
     sol.stiffness = [j22 * a.idet, -j12 * a.idet, j11 * a.idet];
+    sol.length_rate = 1.0 / input.ea + 1.0 / sol.tension_a;
     sol
 }
 
@@ -1029,9 +1037,8 @@ pub fn chained_newton_steps(input: &CatenaryInput, hh: f64, v: f64, n: usize) ->
     for _ in 0..n {
         let e = eval_r(&p, h, r, vv);
         // the step of `newton_from`: one division for 1/det and 1/H_new
-        let det_base = e.j11_base * e.j22 - e.j12 * e.j12;
-        let det = det_base + e.beta * e.j22;
-        let dd = h * det_base + (e.j12 * e.f2 - e.j22 * e.f1_base);
+        let det = e.det_base + e.beta * e.j22;
+        let dd = e.dd;
         let q = 1.0 / (det * dd);
         let idet = dd * q;
         last = (dd * idet, vv + (e.j12 * e.f1 - e.j11 * e.f2) * idet);
@@ -1143,7 +1150,7 @@ impl CatenarySolution {
             CatenaryBranch::General | CatenaryBranch::Series => {
                 let [j11, j12, j22] = self.jacobian;
                 let series = self.branch == CatenaryBranch::Series;
-                Some(Eval { f1: 0.0, f2: 0.0, j11, j12, j22, f1_base: 0.0, j11_base: j11, beta: 0.0, series })
+                Some(Eval { f1: 0.0, f2: 0.0, j11, j12, j22, det_base: 0.0, dd: 0.0, beta: 0.0, series })
             }
             _ => None,
         }
@@ -1174,7 +1181,7 @@ impl CatenarySolution {
     fn first_order_prediction(&self, next: &CatenaryInput) -> (f64, f64) {
         let (hh, v) = (self.horizontal_tension, self.vertical_tension_b);
         let inp = &self.input;
-        let dlen = (next.length - inp.length) * self.length_rate();
+        let dlen = (next.length - inp.length) * self.length_rate;
         let r1 = next.span - inp.span - hh * dlen;
         let r2 = next.height - inp.height - self.vertical_force_a * dlen;
         let [k11, k12, k22] = self.stiffness;
@@ -1182,13 +1189,6 @@ impl CatenarySolution {
         let dv = k12 * r1 + k22 * r2;
         // NaN stays NaN (max2 returns its first argument then)
         (max2(hh + dh, 0.1 * hh), v + dv)
-    }
-
-    /// 1/EA + 1/T_A, 1/N, of a Newton solution: dF/dL = (H, V_A) times this (models.md 6.3: with
-    /// S_b = T_A/H, dF1/dL = H/EA + 1/S_b and dF2/dL = V_A/EA + b/S_b).
-    #[inline]
-    fn length_rate(&self) -> f64 {
-        1.0 / self.input.ea + 1.0 / self.tension_a
     }
 
     /// Tangent stiffness at B (models.md 6.3): K_B = J^-1 in plane, k_t = H/l laterally.
@@ -1249,8 +1249,8 @@ impl CatenarySolution {
         let (len, w, ea) = (inp.length, inp.weight, inp.ea);
         if self.newton_jacobian().is_some() {
             // dF/dL = (H/EA + 1/S_b, V_A/EA + b/S_b) = (H, V_A) (1/EA + 1/T_A)
-            let g1 = self.horizontal_tension * self.length_rate();
-            let g2 = self.vertical_force_a * self.length_rate();
+            let g1 = self.horizontal_tension * self.length_rate;
+            let g2 = self.vertical_force_a * self.length_rate;
             let [k11, k12, k22] = self.stiffness;
             return [-(k11 * g1 + k12 * g2), -(k12 * g1 + k22 * g2)];
         }
