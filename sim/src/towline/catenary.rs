@@ -441,14 +441,14 @@ fn pick(neg: u64, if_pos: f64, if_neg: f64) -> f64 {
     f64::from_bits((if_pos.to_bits() & !neg) | (if_neg.to_bits() & neg))
 }
 
-/// Residuals (F1, F2) and the analytic Jacobian at (H, V), H > 0, with `r` = 1/H.
+/// Residuals (F1, F2) and the analytic Jacobian at (H, V), H > 0, with `r` = 1/H and `a` = V/H.
 ///
 /// Direct branch: asinh(a) - asinh(b) = +-ln_1p(y) with y >= 0 (y = p_a/p_b - 1 for W > 0,
 /// p_b/p_a - 1 for W < 0), so an evaluation costs two `sqrt`, one `ln` and three independent
 /// divisions. When the product in a/S_a - b/S_b overflows (|V/H| beyond ~1e60) the evaluation
 /// falls back to [`eval_wide`].
 #[inline(always)]
-fn eval_r(p: &Line, hh: f64, r: f64, v: f64) -> Eval {
+fn eval_r(p: &Line, hh: f64, r: f64, v: f64, a: f64) -> Eval {
     let delta = p.wl * r;
     let lr = p.len * r;
     let base1 = hh * p.len_ea - p.l;
@@ -456,7 +456,6 @@ fn eval_r(p: &Line, hh: f64, r: f64, v: f64) -> Eval {
     if delta.abs() < SERIES_DELTA {
         return eval_series(p, hh, r, v, delta, lr, base1, base2);
     }
-    let a = v * r;
     let b = a - delta;
     let sa = (1.0 + a * a).sqrt();
     let sb = (1.0 + b * b).sqrt();
@@ -555,7 +554,8 @@ fn eval_wide(p: &Line, hh: f64, r: f64, v: f64, delta: f64, lr: f64, base1: f64,
 /// Residuals (F1, F2) and the analytic Jacobian at (H, V), H > 0.
 #[inline(always)]
 fn eval(p: &Line, hh: f64, v: f64) -> Eval {
-    eval_r(p, hh, 1.0 / hh, v)
+    let r = 1.0 / hh;
+    eval_r(p, hh, r, v, v * r)
 }
 
 /// asinh(a) - asinh(b) without cancellation, b = a - delta, `sa`, `sb` = sqrt(1 + a^2), sqrt(1 + b^2)
@@ -663,7 +663,8 @@ fn newton(p: &Line, hh: f64, v: f64) -> Attempt {
 /// away from (H, V), for the curvature estimate of the first tension test (NaN: none).
 #[inline(always)]
 fn newton_from(p: &Line, mut hh: f64, mut v: f64, mut last_jac: [f64; 3], mut last_move: f64) -> Attempt {
-    let mut e = eval_r(p, hh, 1.0 / hh, v);
+    let r0 = 1.0 / hh;
+    let mut e = eval_r(p, hh, r0, v, v * r0);
     let mut fm = fmax(&e);
     let mut iterations = 0;
     // size of the last Newton step, N (infinite before the first); `last_jac` is the Jacobian
@@ -683,11 +684,13 @@ fn newton_from(p: &Line, mut hh: f64, mut v: f64, mut last_jac: [f64; 3], mut la
         let num_v = e.j12 * e.f1 - e.j11 * e.f2;
         let hdet = hh * det;
         let dd_full = e.dd;
-        let (idet, r_full) = if dd_full > 0.1 * hdet {
+        // and V_new/H_new = (V det + num_v)/dd = (V det + num_v) det q, ready one multiply after q
+        let nv_det = (v * det + num_v) * det;
+        let (idet, r_full, a_full) = if dd_full > 0.1 * hdet {
             let q = 1.0 / (det * dd_full);
-            (dd_full * q, det * det * q)
+            (dd_full * q, det * det * q, nv_det * q)
         } else {
-            (1.0 / det, f64::NAN)
+            (1.0 / det, f64::NAN, f64::NAN)
         };
         let step = max2(num_h.abs(), num_v.abs()) * idet;
         // T_p >= max(T_A, T_B) >= T_p/sqrt(2)
@@ -725,14 +728,15 @@ fn newton_from(p: &Line, mut hh: f64, mut v: f64, mut last_jac: [f64; 3], mut la
         let mut s = if num_h < -0.9 * hdet { -0.9 * hdet / num_h } else { 1.0 };
         let mut phi0 = f64::NAN;
         loop {
-            let (ht, rt) = if s == 1.0 && r_full.is_finite() {
-                (dd_full * idet, r_full)
+            let vt = v + s * num_v * idet;
+            let (ht, rt, at) = if s == 1.0 && r_full.is_finite() {
+                (dd_full * idet, r_full, a_full)
             } else {
                 let dd = hdet + s * num_h;
-                (dd * idet, det / dd)
+                let rt = det / dd;
+                (dd * idet, rt, vt * rt)
             };
-            let vt = v + s * num_v * idet;
-            let et = eval_r(p, ht, rt, vt);
+            let et = eval_r(p, ht, rt, vt, at);
             let fmt = fmax(&et);
             let accept = fmt < fm || {
                 if phi0.is_nan() {
@@ -1031,20 +1035,24 @@ pub fn chained_newton_steps(input: &CatenaryInput, hh: f64, v: f64, n: usize) ->
     }
     let p = Line::new(input);
     let (h0, r0, v0) = (hh, 1.0 / hh, v);
+    let a0 = v0 * r0;
     let zero = std::hint::black_box(0.0);
-    let (mut h, mut r, mut vv) = (h0, r0, v0);
+    let (mut h, mut r, mut vv, mut a) = (h0, r0, v0, a0);
     let mut last = (hh, v);
     for _ in 0..n {
-        let e = eval_r(&p, h, r, vv);
-        // the step of `newton_from`: one division for 1/det and 1/H_new
+        let e = eval_r(&p, h, r, vv, a);
+        // the step of `newton_from`: one division for 1/det, 1/H_new and V_new/H_new
         let det = e.det_base + e.beta * e.j22;
         let dd = e.dd;
+        let num_v = e.j12 * e.f1 - e.j11 * e.f2;
+        let nv_det = (vv * det + num_v) * det;
         let q = 1.0 / (det * dd);
         let idet = dd * q;
-        last = (dd * idet, vv + (e.j12 * e.f1 - e.j11 * e.f2) * idet);
+        last = (dd * idet, vv + num_v * idet);
         h = h0 + last.0 * zero;
         r = r0 + det * det * q * zero;
         vv = v0 + last.1 * zero;
+        a = a0 + nv_det * q * zero;
     }
     Ok(last)
 }
