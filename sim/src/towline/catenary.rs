@@ -480,7 +480,8 @@ fn eval_r(p: &Line, hh: f64, r: f64, v: f64, a: f64) -> Eval {
     let j11_base = p.len_ea - lr * d_over_delta;
     // Pinned before the `ln` call by `black_box` (it costs the store and load that keeping them
     // across the call costs anyway): left alone, the compiler computes them, and the division in
-    // them, after the call, where they lengthen the chain to the Newton step by some 10 ns.
+    // them, after the call, where they lengthen the chain to the Newton step (8 ns a predicted
+    // solve, README "Benchmarks").
     let (det_base, dd) = std::hint::black_box(newton_base(hh, base1, f2, j11_base, j12, j22));
     let ln_1p = ln_1p_pos(y);
     if !finite(d_over_delta) {
