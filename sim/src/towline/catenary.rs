@@ -88,7 +88,8 @@
 //!     T = T0 + T_c^3/(T0^2 + T_c^2) (T -> T_c at chord = L, T0 + T_c^3/T0^2 far from it), along the
 //!     chord plus the weight split between the ends;
 //!   * H0 >= 1e-6 |W| L.
-//! * Newton steps J d = -F by Cramer's rule (det J > 0; one division yields 1/det and 1/H_new). The
+//! * Newton steps J d = -F by Cramer's rule (det J > 0; one division yields 1/det, 1/H_new and
+//!   V_new/H_new). The
 //!   step is scaled so that H_new >= 0.1 H and halved (down to s = 1e-8) until max|F| decreases or
 //!   Armijo holds on Phi: Phi(x + s d) <= Phi(x) + 1e-4 s F.d.
 //! * Converged when both
