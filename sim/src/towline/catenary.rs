@@ -89,9 +89,8 @@
 //!     chord plus the weight split between the ends;
 //!   * H0 >= 1e-6 |W| L.
 //! * Newton steps J d = -F by Cramer's rule (det J > 0; one division yields 1/det, 1/H_new and
-//!   V_new/H_new). The
-//!   step is scaled so that H_new >= 0.1 H and halved (down to s = 1e-8) until max|F| decreases or
-//!   Armijo holds on Phi: Phi(x + s d) <= Phi(x) + 1e-4 s F.d.
+//!   V_new/H_new). The step is scaled so that H_new >= 0.1 H and halved (down to s = 1e-8) until
+//!   max|F| decreases or Armijo holds on Phi: Phi(x + s d) <= Phi(x) + 1e-4 s F.d.
 //! * Converged when both
 //!   * the tensions: with T_p = H + max(|V|, |V_A|) (>= the peak tension) and |d| the size
 //!     max(|dH|, |dV|) of the Newton step from the current iterate x, |d| <= 1e-12 T_p; or the
