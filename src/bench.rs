@@ -8,7 +8,8 @@
 //! * catenary solves over a fixed random set, the solve alone (inputs and seeds prepared before the
 //!   timed loop), cold, warm-started from the previous (H, V) and by `solve_next` from the previous
 //!   solution (first-order prediction, curvature from its Jacobian),
-//!   with the Newton iterations per solve;
+//!   with the Newton iterations per solve, the latency of one evaluation and Newton step, and
+//!   the latency floor of one (the square root, divisions and `ln` it cannot do without);
 //! * one 36-azimuth × 8-rpm escort polar at 10 kn by the direct solver and by time-domain
 //!   marching, and their ratio.
 
@@ -174,6 +175,8 @@ struct CatenaryTimes {
     not_converged: usize,
     /// Latency of one Newton evaluation and step (each waiting for the last), ns.
     evaluation_ns: f64,
+    /// Latency of the operations an evaluation cannot do without, in one chain, ns.
+    floor_ns: f64,
 }
 
 /// The timed loop: the solves alone (inputs and seeds prepared before), each result consumed by
@@ -247,6 +250,7 @@ fn catenary_times() -> CatenaryTimes {
         predicted_iterations,
         not_converged,
         evaluation_ns: evaluation_latency_ns(),
+        floor_ns: evaluation_floor_ns(),
     }
 }
 
@@ -265,6 +269,32 @@ fn evaluation_latency_ns() -> f64 {
             t0.elapsed().as_secs_f64() / n as f64 * 1e9
         })
         .fold(f64::INFINITY, f64::min)
+}
+
+/// The latency floor of one evaluation and Newton step on this machine, ns: the operations of
+/// the chain that no form of the catenary equations avoids — sqrt(1 + a^2) for the tension's
+/// direction, the division for the ratio whose `ln` gives asinh a - asinh b, the `ln`, and the
+/// step's division — each waiting for the last, with one multiply back to the next `a` and no
+/// other arithmetic. A solve's latency is at least this times its evaluations (two for a warm
+/// start from the bare previous (H, V)). The fastest of 5 chains of 10^6.
+fn evaluation_floor_ns() -> f64 {
+    let (c, d, e, f, g) = black_box((0.3, 1.0, 0.7, 1.1, 1.3));
+    let n = 1_000_000;
+    let mut a = black_box(0.5f64);
+    let ns = (0..5)
+        .map(|_| {
+            let t0 = Instant::now();
+            for _ in 0..n {
+                let s = (1.0 + a * a).sqrt();
+                let y = c / (s + d);
+                let q = 1.0 / ((1.0 + y).ln() * e + f);
+                a = q * g;
+            }
+            t0.elapsed().as_secs_f64() / n as f64 * 1e9
+        })
+        .fold(f64::INFINITY, f64::min);
+    black_box(a);
+    ns
 }
 
 /// Runs the benchmarks; prints text or one JSON object.
@@ -371,6 +401,7 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
     });
     // (beyond the json! macro's recursion limit)
     value["catenary_evaluation_ns"] = json!(cat.evaluation_ns);
+    value["catenary_evaluation_floor_ns"] = json!(cat.floor_ns);
     if json_out {
         println!("{value}");
     } else {
@@ -411,7 +442,7 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
             tug_wall / 30_000.0 * 1e6
         );
         println!(
-            "catenary solve alone, 20 000 random cases: {:.0} ns cold ({:.2} iterations), {:.0} ns warm-started ({:.2}), {:.0} ns from the prediction ({:.2}), {} not converged; one evaluation and step {:.0} ns (latency)",
+            "catenary solve alone, 20 000 random cases: {:.0} ns cold ({:.2} iterations), {:.0} ns warm-started ({:.2}), {:.0} ns from the prediction ({:.2}), {} not converged; one evaluation and step {:.0} ns (latency; its sqrt, division, ln, division alone {:.0} ns)",
             cat.cold_ns,
             cat.cold_iterations,
             cat.warm_ns,
@@ -419,7 +450,8 @@ pub fn bench(assets: &Path, json_out: bool) -> Result<()> {
             cat.predicted_ns,
             cat.predicted_iterations,
             cat.not_converged,
-            cat.evaluation_ns
+            cat.evaluation_ns,
+            cat.floor_ns
         );
         println!(
             "escort polar 36 x 8 at 10 kn: direct {direct_s:.2} s, marching {marching_s:.1} s: direct solver {:.0}x faster",
