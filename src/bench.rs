@@ -201,8 +201,13 @@ fn solve_next_all(cases: &[CatenaryInput], prev: &[CatenarySolution]) {
 const CATENARY_PASSES: usize = 101;
 
 /// Fastest over [`CATENARY_PASSES`] passes of `pass`, s per solve of `n` solves.
-fn fastest_per_solve(n: usize, mut pass: impl FnMut()) -> f64 {
-    (0..CATENARY_PASSES)
+fn fastest_per_solve(n: usize, pass: impl FnMut()) -> f64 {
+    fastest_per_item(CATENARY_PASSES, n, pass)
+}
+
+/// Fastest over `passes` runs of `pass`, s per item of the `n` it does.
+fn fastest_per_item(passes: usize, n: usize, mut pass: impl FnMut()) -> f64 {
+    (0..passes)
         .map(|_| {
             let t0 = Instant::now();
             pass();
@@ -262,13 +267,9 @@ fn evaluation_latency_ns() -> f64 {
     let line = CatenaryInput { span: 79.0, height: -6.6, length: 80.0, weight: 31.13, ea: 2.265e8 };
     let Ok(sol) = solve(&line, None) else { return f64::NAN };
     let n = 1_000_000;
-    (0..5)
-        .map(|_| {
-            let t0 = Instant::now();
-            let _ = black_box(chained_newton_steps(black_box(&line), sol.horizontal_tension, sol.vertical_tension_b, n));
-            t0.elapsed().as_secs_f64() / n as f64 * 1e9
-        })
-        .fold(f64::INFINITY, f64::min)
+    fastest_per_item(5, n, || {
+        let _ = black_box(chained_newton_steps(black_box(&line), sol.horizontal_tension, sol.vertical_tension_b, n));
+    }) * 1e9
 }
 
 /// The latency floor of one evaluation and Newton step on this machine, ns: the operations of
@@ -281,20 +282,16 @@ fn evaluation_floor_ns() -> f64 {
     let (c, d, e, f, g) = black_box((0.3, 1.0, 0.7, 1.1, 1.3));
     let n = 1_000_000;
     let mut a = black_box(0.5f64);
-    let ns = (0..5)
-        .map(|_| {
-            let t0 = Instant::now();
-            for _ in 0..n {
-                let s = (1.0 + a * a).sqrt();
-                let y = c / (s + d);
-                let q = 1.0 / ((1.0 + y).ln() * e + f);
-                a = q * g;
-            }
-            t0.elapsed().as_secs_f64() / n as f64 * 1e9
-        })
-        .fold(f64::INFINITY, f64::min);
+    let s_per = fastest_per_item(5, n, || {
+        for _ in 0..n {
+            let s = (1.0 + a * a).sqrt();
+            let y = c / (s + d);
+            let q = 1.0 / ((1.0 + y).ln() * e + f);
+            a = q * g;
+        }
+    });
     black_box(a);
-    ns
+    s_per * 1e9
 }
 
 /// Runs the benchmarks; prints text or one JSON object.
